@@ -1,0 +1,270 @@
+#include "vtkOIIOImageReader.h"
+
+#include "vtkDataArray.h"
+#include "vtkErrorCode.h"
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkSMPTools.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+#include <OpenImageIO/imageio.h>
+
+#include <cmath>
+
+vtkStandardNewMacro(vtkOIIOImageReader);
+
+namespace
+{
+// The VTK scalar type that keeps a file's per-channel type without loss.
+int ScalarTypeFor(const OIIO::TypeDesc& format)
+{
+  if (format == OIIO::TypeDesc::UINT8)
+  {
+    return VTK_UNSIGNED_CHAR;
+  }
+  if (format == OIIO::TypeDesc::UINT16)
+  {
+    return VTK_UNSIGNED_SHORT;
+  }
+  return VTK_FLOAT;
+}
+
+OIIO::TypeDesc TypeDescFor(int scalarType)
+{
+  switch (scalarType)
+  {
+    case VTK_UNSIGNED_CHAR:
+      return OIIO::TypeDesc::UINT8;
+    case VTK_UNSIGNED_SHORT:
+      return OIIO::TypeDesc::UINT16;
+    default:
+      return OIIO::TypeDesc::FLOAT;
+  }
+}
+
+// IEC 61966-2-1 sRGB decoding.
+float SRGBToLinear(float c)
+{
+  return c <= 0.04045f ? c / 12.92f : std::pow((c + 0.055f) / 1.055f, 2.4f);
+}
+
+bool IsSRGB(const std::string& colorSpace)
+{
+  return OIIO::Strutil::iequals(colorSpace, "sRGB");
+}
+
+// Opens a file so that pixels come back as stored: OpenImageIO would otherwise
+// premultiply colour by an unassociated alpha (PNG, TGA, TIFF), which destroys data maps.
+std::unique_ptr<OIIO::ImageInput> OpenAsStored(const char* fileName)
+{
+  OIIO::ImageSpec config;
+  config.attribute("oiio:UnassociatedAlpha", 1);
+  return OIIO::ImageInput::open(fileName, &config);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkOIIOImageReader::vtkOIIOImageReader()
+{
+  this->SetNumberOfInputPorts(0);
+}
+
+//------------------------------------------------------------------------------
+vtkOIIOImageReader::~vtkOIIOImageReader()
+{
+  this->SetFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+bool vtkOIIOImageReader::CanReadFile(const char* fileName)
+{
+  if (!fileName || !*fileName)
+  {
+    return false;
+  }
+  auto input = OpenAsStored(fileName);
+  OIIO::geterror(); // discard the message of a failed open
+  return input != nullptr;
+}
+
+//------------------------------------------------------------------------------
+int vtkOIIOImageReader::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  this->InformationValid = false;
+  this->ColorSpace.clear();
+  this->FormatName.clear();
+  this->FileDataType.clear();
+  this->NumberOfSubImages = 0;
+  this->NumberOfMipLevels = 0;
+  this->SetErrorCode(vtkErrorCode::NoError);
+
+  int emptyExtent[6] = { 0, -1, 0, -1, 0, -1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), emptyExtent, 6);
+
+  if (!this->FileName || !*this->FileName)
+  {
+    vtkErrorMacro("No FileName was set.");
+    this->SetErrorCode(vtkErrorCode::NoFileNameError);
+    return 1;
+  }
+
+  auto input = OpenAsStored(this->FileName);
+  if (!input)
+  {
+    vtkErrorMacro("Cannot read image file \"" << this->FileName << "\": " << OIIO::geterror());
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return 1;
+  }
+  while (input->seek_subimage(this->NumberOfSubImages, 0))
+  {
+    ++this->NumberOfSubImages;
+  }
+  if (this->SubImage >= this->NumberOfSubImages)
+  {
+    vtkErrorMacro("Image file \"" << this->FileName << "\" has " << this->NumberOfSubImages
+                                  << " subimage(s); SubImage " << this->SubImage
+                                  << " does not exist.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  while (input->seek_subimage(this->SubImage, this->NumberOfMipLevels))
+  {
+    ++this->NumberOfMipLevels;
+  }
+  if (this->MipLevel >= this->NumberOfMipLevels)
+  {
+    vtkErrorMacro("Image file \"" << this->FileName << "\" has " << this->NumberOfMipLevels
+                                  << " MIP level(s) in subimage " << this->SubImage
+                                  << "; MipLevel " << this->MipLevel << " does not exist.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+  input->geterror(); // seeking past the last subimage or level is not an error
+  input->seek_subimage(this->SubImage, this->MipLevel);
+  const OIIO::ImageSpec& spec = input->spec();
+  if (spec.width <= 0 || spec.height <= 0 || spec.depth <= 0 || spec.nchannels <= 0)
+  {
+    vtkErrorMacro("Image file \"" << this->FileName << "\" holds an empty image.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
+
+  this->ColorSpace = spec.get_string_attribute("oiio:ColorSpace");
+  this->FormatName = input->format_name();
+  this->FileDataType = spec.format.c_str();
+
+  int scalarType = ScalarTypeFor(spec.format);
+  if (this->ConvertSRGBToLinear && IsSRGB(this->ColorSpace))
+  {
+    scalarType = VTK_FLOAT;
+  }
+  int extent[6] = { 0, spec.width - 1, 0, spec.height - 1, 0, spec.depth - 1 };
+  outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
+  double spacing[3] = { 1.0, 1.0, 1.0 };
+  double origin[3] = { 0.0, 0.0, 0.0 };
+  outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
+  outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
+  vtkDataObject::SetPointDataActiveScalarInfo(outInfo, scalarType, spec.nchannels);
+  this->InformationValid = true;
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkOIIOImageReader::RequestData(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+{
+  vtkInformation* outInfo = outputVector->GetInformationObject(0);
+  vtkImageData* output = vtkImageData::GetData(outInfo);
+  output->Initialize();
+  if (!this->InformationValid)
+  {
+    return 1; // RequestInformation has reported the error.
+  }
+
+  auto input = OpenAsStored(this->FileName);
+  if (!input || !input->seek_subimage(this->SubImage, this->MipLevel))
+  {
+    vtkErrorMacro("Cannot read image file \"" << this->FileName << "\": " << OIIO::geterror());
+    this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
+    return 1;
+  }
+  const OIIO::ImageSpec spec = input->spec();
+  const bool toLinear = this->ConvertSRGBToLinear && IsSRGB(this->ColorSpace);
+  const int scalarType = toLinear ? VTK_FLOAT : ScalarTypeFor(spec.format);
+
+  output->SetExtent(0, spec.width - 1, 0, spec.height - 1, 0, spec.depth - 1);
+  output->SetSpacing(1.0, 1.0, 1.0);
+  output->SetOrigin(0.0, 0.0, 0.0);
+  output->AllocateScalars(scalarType, spec.nchannels);
+  vtkDataArray* scalars = output->GetPointData()->GetScalars();
+  scalars->SetName("ImageFile");
+
+  // Files store rows top-down; VTK's row 0 is the bottom one. Read with a negative row
+  // stride, starting at the last row of the first slice.
+  const OIIO::TypeDesc memFormat = TypeDescFor(scalarType);
+  const OIIO::stride_t pixelBytes =
+    static_cast<OIIO::stride_t>(memFormat.size()) * spec.nchannels;
+  const OIIO::stride_t rowBytes = pixelBytes * spec.width;
+  const OIIO::stride_t sliceBytes = rowBytes * spec.height;
+  char* base = static_cast<char*>(scalars->GetVoidPointer(0));
+  auto progress = [](void* self, float done) -> bool {
+    auto* reader = static_cast<vtkOIIOImageReader*>(self);
+    reader->UpdateProgress(done);
+    return reader->GetAbortExecute(); // true asks OpenImageIO to stop
+  };
+  if (!input->read_image(this->SubImage, this->MipLevel, 0, spec.nchannels, memFormat,
+        base + rowBytes * (spec.height - 1), pixelBytes, -rowBytes, sliceBytes, progress, this))
+  {
+    if (!this->GetAbortExecute())
+    {
+      vtkErrorMacro("Cannot read the pixels of image file \"" << this->FileName
+                                                              << "\": " << input->geterror());
+      this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
+    }
+    output->Initialize();
+    return 1;
+  }
+
+  if (toLinear)
+  {
+    float* values = static_cast<float*>(static_cast<void*>(base));
+    const int channels = spec.nchannels;
+    const int alpha = spec.alpha_channel;
+    const vtkIdType count = output->GetNumberOfPoints();
+    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType p = begin; p < end; ++p)
+      {
+        for (int c = 0; c < channels; ++c)
+        {
+          if (c != alpha)
+          {
+            float& v = values[p * channels + c];
+            v = SRGBToLinear(v);
+          }
+        }
+      }
+    });
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkOIIOImageReader::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
+  os << indent << "SubImage: " << this->SubImage << "\n";
+  os << indent << "MipLevel: " << this->MipLevel << "\n";
+  os << indent << "ConvertSRGBToLinear: " << this->ConvertSRGBToLinear << "\n";
+  os << indent << "ColorSpace: " << this->ColorSpace << "\n";
+  os << indent << "FormatName: " << this->FormatName << "\n";
+  os << indent << "FileDataType: " << this->FileDataType << "\n";
+  os << indent << "NumberOfSubImages: " << this->NumberOfSubImages << "\n";
+  os << indent << "NumberOfMipLevels: " << this->NumberOfMipLevels << "\n";
+}

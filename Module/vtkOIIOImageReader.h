@@ -1,0 +1,112 @@
+/**
+ * @class   vtkOIIOImageReader
+ * @brief   read any image file OpenImageIO reads into vtkImageData, at full precision
+ *
+ * vtkOIIOImageReader is a source that reads PNG, JPEG, TIFF, OpenEXR, TGA, HDR, PNM and
+ * every other format OpenImageIO knows. The channel count and the bit depth are kept:
+ * 8-bit files give unsigned char scalars, 16-bit files unsigned short, and half, float
+ * and every other depth give float. Row 0 of the output is the bottom row of the
+ * picture, as everywhere in VTK, so texel (i, j) has its centre at
+ * u = (i + 0.5) / W, v = (j + 0.5) / H. The scalars are named "ImageFile".
+ *
+ * Pixel values are never colour-converted unless asked: height and normal maps are
+ * data. GetColorSpace() reports what the file says it holds (for example "sRGB" or
+ * "Linear"); with ConvertSRGBToLinear on, an sRGB file is decoded to linear float
+ * (colour channels only, alpha untouched), which is what albedo maps need.
+ *
+ * SubImage and MipLevel pick another subimage (multi-part EXR, multi-page TIFF) or
+ * MIP level of the file.
+ *
+ * On a file that cannot be read the reader reports OpenImageIO's message and the file
+ * name through vtkErrorMacro, sets ErrorCode, and produces an empty image.
+ */
+#ifndef vtkOIIOImageReader_h
+#define vtkOIIOImageReader_h
+
+#include "DetailMappingCoreModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+#include <string> // For std::string
+
+class DETAILMAPPINGCORE_EXPORT vtkOIIOImageReader : public vtkImageAlgorithm
+{
+public:
+  static vtkOIIOImageReader* New();
+  vtkTypeMacro(vtkOIIOImageReader, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The file to read.
+   */
+  vtkSetStringMacro(FileName);
+  vtkGetStringMacro(FileName);
+  ///@}
+
+  ///@{
+  /**
+   * Which subimage and which MIP level to read (default 0 and 0).
+   */
+  vtkSetClampMacro(SubImage, int, 0, VTK_INT_MAX);
+  vtkGetMacro(SubImage, int);
+  vtkSetClampMacro(MipLevel, int, 0, VTK_INT_MAX);
+  vtkGetMacro(MipLevel, int);
+  ///@}
+
+  ///@{
+  /**
+   * Decode sRGB-encoded colour to linear float (default off). Only files whose colour
+   * space is sRGB are converted; the alpha channel is never converted.
+   */
+  vtkSetMacro(ConvertSRGBToLinear, bool);
+  vtkGetMacro(ConvertSRGBToLinear, bool);
+  vtkBooleanMacro(ConvertSRGBToLinear, bool);
+  ///@}
+
+  /**
+   * Whether OpenImageIO can open the file for reading.
+   */
+  static bool CanReadFile(const char* fileName);
+
+  ///@{
+  /**
+   * What the file holds, valid after UpdateInformation(): the colour space the file
+   * declares ("sRGB", "Linear", ... or "" when it declares none), OpenImageIO's name of the
+   * format ("png", "openexr", ...), the per-channel type in the file ("uint8", "uint16",
+   * "half", "float", ...), and how many subimages and MIP levels (of the current
+   * subimage) it has.
+   */
+  const char* GetColorSpace() { return this->ColorSpace.c_str(); }
+  const char* GetFormatName() { return this->FormatName.c_str(); }
+  const char* GetFileDataType() { return this->FileDataType.c_str(); }
+  vtkGetMacro(NumberOfSubImages, int);
+  vtkGetMacro(NumberOfMipLevels, int);
+  ///@}
+
+protected:
+  vtkOIIOImageReader();
+  ~vtkOIIOImageReader() override;
+
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  char* FileName = nullptr;
+  int SubImage = 0;
+  int MipLevel = 0;
+  bool ConvertSRGBToLinear = false;
+
+  std::string ColorSpace;
+  std::string FormatName;
+  std::string FileDataType;
+  int NumberOfSubImages = 0;
+  int NumberOfMipLevels = 0;
+  bool InformationValid = false;
+
+private:
+  vtkOIIOImageReader(const vtkOIIOImageReader&) = delete;
+  void operator=(const vtkOIIOImageReader&) = delete;
+};
+
+#endif

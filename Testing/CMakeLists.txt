@@ -1,0 +1,16 @@
+# Tests of the DetailMapping modules. Labels: `unit` (numeric checks) and `image`
+# (regression images against Testing/Data/Baseline). Rendering tests need a display:
+# run ctest under scripts/test.sh, which provides Xvfb.
+set(DETAILMAPPING_DATA_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data")
+set(DETAILMAPPING_BASELINE_DIR "${CMAKE_CURRENT_SOURCE_DIR}/Data/Baseline")
+set(DETAILMAPPING_TEMP_DIR "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${DETAILMAPPING_TEMP_DIR}")
+
+find_program(DETAILMAPPING_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+find_program(DETAILMAPPING_PYTHON_EXECUTABLE NAMES python3)
+set(DETAILMAPPING_PYTHONPATH "${CMAKE_BINARY_DIR}/${detailmapping_python_destination}")
+
+add_subdirectory(Cxx)
+if (DETAILMAPPING_WRAP_PYTHON)
+  add_subdirectory(Python)
+endif ()

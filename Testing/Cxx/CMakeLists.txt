@@ -1,0 +1,47 @@
+# One test driver holds every C++ test; each runs as its own ctest test.
+#   unit tests:  <driver> <Name> -D <data> -T <temp>
+#   image tests: <driver> <Name> -D <data> -T <temp> -V <baseline>/<Name>.png
+set(detailmapping_unit_tests
+  TestOIIOImageRoundTrip
+  TestOIIOImageOrientation
+  TestOIIOImageBadInput)
+set(detailmapping_image_tests)
+
+set(test_sources)
+foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests)
+  list(APPEND test_sources ${test}.cxx)
+endforeach ()
+create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
+  EXTRA_INCLUDE vtkTestDriver.h)
+add_executable(DetailMappingCxxTests ${driver_sources})
+target_link_libraries(DetailMappingCxxTests PRIVATE
+  DetailMapping::Core
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
+  VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::TestingRendering)
+vtk_module_autoinit(TARGETS DetailMappingCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+
+foreach (test IN LISTS detailmapping_unit_tests)
+  add_test(NAME Cxx.${test}
+    COMMAND DetailMappingCxxTests ${test}
+      -D "${DETAILMAPPING_DATA_DIR}" -T "${DETAILMAPPING_TEMP_DIR}")
+  set_tests_properties(Cxx.${test} PROPERTIES LABELS "unit")
+endforeach ()
+foreach (test IN LISTS detailmapping_image_tests)
+  add_test(NAME Cxx.${test}
+    COMMAND DetailMappingCxxTests ${test}
+      -D "${DETAILMAPPING_DATA_DIR}" -T "${DETAILMAPPING_TEMP_DIR}"
+      -V "${DETAILMAPPING_BASELINE_DIR}/${test}.png")
+  set_tests_properties(Cxx.${test} PROPERTIES LABELS "image")
+endforeach ()
+
+# Files written by oiiotool, an independent writer, for the orientation test.
+find_program(DETAILMAPPING_OIIOTOOL oiiotool REQUIRED)
+set(orient "${DETAILMAPPING_TEMP_DIR}/orient")
+add_test(NAME Cxx.MakeOrientationImages
+  COMMAND "${CMAKE_COMMAND}"
+    -DOIIOTOOL=${DETAILMAPPING_OIIOTOOL} -DOUT=${orient}
+    -P "${CMAKE_CURRENT_SOURCE_DIR}/MakeOrientationImages.cmake")
+set_tests_properties(Cxx.MakeOrientationImages PROPERTIES
+  FIXTURES_SETUP orientation_images LABELS "unit")
+set_tests_properties(Cxx.TestOIIOImageOrientation PROPERTIES FIXTURES_REQUIRED orientation_images)

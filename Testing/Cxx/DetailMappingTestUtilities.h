@@ -1,0 +1,113 @@
+// Helpers shared by the DetailMapping C++ tests.
+#ifndef DetailMappingTestUtilities_h
+#define DetailMappingTestUtilities_h
+
+#include "vtkCommand.h"
+#include "vtkObject.h"
+#include "vtkSmartPointer.h"
+
+#include <cstdlib>
+#include <iostream>
+#include <string>
+#include <vector>
+
+namespace dmtest
+{
+// Counts the ErrorEvents and WarningEvents of the objects it observes, and keeps their text.
+class MessageCatcher : public vtkCommand
+{
+public:
+  static MessageCatcher* New() { return new MessageCatcher; }
+
+  void Execute(vtkObject*, unsigned long event, void* callData) override
+  {
+    const std::string text = callData ? static_cast<const char*>(callData) : "";
+    (event == vtkCommand::ErrorEvent ? this->Errors : this->Warnings).push_back(text);
+  }
+
+  // Observe errors and warnings of `object` (and of its executive, for pipeline errors).
+  void Watch(vtkObject* object)
+  {
+    object->AddObserver(vtkCommand::ErrorEvent, this);
+    object->AddObserver(vtkCommand::WarningEvent, this);
+  }
+
+  void Clear()
+  {
+    this->Errors.clear();
+    this->Warnings.clear();
+  }
+
+  // True when some error mentioned every one of `needles`.
+  bool ErrorMentions(const std::vector<std::string>& needles) const
+  {
+    return Mentions(this->Errors, needles);
+  }
+  bool WarningMentions(const std::vector<std::string>& needles) const
+  {
+    return Mentions(this->Warnings, needles);
+  }
+
+  std::vector<std::string> Errors;
+  std::vector<std::string> Warnings;
+
+private:
+  static bool Mentions(const std::vector<std::string>& messages, const std::vector<std::string>& needles)
+  {
+    for (const auto& message : messages)
+    {
+      bool all = true;
+      for (const auto& needle : needles)
+      {
+        all = all && message.find(needle) != std::string::npos;
+      }
+      if (all)
+      {
+        return true;
+      }
+    }
+    return false;
+  }
+};
+
+// The value following `flag` on the command line ("" if absent).
+inline std::string Argument(int argc, char* argv[], const std::string& flag)
+{
+  for (int i = 1; i + 1 < argc; ++i)
+  {
+    if (flag == argv[i])
+    {
+      return argv[i + 1];
+    }
+  }
+  return std::string();
+}
+
+// Records failed checks; a test returns Result() (EXIT_SUCCESS when none failed).
+class Checker
+{
+public:
+  bool operator()(bool condition, const std::string& what)
+  {
+    if (!condition)
+    {
+      ++this->Failures;
+      std::cerr << "FAILED: " << what << std::endl;
+    }
+    ++this->Checks;
+    return condition;
+  }
+  int Result() const
+  {
+    std::cout << this->Checks - this->Failures << " of " << this->Checks << " checks passed"
+              << std::endl;
+    return this->Failures == 0 && this->Checks > 0 ? EXIT_SUCCESS : EXIT_FAILURE;
+  }
+
+private:
+  int Checks = 0;
+  int Failures = 0;
+};
+}
+
+#endif

@@ -1,0 +1,20 @@
+# Python tests run /usr/bin/python3 with the build tree's detailmapping package on PYTHONPATH.
+#   unit tests:  python3 <test>.py
+#   image tests: python3 <test>.py -D <data> -B <baselines> -T <temp>   (vtkmodules.test.Testing)
+set(detailmapping_python_unit_tests
+  TestPythonImport)
+set(detailmapping_python_image_tests)
+
+foreach (test IN LISTS detailmapping_python_unit_tests detailmapping_python_image_tests)
+  add_test(NAME Python.${test}
+    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
+      -D "${DETAILMAPPING_DATA_DIR}" -B "${DETAILMAPPING_BASELINE_DIR}" -T "${DETAILMAPPING_TEMP_DIR}")
+  set_tests_properties(Python.${test} PROPERTIES
+    ENVIRONMENT "PYTHONPATH=${DETAILMAPPING_PYTHONPATH}")
+endforeach ()
+foreach (test IN LISTS detailmapping_python_unit_tests)
+  set_tests_properties(Python.${test} PROPERTIES LABELS "unit;python")
+endforeach ()
+foreach (test IN LISTS detailmapping_python_image_tests)
+  set_tests_properties(Python.${test} PROPERTIES LABELS "image;python")
+endforeach ()

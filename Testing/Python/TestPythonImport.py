@@ -1,0 +1,45 @@
+"""The detailmapping package imports, its classes are VTK objects, and a round trip
+through the wrapped writer and reader keeps a 16-bit image exactly."""
+import os
+import sys
+
+from vtkmodules.test import Testing
+from vtkmodules.vtkCommonCore import VTK_UNSIGNED_SHORT
+from vtkmodules.vtkCommonDataModel import vtkImageData
+
+import detailmapping
+from detailmapping import vtkOIIOImageReader, vtkOIIOImageWriter
+
+
+class TestPythonImport(Testing.vtkTest):
+    def testClasses(self):
+        for name in ("vtkOIIOImageReader", "vtkOIIOImageWriter"):
+            self.assertIn(name, detailmapping.__all__ if hasattr(detailmapping, "__all__")
+                          else dir(detailmapping))
+            obj = getattr(detailmapping, name)()
+            self.assertTrue(obj.IsA("vtkAlgorithm"))
+            self.assertEqual(obj.GetClassName(), name)
+
+    def testRoundTrip(self):
+        image = vtkImageData()
+        image.SetDimensions(3, 2, 1)
+        image.AllocateScalars(VTK_UNSIGNED_SHORT, 1)
+        values = [0, 1, 257, 32768, 65534, 65535]
+        for index, value in enumerate(values):
+            image.GetPointData().GetScalars().SetValue(index, value)
+        path = os.path.join(Testing.VTK_TEMP_DIR, "TestPythonImport.png")
+        writer = vtkOIIOImageWriter()
+        writer.SetInputData(image)
+        writer.SetFileName(path)
+        self.assertEqual(writer.Write(), 1)
+        reader = vtkOIIOImageReader()
+        reader.SetFileName(path)
+        reader.Update()
+        scalars = reader.GetOutput().GetPointData().GetScalars()
+        self.assertEqual(scalars.GetName(), "ImageFile")
+        self.assertEqual(scalars.GetDataType(), VTK_UNSIGNED_SHORT)
+        self.assertEqual([int(scalars.GetValue(i)) for i in range(6)], values)
+
+
+if __name__ == "__main__":
+    Testing.main([(TestPythonImport, "test")])
