@@ -21,6 +21,7 @@ set(CMAKE_INSTALL_RPATH "$ORIGIN;$ORIGIN/../lib;$ORIGIN/../../..")
 option(BUILD_SHARED_LIBS "Build shared libraries" ON)
 option(DETAILMAPPING_WRAP_PYTHON "Build the detailmapping Python package" ON)
 option(DETAILMAPPING_BUILD_TESTING "Build the tests" ON)
+option(DETAILMAPPING_BUILD_BENCHMARKS "Build the benchmark programs (target: bench)" ON)
 
 set(detailmapping_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
@@ -43,7 +44,7 @@ set(detailmapping_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packa
 vtk_module_find_modules(detailmapping_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
 vtk_module_scan(
   MODULE_FILES      ${detailmapping_module_files}
-  REQUEST_MODULES   DetailMapping::Core DetailMapping::Filters DetailMapping::Rendering
+  WANT_BY_DEFAULT   ON
   PROVIDES_MODULES  detailmapping_modules
   ENABLE_TESTS      OFF)
 
@@ -75,6 +76,7 @@ if (DETAILMAPPING_WRAP_PYTHON)
     CMAKE_DESTINATION   "${detailmapping_cmake_destination}"
     LIBRARY_DESTINATION "${CMAKE_INSTALL_LIBDIR}"
     INSTALL_EXPORT      DetailMappingPython
+    WRAPPED_MODULES     detailmapping_wrapped_modules
     BUILD_STATIC        OFF)
   add_subdirectory(Wrapping/Python)
 endif ()
@@ -90,6 +92,10 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${detailmapping_cmake_destination}/DetailMappingConfig.cmake"
   "${CMAKE_BINARY_DIR}/${detailmapping_cmake_destination}/DetailMappingConfigVersion.cmake"
   DESTINATION "${detailmapping_cmake_destination}")
+
+if (DETAILMAPPING_BUILD_BENCHMARKS)
+  add_subdirectory(Benchmarks)
+endif ()
 
 if (DETAILMAPPING_BUILD_TESTING)
   include(CTest)

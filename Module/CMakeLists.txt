@@ -5,8 +5,13 @@ set(classes
 vtk_module_find_package(PACKAGE OpenImageIO)
 vtk_module_find_package(PACKAGE glm)
 
+# Header-only GLM helpers: used from C++, not wrapped.
+set(nowrap_headers
+  DetailMappingTangentSpace.h)
+
 vtk_module_add_module(DetailMapping::Core
-  CLASSES ${classes})
+  CLASSES ${classes}
+  NOWRAP_HEADERS ${nowrap_headers})
 vtk_module_link(DetailMapping::Core
   PRIVATE OpenImageIO::OpenImageIO
   PUBLIC  glm::glm)

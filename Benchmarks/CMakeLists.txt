@@ -1,0 +1,14 @@
+# Benchmark programs: built with the project, never run by the tests.
+# `cmake --build build --target bench` runs them all and prints their figures.
+add_custom_target(bench)
+
+# detailmapping_add_benchmark(<name> LIBRARIES <targets>...) builds <name>.cxx and adds
+# it to `bench`.
+function (detailmapping_add_benchmark name)
+  cmake_parse_arguments(PARSE_ARGV 1 arg "" "" "LIBRARIES")
+  add_executable(${name} ${name}.cxx)
+  target_link_libraries(${name} PRIVATE ${arg_LIBRARIES})
+  vtk_module_autoinit(TARGETS ${name} MODULES ${arg_LIBRARIES})
+  add_custom_target(run-${name} COMMAND ${name} USES_TERMINAL)
+  add_dependencies(bench run-${name})
+endfunction ()

@@ -1,0 +1,50 @@
+// Tangent-space math shared by Filters and Rendering's CPU side (GLM, header only).
+//
+// The conventions of the whole project: a tangent frame is MikkTSpace's, a 4-component
+// tangent (xyz unit, w = +-1) with bitangent = w * cross(N, T); the unnormalized surface
+// derivatives dP/du and dP/dv are what displacement and bump mapping differentiate with.
+#ifndef DetailMappingTangentSpace_h
+#define DetailMappingTangentSpace_h
+
+#include <glm/glm.hpp>
+
+#include <cmath>
+
+namespace detailmapping
+{
+/**
+ * The unnormalized derivatives dP/du and dP/dv of the affine map from texture space to a
+ * triangle (p0, p1, p2) with texture coordinates (t0, t1, t2). Returns false, leaving the
+ * outputs untouched, when the triangle's UVs are collinear (zero UV area).
+ */
+template <typename T>
+bool TriangleDerivatives(const glm::tvec3<T>& p0, const glm::tvec3<T>& p1,
+  const glm::tvec3<T>& p2, const glm::tvec2<T>& t0, const glm::tvec2<T>& t1,
+  const glm::tvec2<T>& t2, glm::tvec3<T>& dPdu, glm::tvec3<T>& dPdv)
+{
+  const glm::tvec3<T> d1 = p1 - p0;
+  const glm::tvec3<T> d2 = p2 - p0;
+  const glm::tvec2<T> e1 = t1 - t0;
+  const glm::tvec2<T> e2 = t2 - t0;
+  const T det = e1.x * e2.y - e2.x * e1.y;
+  if (!(std::abs(det) > T(0)) || !std::isfinite(det))
+  {
+    return false;
+  }
+  const T inv = T(1) / det;
+  dPdu = (d1 * e2.y - d2 * e1.y) * inv;
+  dPdv = (d2 * e1.x - d1 * e2.x) * inv;
+  return true;
+}
+
+/**
+ * The bitangent of a MikkTSpace frame: w * cross(N, T).
+ */
+template <typename T>
+glm::tvec3<T> Bitangent(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
+{
+  return tangent.w * glm::cross(normal, glm::tvec3<T>(tangent));
+}
+}
+
+#endif
