@@ -1,4 +1,5 @@
 set(classes
+  vtkHeightFieldSampler
   vtkOIIOImageReader
   vtkOIIOImageWriter)
 
@@ -7,6 +8,7 @@ vtk_module_find_package(PACKAGE glm)
 
 # Header-only GLM helpers: used from C++, not wrapped.
 set(nowrap_headers
+  DetailMappingHeightField.h
   DetailMappingTangentSpace.h)
 
 vtk_module_add_module(DetailMapping::Core

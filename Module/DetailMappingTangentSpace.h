@@ -16,14 +16,15 @@ namespace detailmapping
  * The unnormalized derivatives dP/du and dP/dv of the affine map from texture space to a
  * triangle (p0, p1, p2) with texture coordinates (t0, t1, t2). Returns false, leaving the
  * outputs untouched, when the triangle's UVs are collinear (zero UV area).
+ * P is usually a glm::tvec3<T>; any glm vector of T works, e.g. a tvec4 holding the
+ * position and a scalar differentiates both at once.
  */
-template <typename T>
-bool TriangleDerivatives(const glm::tvec3<T>& p0, const glm::tvec3<T>& p1,
-  const glm::tvec3<T>& p2, const glm::tvec2<T>& t0, const glm::tvec2<T>& t1,
-  const glm::tvec2<T>& t2, glm::tvec3<T>& dPdu, glm::tvec3<T>& dPdv)
+template <typename V, typename T>
+bool TriangleDerivatives(const V& p0, const V& p1, const V& p2, const glm::tvec2<T>& t0,
+  const glm::tvec2<T>& t1, const glm::tvec2<T>& t2, V& dPdu, V& dPdv)
 {
-  const glm::tvec3<T> d1 = p1 - p0;
-  const glm::tvec3<T> d2 = p2 - p0;
+  const V d1 = p1 - p0;
+  const V d2 = p2 - p0;
   const glm::tvec2<T> e1 = t1 - t0;
   const glm::tvec2<T> e2 = t2 - t0;
   const T det = e1.x * e2.y - e2.x * e1.y;

@@ -1,0 +1,188 @@
+// Sampling of a height field (a W x H grid of float texels), header only, for the hot loops
+// of Filters and of the CPU checks of Rendering. vtkHeightFieldSampler makes one from a
+// vtkImageData and is the wrapped, VTK-facing side.
+//
+// Conventions (DESIGN.md): texel (i, j) has its centre at u = (i + 0.5) / W,
+// v = (j + 0.5) / H, and row 0 is the bottom of the picture (v = 0).
+//
+// Interpolation and derivatives (h_u = dh/du, h_v = dh/dv, in per-UV-unit):
+// - Nearest: the nearest texel; derivatives are the central differences of the texels
+//   at that texel (the piecewise-constant interpolant itself has none).
+// - Linear: bilinear interpolation of the 2 x 2 texels around (u, v); derivatives are the
+//   bilinear interpolation of the texels' central differences, which equals central
+//   differences one texel apart of the bilinear interpolant (what a shader computes with
+//   four bilinear lookups). They are continuous and second-order accurate, unlike the
+//   derivative of the bilinear interpolant itself.
+// - Cubic: Catmull-Rom (Keys, a = -1/2) on the 4 x 4 texels around (u, v); interpolating,
+//   C1; derivatives are the analytic derivatives of that interpolant.
+// Wrap modes act on texel indices as OpenGL's REPEAT, CLAMP_TO_EDGE and MIRRORED_REPEAT.
+#ifndef DetailMappingHeightField_h
+#define DetailMappingHeightField_h
+
+#include <glm/glm.hpp>
+
+#include <algorithm>
+#include <cmath>
+
+namespace detailmapping
+{
+enum class Interpolation
+{
+  Nearest = 0,
+  Linear = 1,
+  Cubic = 2
+};
+
+enum class Wrap
+{
+  Repeat = 0,
+  Clamp = 1,
+  Mirror = 2
+};
+
+struct HeightField
+{
+  const float* Texels = nullptr; // Width * Height values, row by row from the bottom
+  int Width = 0;
+  int Height = 0;
+  Interpolation Mode = Interpolation::Linear;
+  Wrap WrapMode = Wrap::Repeat;
+
+  // A texel index in [0, n) for any integer index i.
+  int WrapIndex(int i, int n) const
+  {
+    switch (this->WrapMode)
+    {
+      case Wrap::Clamp:
+        return std::min(std::max(i, 0), n - 1);
+      case Wrap::Mirror:
+      {
+        const int period = 2 * n;
+        int k = i % period;
+        k = k < 0 ? k + period : k;
+        return k < n ? k : period - 1 - k;
+      }
+      case Wrap::Repeat:
+      default:
+      {
+        const int k = i % n;
+        return k < 0 ? k + n : k;
+      }
+    }
+  }
+
+  // (h, h_u, h_v) at texture coordinates (u, v), which must be finite.
+  glm::dvec3 SampleWithDerivatives(double u, double v) const
+  {
+    const double x = this->ReduceCoordinate(u) * this->Width - 0.5;
+    const double y = this->ReduceCoordinate(v) * this->Height - 0.5;
+    if (this->Mode == Interpolation::Nearest)
+    {
+      const int i = static_cast<int>(std::floor(x + 0.5));
+      const int j = static_cast<int>(std::floor(y + 0.5));
+      const int c[3] = { this->WrapIndex(i - 1, this->Width), this->WrapIndex(i, this->Width),
+        this->WrapIndex(i + 1, this->Width) };
+      const int r[3] = { this->WrapIndex(j - 1, this->Height), this->WrapIndex(j, this->Height),
+        this->WrapIndex(j + 1, this->Height) };
+      return glm::dvec3(this->Texel(c[1], r[1]),
+        0.5 * this->Width * (this->Texel(c[2], r[1]) - this->Texel(c[0], r[1])),
+        0.5 * this->Height * (this->Texel(c[1], r[2]) - this->Texel(c[1], r[0])));
+    }
+
+    // The 4 x 4 texels around (x, y): columns i0 - 1 .. i0 + 2, rows j0 - 1 .. j0 + 2.
+    const double fx0 = std::floor(x);
+    const double fy0 = std::floor(y);
+    const double tx = x - fx0;
+    const double ty = y - fy0;
+    const int i0 = static_cast<int>(fx0);
+    const int j0 = static_cast<int>(fy0);
+    int c[4];
+    int r[4];
+    for (int k = 0; k < 4; ++k)
+    {
+      c[k] = this->WrapIndex(i0 - 1 + k, this->Width);
+      r[k] = this->WrapIndex(j0 - 1 + k, this->Height);
+    }
+    double t[4][4]; // t[row][column]
+    for (int b = 0; b < 4; ++b)
+    {
+      const float* row = this->Texels + static_cast<size_t>(r[b]) * this->Width;
+      for (int a = 0; a < 4; ++a)
+      {
+        t[b][a] = row[c[a]];
+      }
+    }
+
+    double wx[4], wy[4], dx[4], dy[4];
+    if (this->Mode == Interpolation::Cubic)
+    {
+      CatmullRom(tx, wx, dx);
+      CatmullRom(ty, wy, dy);
+    }
+    else
+    {
+      // Value: bilinear in the inner 2 x 2. Derivatives: bilinear blend of central
+      // differences, d/dx at column k = (t[k+1] - t[k-1]) / 2, which puts these weights on
+      // the four columns.
+      wx[0] = 0.0, wx[1] = 1.0 - tx, wx[2] = tx, wx[3] = 0.0;
+      wy[0] = 0.0, wy[1] = 1.0 - ty, wy[2] = ty, wy[3] = 0.0;
+      dx[0] = -0.5 * (1.0 - tx), dx[1] = -0.5 * tx, dx[2] = 0.5 * (1.0 - tx), dx[3] = 0.5 * tx;
+      dy[0] = -0.5 * (1.0 - ty), dy[1] = -0.5 * ty, dy[2] = 0.5 * (1.0 - ty), dy[3] = 0.5 * ty;
+    }
+    double h = 0.0, hx = 0.0, hy = 0.0;
+    for (int b = 0; b < 4; ++b)
+    {
+      double rowValue = 0.0, rowDx = 0.0;
+      for (int a = 0; a < 4; ++a)
+      {
+        rowValue += wx[a] * t[b][a];
+        rowDx += dx[a] * t[b][a];
+      }
+      h += wy[b] * rowValue;
+      hx += wy[b] * rowDx;
+      hy += dy[b] * rowValue;
+    }
+    return glm::dvec3(h, hx * this->Width, hy * this->Height);
+  }
+
+  double Texel(int i, int j) const
+  {
+    return this->Texels[static_cast<size_t>(j) * this->Width + i];
+  }
+
+  // Catmull-Rom weights w[0..3] of the samples at -1, 0, 1, 2 for a point t in [0, 1]
+  // from sample 0, and their derivatives dw/dt.
+  static void CatmullRom(double t, double w[4], double dw[4])
+  {
+    const double t2 = t * t;
+    const double t3 = t2 * t;
+    w[0] = 0.5 * (-t3 + 2.0 * t2 - t);
+    w[1] = 0.5 * (3.0 * t3 - 5.0 * t2 + 2.0);
+    w[2] = 0.5 * (-3.0 * t3 + 4.0 * t2 + t);
+    w[3] = 0.5 * (t3 - t2);
+    dw[0] = 0.5 * (-3.0 * t2 + 4.0 * t - 1.0);
+    dw[1] = 0.5 * (9.0 * t2 - 10.0 * t);
+    dw[2] = 0.5 * (-9.0 * t2 + 8.0 * t + 1.0);
+    dw[3] = 0.5 * (3.0 * t2 - 2.0 * t);
+  }
+
+private:
+  // A coordinate brought into a small range with the same samples, so that texel indices
+  // stay far from integer overflow for coordinates far outside [0, 1].
+  double ReduceCoordinate(double s) const
+  {
+    switch (this->WrapMode)
+    {
+      case Wrap::Clamp:
+        return std::min(std::max(s, -1.0), 2.0);
+      case Wrap::Mirror:
+        return s - 2.0 * std::floor(0.5 * s);
+      case Wrap::Repeat:
+      default:
+        return s - std::floor(s);
+    }
+  }
+};
+}
+
+#endif
