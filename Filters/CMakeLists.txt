@@ -1,4 +1,5 @@
 set(classes
+  vtkHeightMapToNormalMap
   vtkWarpByHeightMap)
 
 vtk_module_add_module(DetailMapping::Filters

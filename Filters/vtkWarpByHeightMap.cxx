@@ -2,7 +2,6 @@
 
 #include "DetailMappingHeightField.h"
 #include "DetailMappingTangentSpace.h"
-#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -306,19 +305,6 @@ vtkSmartPointer<vtkFloatArray> NewPointArray(const char* name, int components, v
   return array;
 }
 
-// Forwards the errors of a helper object to the filter that uses it, without the
-// helper's "ERROR: In <file>, line <n>" line.
-void ForwardError(vtkObject*, unsigned long, void* clientData, void* callData)
-{
-  auto* self = static_cast<vtkWarpByHeightMap*>(clientData);
-  std::string text = static_cast<const char*>(callData);
-  if (text.compare(0, 6, "ERROR:") == 0 && text.find('\n') != std::string::npos)
-  {
-    text.erase(0, text.find('\n') + 1);
-  }
-  text.erase(text.find_last_not_of('\n') + 1);
-  vtkErrorWithObjectMacro(self, << text);
-}
 }
 
 //------------------------------------------------------------------------------
@@ -393,15 +379,11 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
                     "sample the height map at.");
       return 0;
     }
-    vtkNew<vtkCallbackCommand> forward;
-    forward->SetCallback(ForwardError);
-    forward->SetClientData(this);
-    sampler->AddObserver(vtkCommand::ErrorEvent, forward);
     sampler->SetComponent(this->HeightComponent);
     sampler->SetInterpolation(this->Interpolation);
     sampler->SetWrap(this->Wrap);
     sampler->SetNaNReplacement(this->MidLevel);
-    if (!sampler->SetImage(image))
+    if (!sampler->SetImage(image, this))
     {
       return 0;
     }

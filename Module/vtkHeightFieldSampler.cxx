@@ -11,49 +11,53 @@
 vtkStandardNewMacro(vtkHeightFieldSampler);
 
 //------------------------------------------------------------------------------
-bool vtkHeightFieldSampler::SetImage(vtkImageData* image)
+bool vtkHeightFieldSampler::SetImage(vtkImageData* image, vtkObject* reporter)
 {
+  reporter = reporter ? reporter : this;
   this->Texels.clear();
   this->Width = this->Height = 0;
   this->NumberOfNaNTexels = 0;
   this->Modified();
   if (!image)
   {
-    vtkErrorMacro("No height map image.");
+    vtkErrorWithObjectMacro(reporter, "No height map image.");
     return false;
   }
   int dims[3];
   image->GetDimensions(dims);
   if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
   {
-    vtkErrorMacro("The height map is empty (" << dims[0] << " x " << dims[1] << " x " << dims[2]
-                                              << ").");
+    vtkErrorWithObjectMacro(reporter,
+      "The height map is empty (" << dims[0] << " x " << dims[1] << " x " << dims[2] << ").");
     return false;
   }
   if (dims[2] != 1)
   {
-    vtkErrorMacro("The height map must be 2D; it is " << dims[0] << " x " << dims[1] << " x "
-                                                      << dims[2] << ".");
+    vtkErrorWithObjectMacro(reporter,
+      "The height map must be 2D; it is " << dims[0] << " x " << dims[1] << " x " << dims[2]
+                                          << ".");
     return false;
   }
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   if (!scalars || scalars->GetNumberOfComponents() < 1)
   {
-    vtkErrorMacro("The height map has no point scalars (0 components).");
+    vtkErrorWithObjectMacro(reporter, "The height map has no point scalars (0 components).");
     return false;
   }
   const int components = scalars->GetNumberOfComponents();
   if (this->Component < 0 || this->Component >= components)
   {
-    vtkErrorMacro("HeightComponent " << this->Component << " is out of range: the height map has "
-                                     << components << " component(s).");
+    vtkErrorWithObjectMacro(reporter,
+      "HeightComponent " << this->Component << " is out of range: the height map has " << components
+                         << " component(s).");
     return false;
   }
   const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1];
   if (scalars->GetNumberOfTuples() < count)
   {
-    vtkErrorMacro("The height map's scalars have " << scalars->GetNumberOfTuples()
-                                                   << " tuples for " << count << " points.");
+    vtkErrorWithObjectMacro(reporter,
+      "The height map's scalars have " << scalars->GetNumberOfTuples() << " tuples for " << count
+                                       << " points.");
     return false;
   }
   double scale = 1.0;
@@ -69,9 +73,10 @@ bool vtkHeightFieldSampler::SetImage(vtkImageData* image)
     case VTK_DOUBLE:
       break;
     default:
-      vtkErrorMacro("The height map's scalar type " << scalars->GetDataTypeAsString()
-                                                    << " is not supported: use unsigned char, "
-                                                       "unsigned short, float or double.");
+      vtkErrorWithObjectMacro(reporter,
+        "The height map's scalar type " << scalars->GetDataTypeAsString()
+                                        << " is not supported: use unsigned char, "
+                                           "unsigned short, float or double.");
       return false;
   }
 
@@ -141,6 +146,6 @@ void vtkHeightFieldSampler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Wrap: " << wraps[this->Wrap] << "\n";
   os << indent << "Component: " << this->Component << "\n";
   os << indent << "NaNReplacement: " << this->NaNReplacement << "\n";
-  os << indent << "Map: " << this->Width << " x " << this->Height << ", "
-     << this->NumberOfNaNTexels << " NaN texel(s)\n";
+  os << indent << "Map: " << this->Width << " x " << this->Height << ", " << this->NumberOfNaNTexels
+     << " NaN texel(s)\n";
 }

@@ -95,9 +95,10 @@ public:
   /**
    * Load Component of the image's point scalars. Returns true on success; on failure
    * (no image, not 2D, empty, no point scalars, Component out of range, an unsupported
-   * scalar type) reports why through vtkErrorMacro and leaves the sampler empty.
+   * scalar type) reports why through vtkErrorMacro and leaves the sampler empty. A filter
+   * that samples passes itself as `reporter`, so the errors are its own ErrorEvents.
    */
-  bool SetImage(vtkImageData* image);
+  bool SetImage(vtkImageData* image, vtkObject* reporter = nullptr);
 
   ///@{
   /**
