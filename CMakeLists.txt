@@ -84,7 +84,8 @@ endif ()
 include(CMakePackageConfigHelpers)
 configure_package_config_file(CMake/DetailMappingConfig.cmake.in
   "${CMAKE_BINARY_DIR}/${detailmapping_cmake_destination}/DetailMappingConfig.cmake"
-  INSTALL_DESTINATION "${detailmapping_cmake_destination}")
+  INSTALL_DESTINATION "${detailmapping_cmake_destination}"
+  PATH_VARS detailmapping_python_destination)
 write_basic_package_version_file(
   "${CMAKE_BINARY_DIR}/${detailmapping_cmake_destination}/DetailMappingConfigVersion.cmake"
   COMPATIBILITY SameMinorVersion)

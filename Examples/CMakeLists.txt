@@ -1,0 +1,52 @@
+# DetailMapping examples, built as a downstream project would build them:
+#   cmake -S Examples -B build-examples -DDetailMapping_DIR=<prefix>/lib/cmake/DetailMapping
+# Each example is also a regression image test when the project's Testing/ folder is
+# given with -DDETAILMAPPING_TESTING_DIR=<source>/Testing.
+cmake_minimum_required(VERSION 3.16)
+# C is enabled because Debian's VTK exports VTK::mpi, whose link interface names MPI::MPI_C.
+project(DetailMappingExamples LANGUAGES C CXX)
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+
+find_package(DetailMapping REQUIRED)
+find_package(VTK REQUIRED COMPONENTS
+  CommonCore FiltersSources InteractionStyle RenderingCore RenderingOpenGL2 TestingRendering
+  OPTIONAL_COMPONENTS mpi)
+
+set(DETAILMAPPING_TESTING_DIR "" CACHE PATH "The project's Testing/ folder (data and baselines)")
+
+# C++ examples.
+set(cxx_examples TexturedPlane)
+foreach (example IN LISTS cxx_examples)
+  add_executable(${example} Cxx/${example}.cxx)
+  target_link_libraries(${example} PRIVATE
+    DetailMapping::Core
+    VTK::FiltersSources VTK::InteractionStyle VTK::RenderingCore VTK::RenderingOpenGL2
+    VTK::TestingRendering)
+  vtk_module_autoinit(TARGETS ${example} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+endforeach ()
+
+find_program(DETAILMAPPING_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
+
+if (DETAILMAPPING_TESTING_DIR)
+  enable_testing()
+  set(data "${DETAILMAPPING_TESTING_DIR}/Data")
+  set(baselines "${DETAILMAPPING_TESTING_DIR}/Data/Baseline")
+  set(temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
+  file(MAKE_DIRECTORY "${temp}")
+
+  # <example> <texture> -V <baseline> -T <temp>: the C++ example compares its picture.
+  add_test(NAME Example.Cxx.TexturedPlane
+    COMMAND TexturedPlane "${data}/bricks-albedo.png"
+      -V "${baselines}/TexturedPlane.png" -T "${temp}")
+  set_tests_properties(Example.Cxx.TexturedPlane PROPERTIES LABELS "image;example")
+
+  # The Python example renders the same scene, against the same baseline.
+  add_test(NAME Example.Python.TexturedPlane
+    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestTexturedPlane.py"
+      -D "${data}" -B "${baselines}" -T "${temp}")
+  set_tests_properties(Example.Python.TexturedPlane PROPERTIES
+    LABELS "image;example;python"
+    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+endif ()

@@ -1,0 +1,24 @@
+"""Regression test of the textured_plane example: the same scene and baseline as the C++
+TexturedPlane example."""
+import os
+
+from vtkmodules.test import Testing
+
+import textured_plane
+
+
+class TestTexturedPlane(Testing.vtkTest):
+    def testTexturedPlane(self):
+        window = textured_plane.make_scene(
+            os.path.join(Testing.VTK_DATA_ROOT, "bricks-albedo.png"))
+        self.assertIsNotNone(window)
+        window.Render()
+        Testing.compareImage(window, Testing.getAbsImagePath("TexturedPlane.png"))
+
+    def testUnreadableTexture(self):
+        self.assertIsNone(textured_plane.make_scene(
+            os.path.join(Testing.VTK_DATA_ROOT, "no-such-texture.png")))
+
+
+if __name__ == "__main__":
+    Testing.main([(TestTexturedPlane, "test")])

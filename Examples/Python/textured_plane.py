@@ -1,0 +1,98 @@
+"""textured_plane: read a texture with vtkOIIOImageReader and show it on a plane.
+
+    /usr/bin/python3 textured_plane.py TEXTURE                 interactive window
+    /usr/bin/python3 textured_plane.py TEXTURE --output F.png  render offscreen to a file
+
+Needs the detailmapping package on PYTHONPATH (see README.md).
+"""
+import argparse
+import sys
+
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
+                                         vtkRenderWindowInteractor, vtkRenderer, vtkTexture,
+                                         vtkWindowToImageFilter)
+import vtkmodules.vtkInteractionStyle  # noqa: F401  (the default interactor style)
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
+
+from detailmapping import vtkOIIOImageReader, vtkOIIOImageWriter
+
+
+def make_scene(texture_file, offscreen=False):
+    """The render window showing `texture_file` on a plane, or None if it can't be read."""
+    reader = vtkOIIOImageReader()
+    reader.SetFileName(texture_file)
+    reader.Update()
+    if reader.GetErrorCode() != 0:
+        return None
+    width, height, _ = reader.GetOutput().GetDimensions()
+    aspect = width / height
+
+    # A plane with the picture's aspect ratio; vtkPlaneSource makes texture coordinates.
+    plane = vtkPlaneSource()
+    plane.SetOrigin(-0.5 * aspect, -0.5, 0.0)
+    plane.SetPoint1(0.5 * aspect, -0.5, 0.0)
+    plane.SetPoint2(-0.5 * aspect, 0.5, 0.0)
+
+    texture = vtkTexture()
+    texture.SetInputConnection(reader.GetOutputPort())
+    texture.InterpolateOn()
+    texture.MipmapOn()
+
+    mapper = vtkPolyDataMapper()
+    mapper.SetInputConnection(plane.GetOutputPort())
+    actor = vtkActor()
+    actor.SetMapper(mapper)
+    actor.SetTexture(texture)
+    actor.GetProperty().SetDiffuse(0.9)
+    actor.GetProperty().SetAmbient(0.1)
+
+    renderer = vtkRenderer()
+    renderer.AddActor(actor)
+    renderer.SetBackground(0.12, 0.14, 0.18)
+    camera = renderer.GetActiveCamera()
+    camera.SetPosition(0.0, -1.25, 1.7)
+    camera.SetFocalPoint(0.0, 0.0, 0.0)
+    camera.SetViewUp(0.0, 1.0, 0.0)
+    renderer.ResetCameraClippingRange()
+
+    window = vtkRenderWindow()
+    window.SetSize(300, 300)
+    window.AddRenderer(renderer)
+    window.SetMultiSamples(0)  # identical pictures on every OpenGL
+    window.SetOffScreenRendering(1 if offscreen else 0)
+    return window
+
+
+def write_png(window, file_name):
+    """Write what `window` shows to `file_name`; True on success."""
+    grab = vtkWindowToImageFilter()
+    grab.SetInput(window)
+    grab.ReadFrontBufferOff()
+    writer = vtkOIIOImageWriter()
+    writer.SetInputConnection(grab.GetOutputPort())
+    writer.SetFileName(file_name)
+    writer.Write()
+    return writer.GetErrorCode() == 0
+
+
+def main(argv):
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("texture")
+    parser.add_argument("--output", help="render offscreen to this PNG file")
+    args = parser.parse_args(argv)
+    window = make_scene(args.texture, offscreen=bool(args.output))
+    if window is None:
+        return 1
+    window.Render()
+    if args.output:
+        return 0 if write_png(window, args.output) else 1
+    interactor = vtkRenderWindowInteractor()
+    interactor.SetRenderWindow(window)
+    interactor.Initialize()
+    interactor.Start()
+    return 0
+
+
+if __name__ == "__main__":
+    sys.exit(main(sys.argv[1:]))

@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# The main job: sets up what is missing, builds, and renders the gallery of what
+# DetailMapping can render, on the built-in procedural data (Testing/Data), to PNG files
+# in gallery/ (or $DETAILMAPPING_GALLERY_DIR). Headless: it provides its own Xvfb.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
+out="${DETAILMAPPING_GALLERY_DIR:-$root/gallery}"
+data="$root/Testing/Data"
+
+"$root/scripts/setup.sh"
+"$root/scripts/build.sh" >/dev/null
+
+# The examples, built against the build tree's package as a downstream project.
+examples_args=(-S "$root/Examples" -B "$build/examples-gallery" -G Ninja -DCMAKE_BUILD_TYPE=Release
+  "-DDetailMapping_DIR=$build/lib/cmake/DetailMapping")
+[ -n "${VTK_DIR:-}" ] && examples_args+=("-DVTK_DIR=$VTK_DIR")
+command -v ccache >/dev/null 2>&1 && examples_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+cmake "${examples_args[@]}" >/dev/null
+cmake --build "$build/examples-gallery" >/dev/null
+
+mkdir -p "$out"
+export PYTHONPATH="$build/lib/python3/dist-packages:$root/Examples/Python${PYTHONPATH:+:$PYTHONPATH}"
+bin="$build/examples-gallery"
+pictures=(
+  "textured-plane.png|$bin/TexturedPlane $data/bricks-albedo.png --output"
+  "textured-plane-python.png|/usr/bin/python3 $root/Examples/Python/textured_plane.py $data/bricks-albedo.png --output"
+)
+for entry in "${pictures[@]}"; do
+  name="${entry%%|*}"
+  command="${entry#*|}"
+  # shellcheck disable=SC2086 # the command line is split on purpose
+  xvfb-run -a -s "-screen 0 1280x1024x24" $command "$out/$name"
+  echo "gallery: $out/$name"
+done
+echo "The gallery is in $out"
