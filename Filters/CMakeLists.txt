@@ -1,5 +1,6 @@
 set(classes
   vtkHeightMapToNormalMap
+  vtkNormalMapToHeightMap
   vtkWarpByHeightMap)
 
 vtk_module_add_module(DetailMapping::Filters

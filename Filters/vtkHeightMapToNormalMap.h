@@ -26,6 +26,7 @@
 #define vtkHeightMapToNormalMap_h
 
 #include "DetailMappingFiltersModule.h" // For export macro
+#include "vtkHeightFieldSampler.h"      // For the wrap modes
 #include "vtkImageAlgorithm.h"
 
 class DETAILMAPPINGFILTERS_EXPORT vtkHeightMapToNormalMap : public vtkImageAlgorithm
@@ -40,12 +41,6 @@ public:
     CENTRAL_DIFFERENCE = 0,
     SOBEL = 1,
     SCHARR = 2
-  };
-  enum WrapModes
-  {
-    REPEAT = 0,
-    CLAMP = 1,
-    MIRROR = 2
   };
   enum GreenConventions
   {
@@ -96,13 +91,14 @@ public:
 
   ///@{
   /**
-   * What lies beyond the map's borders (default REPEAT, for tiling maps).
+   * What lies beyond the map's borders: vtkHeightFieldSampler::REPEAT (the default, for
+   * tiling maps), CLAMP or MIRROR.
    */
-  vtkSetClampMacro(Wrap, int, REPEAT, MIRROR);
+  vtkSetClampMacro(Wrap, int, vtkHeightFieldSampler::REPEAT, vtkHeightFieldSampler::MIRROR);
   vtkGetMacro(Wrap, int);
-  void SetWrapToRepeat() { this->SetWrap(REPEAT); }
-  void SetWrapToClamp() { this->SetWrap(CLAMP); }
-  void SetWrapToMirror() { this->SetWrap(MIRROR); }
+  void SetWrapToRepeat() { this->SetWrap(vtkHeightFieldSampler::REPEAT); }
+  void SetWrapToClamp() { this->SetWrap(vtkHeightFieldSampler::CLAMP); }
+  void SetWrapToMirror() { this->SetWrap(vtkHeightFieldSampler::MIRROR); }
   ///@}
 
   ///@{
@@ -141,7 +137,7 @@ protected:
   double SurfaceSize[2] = { 1.0, 1.0 };
   int HeightComponent = 0;
   int Kernel = CENTRAL_DIFFERENCE;
-  int Wrap = REPEAT;
+  int Wrap = vtkHeightFieldSampler::REPEAT;
   int GreenConvention = OPENGL;
   int OutputEncoding = FLOAT;
 

@@ -4,7 +4,8 @@
 set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
-  TestOIIOImageBadInput)
+  TestOIIOImageBadInput
+  TestNormalMapToHeightMap)
 set(detailmapping_image_tests
   TestHeightMapToNormalMap)
 
@@ -19,7 +20,7 @@ target_link_libraries(DetailMappingCxxTests PRIVATE
   DetailMapping::Core
   DetailMapping::Filters
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
-  VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)
 vtk_module_autoinit(TARGETS DetailMappingCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 

@@ -159,13 +159,13 @@ int TestHeightMapToNormalMap(int argc, char* argv[])
     };
     const Expect expects[] = {
       // Repeat: texel (0, 0) sees column 3 on its left and row 2 below.
-      { vtkHeightMapToNormalMap::REPEAT, 0, 0, (0.25 - 0.75) / 2, (0.125 - 0.25) / 2 },
-      { vtkHeightMapToNormalMap::REPEAT, 1, 1, 0.25, 0.125 },
+      { vtkHeightFieldSampler::REPEAT, 0, 0, (0.25 - 0.75) / 2, (0.125 - 0.25) / 2 },
+      { vtkHeightFieldSampler::REPEAT, 1, 1, 0.25, 0.125 },
       // Clamp: the border texel is its own outer neighbour.
-      { vtkHeightMapToNormalMap::CLAMP, 0, 0, 0.25 / 2, 0.125 / 2 },
-      { vtkHeightMapToNormalMap::CLAMP, 3, 2, 0.25 / 2, 0.125 / 2 },
+      { vtkHeightFieldSampler::CLAMP, 0, 0, 0.25 / 2, 0.125 / 2 },
+      { vtkHeightFieldSampler::CLAMP, 3, 2, 0.25 / 2, 0.125 / 2 },
       // Mirror (OpenGL's MIRRORED_REPEAT): index -1 is texel 0, index 4 is texel 3.
-      { vtkHeightMapToNormalMap::MIRROR, 3, 0, 0.25 / 2, 0.125 / 2 },
+      { vtkHeightFieldSampler::MIRROR, 3, 0, 0.25 / 2, 0.125 / 2 },
     };
     for (const Expect& e : expects)
     {

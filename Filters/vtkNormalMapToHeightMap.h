@@ -1,0 +1,118 @@
+/**
+ * @class   vtkNormalMapToHeightMap
+ * @brief   integrate a tangent-space normal map back into a height map
+ *
+ * vtkNormalMapToHeightMap is the inverse of vtkHeightMapToNormalMap. Each tangent-space
+ * normal n gives the height's slopes, h_u = -(n_x / n_z) Sw / s and h_v = -(n_y / n_z) Sh / s
+ * (s = HeightScale, Sw x Sh = SurfaceSize, the same meaning as in vtkHeightMapToNormalMap),
+ * and the filter finds the heights whose central differences best match those slopes in
+ * the least-squares sense (a Poisson problem), by conjugate gradients. Borders follow the
+ * Wrap mode, as in vtkHeightMapToNormalMap; with Repeat the map tiles.
+ *
+ * Heights are determined up to a constant: the output is shifted so that its smallest
+ * value is 0. Normal maps that are not integrable (hand-painted, or baked from geometry
+ * that is not a height field) give the closest height field there is.
+ *
+ * Input: a 2D vtkImageData with 2 or 3 component point scalars: float normals, or
+ * unsigned char or unsigned short encoded as c = 0.5 n + 0.5. With 2 components, n_z is
+ * reconstructed as sqrt(1 - n_x^2 - n_y^2). The green channel holds +v (OpenGL) unless
+ * GreenConventionToDirectX. Normals with n_z <= 0.01 are clamped to that (with a warning).
+ * Output: a float image of the same extent, 1 component named "Height".
+ */
+#ifndef vtkNormalMapToHeightMap_h
+#define vtkNormalMapToHeightMap_h
+
+#include "DetailMappingFiltersModule.h" // For export macro
+#include "vtkHeightMapToNormalMap.h"    // For the conventions and wrap modes
+#include "vtkImageAlgorithm.h"
+
+class DETAILMAPPINGFILTERS_EXPORT vtkNormalMapToHeightMap : public vtkImageAlgorithm
+{
+public:
+  static vtkNormalMapToHeightMap* New();
+  vtkTypeMacro(vtkNormalMapToHeightMap, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * World height of h = 1 (default 1); must not be 0.
+   */
+  vtkSetMacro(HeightScale, double);
+  vtkGetMacro(HeightScale, double);
+  ///@}
+
+  ///@{
+  /**
+   * World size of the UV square (default 1 x 1). Both must be positive.
+   */
+  vtkSetVector2Macro(SurfaceSize, double);
+  vtkGetVector2Macro(SurfaceSize, double);
+  ///@}
+
+  ///@{
+  /**
+   * What lies beyond the map's borders: vtkHeightFieldSampler::REPEAT (the default),
+   * CLAMP or MIRROR.
+   */
+  vtkSetClampMacro(Wrap, int, vtkHeightFieldSampler::REPEAT, vtkHeightFieldSampler::MIRROR);
+  vtkGetMacro(Wrap, int);
+  void SetWrapToRepeat() { this->SetWrap(vtkHeightFieldSampler::REPEAT); }
+  void SetWrapToClamp() { this->SetWrap(vtkHeightFieldSampler::CLAMP); }
+  void SetWrapToMirror() { this->SetWrap(vtkHeightFieldSampler::MIRROR); }
+  ///@}
+
+  ///@{
+  /**
+   * The green channel's direction: vtkHeightMapToNormalMap::OPENGL (+v, the default) or
+   * DIRECTX (-v).
+   */
+  vtkSetClampMacro(GreenConvention,
+    int,
+    vtkHeightMapToNormalMap::OPENGL,
+    vtkHeightMapToNormalMap::DIRECTX);
+  vtkGetMacro(GreenConvention, int);
+  void SetGreenConventionToOpenGL() { this->SetGreenConvention(vtkHeightMapToNormalMap::OPENGL); }
+  void SetGreenConventionToDirectX() { this->SetGreenConvention(vtkHeightMapToNormalMap::DIRECTX); }
+  ///@}
+
+  ///@{
+  /**
+   * The solver stops when the residual of the normal equations has shrunk by Tolerance
+   * (default 1e-8) or after MaxIterations (default 20000) conjugate-gradient steps.
+   */
+  vtkSetClampMacro(Tolerance, double, 0.0, 1.0);
+  vtkGetMacro(Tolerance, double);
+  vtkSetClampMacro(MaxIterations, int, 1, VTK_INT_MAX);
+  vtkGetMacro(MaxIterations, int);
+  ///@}
+
+  /**
+   * Iterations the last solve took.
+   */
+  vtkGetMacro(NumberOfIterations, int);
+
+protected:
+  vtkNormalMapToHeightMap() = default;
+  ~vtkNormalMapToHeightMap() override = default;
+
+  int RequestInformation(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  double HeightScale = 1.0;
+  double SurfaceSize[2] = { 1.0, 1.0 };
+  int Wrap = vtkHeightFieldSampler::REPEAT;
+  int GreenConvention = vtkHeightMapToNormalMap::OPENGL;
+  double Tolerance = 1e-8;
+  int MaxIterations = 20000;
+  int NumberOfIterations = 0;
+
+private:
+  vtkNormalMapToHeightMap(const vtkNormalMapToHeightMap&) = delete;
+  void operator=(const vtkNormalMapToHeightMap&) = delete;
+};
+
+#endif
