@@ -4,11 +4,17 @@
 set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
-  TestOIIOImageBadInput)
+  TestOIIOImageBadInput
+  TestTangentFrames
+  TestTangentFramesBadInput)
 set(detailmapping_image_tests)
+# Tests against reference implementations run on node (Testing/node, see scripts/setup.sh):
+#   <driver> <Name> -D <data> -T <temp> -NODE <node> -JS <Testing/node>
+set(detailmapping_node_tests
+  TestTangentFramesReference)
 
 set(test_sources)
-foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests)
+foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests detailmapping_node_tests)
   list(APPEND test_sources ${test}.cxx)
 endforeach ()
 create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
@@ -16,7 +22,8 @@ create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
 add_executable(DetailMappingCxxTests ${driver_sources})
 target_link_libraries(DetailMappingCxxTests PRIVATE
   DetailMapping::Core
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
+  DetailMapping::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture
   VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)
 vtk_module_autoinit(TARGETS DetailMappingCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
@@ -33,6 +40,15 @@ foreach (test IN LISTS detailmapping_image_tests)
       -D "${DETAILMAPPING_DATA_DIR}" -T "${DETAILMAPPING_TEMP_DIR}"
       -V "${DETAILMAPPING_BASELINE_DIR}/${test}.png")
   set_tests_properties(Cxx.${test} PROPERTIES LABELS "image")
+endforeach ()
+
+find_program(DETAILMAPPING_NODE node REQUIRED)
+foreach (test IN LISTS detailmapping_node_tests)
+  add_test(NAME Cxx.${test}
+    COMMAND DetailMappingCxxTests ${test}
+      -D "${DETAILMAPPING_DATA_DIR}" -T "${DETAILMAPPING_TEMP_DIR}"
+      -NODE "${DETAILMAPPING_NODE}" -JS "${PROJECT_SOURCE_DIR}/Testing/node")
+  set_tests_properties(Cxx.${test} PROPERTIES LABELS "unit;node")
 endforeach ()
 
 # Files written by oiiotool, an independent writer, for the orientation test.

@@ -1,0 +1,5 @@
+set(classes
+  vtkTangentFrames)
+
+vtk_module_add_module(DetailMapping::Filters
+  CLASSES ${classes})

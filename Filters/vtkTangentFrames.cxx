@@ -1,0 +1,1248 @@
+#include "vtkTangentFrames.h"
+
+#include "DetailMappingTangentSpace.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellData.h"
+#include "vtkFloatArray.h"
+#include "vtkIdList.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataNormals.h"
+#include "vtkSMPThreadLocal.h"
+#include "vtkSMPTools.h"
+#include "vtkTriangleFilter.h"
+
+#include <algorithm>
+#include <atomic>
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <cstring>
+#include <limits>
+#include <string>
+#include <type_traits>
+#include <vector>
+
+vtkStandardNewMacro(vtkTangentFrames);
+
+namespace
+{
+using Index = std::int32_t;
+
+// Triangle flags, as MikkTSpace names them.
+constexpr std::uint8_t Degenerate = 1;       // two corners at the same position
+constexpr std::uint8_t GroupWithAny = 4;     // no usable texture mapping: joins any group
+constexpr std::uint8_t OrientPreserving = 8; // positive texture area
+
+// MikkTSpace's angular threshold is 180 degrees: cos(float(pi)) rounds to exactly -1.
+constexpr float ThresholdCos = -1.0f;
+
+//------------------------------------------------------------------------------
+// Float arithmetic in the reference's order of operations, so that every decision it takes
+// on a sign or an equality comes out the same here.
+bool NotZero(float x)
+{
+  return std::fabs(x) > std::numeric_limits<float>::min();
+}
+
+bool Equal(const glm::vec3& a, const glm::vec3& b)
+{
+  return a.x == b.x && a.y == b.y && a.z == b.z;
+}
+
+float Dot(const glm::vec3& a, const glm::vec3& b)
+{
+  return a.x * b.x + a.y * b.y + a.z * b.z;
+}
+
+glm::vec3 SafeNormalize(const glm::vec3& v)
+{
+  if (NotZero(v.x) || NotZero(v.y) || NotZero(v.z))
+  {
+    return v * (1.0f / std::sqrt(Dot(v, v)));
+  }
+  return v;
+}
+
+// v projected onto the plane orthogonal to n, normalized.
+glm::vec3 ProjectNormalized(const glm::vec3& v, const glm::vec3& n)
+{
+  return SafeNormalize(v - Dot(n, v) * n);
+}
+
+bool SameFrame(const glm::vec4& a, const glm::vec4& b)
+{
+  return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
+}
+
+bool Finite(const glm::vec3& v)
+{
+  return std::isfinite(v.x) && std::isfinite(v.y) && std::isfinite(v.z);
+}
+
+// A unit vector orthogonal to n, for corners whose frame is not finite.
+glm::vec3 AnyTangent(const glm::vec3& n)
+{
+  const float length = std::sqrt(Dot(n, n));
+  if (!std::isfinite(length) || !NotZero(length))
+  {
+    return glm::vec3(1, 0, 0);
+  }
+  const glm::vec3 unit = n / length;
+  const glm::vec3 a = glm::abs(unit);
+  const glm::vec3 axis = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
+                                                  : (a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
+  return glm::normalize(axis - Dot(axis, unit) * unit);
+}
+
+// The per-triangle part of MikkTSpace: the unit tangent and bitangent directions (sign
+// folded in), the flags for handedness and for a missing texture mapping.
+struct TriangleTangent
+{
+  glm::vec3 Os{ 0.0f };
+  glm::vec3 Ot{ 0.0f };
+  std::uint8_t Flags = GroupWithAny;
+};
+
+TriangleTangent ComputeTriangleTangent(const glm::vec3& v1, const glm::vec3& v2,
+  const glm::vec3& v3, const glm::vec2& t1, const glm::vec2& t2, const glm::vec2& t3)
+{
+  TriangleTangent r;
+  const glm::vec2 t21 = t2 - t1;
+  const glm::vec2 t31 = t3 - t1;
+  const glm::vec3 d1 = v2 - v1;
+  const glm::vec3 d2 = v3 - v1;
+  const glm::vec3 os = t31.y * d1 - t21.y * d2;
+  const glm::vec3 ot = -t31.x * d1 + t21.x * d2;
+  const float signedArea = t21.x * t31.y - t21.y * t31.x;
+  if (signedArea > 0)
+  {
+    r.Flags |= OrientPreserving;
+  }
+  if (NotZero(signedArea))
+  {
+    const float absArea = std::fabs(signedArea);
+    const float lengthOs = std::sqrt(Dot(os, os));
+    const float lengthOt = std::sqrt(Dot(ot, ot));
+    const float s = (r.Flags & OrientPreserving) ? 1.0f : -1.0f;
+    if (NotZero(lengthOs))
+    {
+      r.Os = (s / lengthOs) * os;
+    }
+    if (NotZero(lengthOt))
+    {
+      r.Ot = (s / lengthOt) * ot;
+    }
+    if (NotZero(lengthOs / absArea) && NotZero(lengthOt / absArea))
+    {
+      r.Flags &= static_cast<std::uint8_t>(~GroupWithAny);
+    }
+  }
+  return r;
+}
+
+//------------------------------------------------------------------------------
+// A read-only float view of a data array: the array's own memory when it already holds
+// floats, a converted copy of the first `components` components otherwise.
+class FloatView
+{
+public:
+  FloatView(vtkDataArray* array, int components)
+  {
+    auto* floats = vtkFloatArray::SafeDownCast(array);
+    if (floats)
+    {
+      this->Data = floats->GetPointer(0);
+      this->Stride = floats->GetNumberOfComponents();
+      return;
+    }
+    const vtkIdType n = array->GetNumberOfTuples();
+    this->Copy.resize(static_cast<size_t>(n) * components);
+    this->Stride = components;
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        for (int c = 0; c < components; ++c)
+        {
+          this->Copy[i * components + c] = static_cast<float>(array->GetComponent(i, c));
+        }
+      }
+    });
+    this->Data = this->Copy.data();
+  }
+
+  glm::vec3 Vec3(vtkIdType i) const
+  {
+    const float* p = this->Data + i * this->Stride;
+    return glm::vec3(p[0], p[1], p[2]);
+  }
+  glm::vec2 Vec2(vtkIdType i) const
+  {
+    const float* p = this->Data + i * this->Stride;
+    return glm::vec2(p[0], p[1]);
+  }
+  const float* Pointer(vtkIdType i) const { return this->Data + i * this->Stride; }
+
+private:
+  const float* Data = nullptr;
+  int Stride = 0;
+  std::vector<float> Copy;
+};
+
+// A float buffer owned with malloc, handed to a vtkFloatArray without a copy.
+vtkSmartPointer<vtkFloatArray> AdoptBuffer(float* data, vtkIdType tuples, int components, const char* name)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetNumberOfComponents(components);
+  array->SetArray(data, tuples * components, 0, vtkFloatArray::VTK_DATA_ARRAY_FREE);
+  array->SetName(name);
+  return array;
+}
+
+//------------------------------------------------------------------------------
+// Corner data of one vertex fan (the corners of all triangles at one welded vertex).
+struct Slot
+{
+  Index Triangle;
+  Index Point;  // the corner's point id
+  Index Prev;   // welded vertex before the corner
+  Index Next;   // welded vertex after the corner
+  int Corner;   // 0, 1 or 2
+  std::uint8_t Flags;
+  Index Left;   // fan slot across the edge (corner, next), -1 if none
+  Index Right;  // fan slot across the edge (prev, corner)
+  Index Group;  // -1 while unassigned
+  glm::vec3 Os; // triangle tangent and bitangent projected onto the vertex's tangent plane
+  glm::vec3 Ot;
+  float Angle;  // corner angle in the tangent plane
+  glm::vec4 Frame;
+};
+
+struct EdgeEntry
+{
+  Index Other;
+  Index Slot;
+  bool Out; // the fan's vertex comes first along the triangle's winding
+};
+
+// Frames that differ at a point become separate output points ("classes").
+struct PointClass
+{
+  glm::vec4 Frame;
+  glm::vec3 Du;
+  glm::vec3 Dv;
+  float Weight;
+};
+
+struct ExtraPoint
+{
+  Index Point;
+  Index Class;
+  glm::vec4 Frame;
+  glm::vec3 Du;
+  glm::vec3 Dv;
+};
+
+struct SplitCorner
+{
+  vtkIdType Corner;
+  Index Point;
+  Index Class;
+};
+
+struct Scratch
+{
+  std::vector<Slot> Slots;
+  std::vector<EdgeEntry> Edges;
+  std::vector<Index> Stack;
+  std::vector<Index> Members;
+  std::vector<Index> SubMembers;
+  std::vector<std::vector<Index>> SubGroups;
+  std::vector<glm::vec3> SubFrames;
+  std::vector<PointClass> Classes;
+  std::vector<Index> FanPoints;
+  std::vector<Index> GroupIds;
+  std::vector<ExtraPoint> Extras;
+  std::vector<SplitCorner> Splits;
+};
+
+//------------------------------------------------------------------------------
+template <typename IdT>
+class MikkTSpace
+{
+public:
+  // Inputs.
+  vtkIdType NumberOfPoints = 0;
+  vtkIdType NumberOfTriangles = 0;
+  const IdT* Connectivity = nullptr;
+  const FloatView* Points = nullptr;
+  const FloatView* Normals = nullptr;
+  const FloatView* TCoords = nullptr;
+  bool Split = true;
+  bool Derivatives = false;
+  float Handedness = 1.0f;
+  vtkTangentFrames* Filter = nullptr;
+
+  // Outputs: one frame (and derivatives) per input point, and the points to add.
+  float* Tangents = nullptr;
+  float* Du = nullptr;
+  float* Dv = nullptr;
+  std::vector<ExtraPoint> Extras;
+  std::vector<SplitCorner> Splits;
+
+  bool Execute()
+  {
+    this->Weld();
+    this->ClassifyTriangles();
+    if (this->Filter->GetAbortExecute())
+    {
+      return false;
+    }
+    this->Filter->UpdateProgress(0.3);
+    this->BuildFans();
+    if (this->AnyGroupWithAny && !this->GroupInReferenceOrder())
+    {
+      return false;
+    }
+    this->Filter->UpdateProgress(0.5);
+    if (this->Filter->GetAbortExecute())
+    {
+      return false;
+    }
+    this->EvaluateFans();
+    this->Filter->UpdateProgress(0.8);
+    return !this->Filter->GetAbortExecute();
+  }
+
+private:
+  std::vector<Index> Canonical;      // point -> welded representative point
+  std::vector<std::uint8_t> Flags;   // per triangle
+  std::vector<Index> FanOffsets;     // per representative point, into FanCorners
+  std::vector<Index> FanCorners;     // corner ids (3 * triangle + corner), by triangle
+  bool AnyGroupWithAny = false;
+  std::vector<std::uint8_t> HasAny;  // per vertex: its fan has a GroupWithAny triangle
+  std::vector<Index> Assigned;       // per fan slot: group, for the HasAny fans
+  vtkSMPThreadLocal<Scratch> Scratches;
+
+  Index PointOf(vtkIdType corner) const { return static_cast<Index>(this->Connectivity[corner]); }
+  Index VertexOf(vtkIdType corner) const { return this->Canonical[this->PointOf(corner)]; }
+
+  // Welds points with identical position, normal and texture coordinate (as floats, so
+  // -0 and +0 are the same and NaN is like nothing), with a concurrent hash table. The
+  // representative of each class is its smallest point id.
+  void Weld()
+  {
+    const vtkIdType n = this->NumberOfPoints;
+    this->Canonical.resize(n);
+    size_t size = 1024;
+    while (size < static_cast<size_t>(2 * n))
+    {
+      size *= 2;
+    }
+    const size_t mask = size - 1;
+    std::vector<std::atomic<Index>> table(size);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        table[i].store(-1, std::memory_order_relaxed);
+      }
+    });
+
+    auto key = [this](vtkIdType i, float k[8]) {
+      const glm::vec3 p = this->Points->Vec3(i);
+      const glm::vec3 nn = this->Normals->Vec3(i);
+      const glm::vec2 t = this->TCoords->Vec2(i);
+      k[0] = p.x;
+      k[1] = p.y;
+      k[2] = p.z;
+      k[3] = nn.x;
+      k[4] = nn.y;
+      k[5] = nn.z;
+      k[6] = t.x;
+      k[7] = t.y;
+    };
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        float k[8];
+        key(i, k);
+        bool finite = true;
+        std::uint64_t h = 1469598103934665603ull;
+        for (float& value : k)
+        {
+          finite = finite && !std::isnan(value);
+          value += 0.0f; // -0 becomes +0
+          std::uint32_t bits;
+          std::memcpy(&bits, &value, sizeof bits);
+          h = (h ^ bits) * 1099511628211ull;
+        }
+        if (!finite)
+        {
+          this->Canonical[i] = -1; // its own class
+          continue;
+        }
+        size_t s = static_cast<size_t>(h ^ (h >> 29)) & mask;
+        const Index self = static_cast<Index>(i);
+        while (true)
+        {
+          Index current = table[s].load(std::memory_order_acquire);
+          if (current == -1)
+          {
+            if (table[s].compare_exchange_strong(current, self))
+            {
+              break;
+            }
+            // Another point took the slot: look at it again.
+          }
+          float other[8];
+          key(current, other);
+          bool same = true;
+          for (int c = 0; c < 8; ++c)
+          {
+            same = same && other[c] == k[c];
+          }
+          if (same)
+          {
+            while (self < current && !table[s].compare_exchange_weak(current, self))
+            {
+            }
+            break;
+          }
+          s = (s + 1) & mask;
+        }
+        this->Canonical[i] = static_cast<Index>(s); // the slot, for now
+      }
+    });
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        const Index s = this->Canonical[i];
+        this->Canonical[i] = s < 0 ? static_cast<Index>(i) : table[s].load(std::memory_order_relaxed);
+      }
+    });
+  }
+
+  TriangleTangent Tangent(vtkIdType t) const
+  {
+    const IdT* c = this->Connectivity + 3 * t;
+    return ComputeTriangleTangent(this->Points->Vec3(c[0]), this->Points->Vec3(c[1]),
+      this->Points->Vec3(c[2]), this->TCoords->Vec2(c[0]), this->TCoords->Vec2(c[1]),
+      this->TCoords->Vec2(c[2]));
+  }
+
+  void ClassifyTriangles()
+  {
+    this->Flags.resize(this->NumberOfTriangles);
+    vtkSMPThreadLocal<int> anyLocal(0); // not bool: the sequential backend keeps a std::vector
+    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
+      int& any = anyLocal.Local();
+      for (vtkIdType t = begin; t < end; ++t)
+      {
+        const IdT* c = this->Connectivity + 3 * t;
+        const glm::vec3 p0 = this->Points->Vec3(c[0]);
+        const glm::vec3 p1 = this->Points->Vec3(c[1]);
+        const glm::vec3 p2 = this->Points->Vec3(c[2]);
+        if (Equal(p0, p1) || Equal(p0, p2) || Equal(p1, p2))
+        {
+          this->Flags[t] = Degenerate;
+          continue;
+        }
+        this->Flags[t] = this->Tangent(t).Flags;
+        any |= this->Flags[t] & GroupWithAny;
+      }
+    });
+    for (int any : anyLocal)
+    {
+      this->AnyGroupWithAny = this->AnyGroupWithAny || any != 0;
+    }
+  }
+
+  // The corners at each welded vertex, in triangle order (counting sort).
+  void BuildFans()
+  {
+    const vtkIdType corners = 3 * this->NumberOfTriangles;
+    this->FanOffsets.assign(this->NumberOfPoints + 1, 0);
+    for (vtkIdType c = 0; c < corners; ++c)
+    {
+      ++this->FanOffsets[this->VertexOf(c) + 1];
+    }
+    for (vtkIdType v = 0; v < this->NumberOfPoints; ++v)
+    {
+      this->FanOffsets[v + 1] += this->FanOffsets[v];
+    }
+    this->FanCorners.resize(corners);
+    for (vtkIdType c = 0; c < corners; ++c)
+    {
+      this->FanCorners[this->FanOffsets[this->VertexOf(c)]++] = static_cast<Index>(c);
+    }
+    for (vtkIdType v = this->NumberOfPoints; v > 0; --v)
+    {
+      this->FanOffsets[v] = this->FanOffsets[v - 1];
+    }
+    this->FanOffsets[0] = 0;
+  }
+
+  // Loads the fan of welded vertex v; `groups` (optional) gives the slots' groups.
+  void LoadFan(Index v, Scratch& s, const Index* groups) const
+  {
+    const Index begin = this->FanOffsets[v];
+    const Index end = this->FanOffsets[v + 1];
+    s.Slots.resize(end - begin);
+    for (Index k = begin; k < end; ++k)
+    {
+      const Index c = this->FanCorners[k];
+      Slot& slot = s.Slots[k - begin];
+      slot.Triangle = c / 3;
+      slot.Corner = c % 3;
+      const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
+      slot.Point = this->PointOf(c);
+      slot.Next = this->VertexOf(base + (slot.Corner + 1) % 3);
+      slot.Prev = this->VertexOf(base + (slot.Corner + 2) % 3);
+      slot.Flags = this->Flags[slot.Triangle];
+      slot.Left = -1;
+      slot.Right = -1;
+      slot.Group = groups ? groups[k - begin] : -1;
+    }
+  }
+
+  // Pairs the fan's triangles across the edges at its vertex as the reference does: for
+  // each edge, in triangle order, with the first later unpaired triangle that runs along
+  // it the other way.
+  static void BuildAdjacency(Scratch& s)
+  {
+    s.Edges.clear();
+    for (Index k = 0; k < static_cast<Index>(s.Slots.size()); ++k)
+    {
+      if (!(s.Slots[k].Flags & Degenerate))
+      {
+        s.Edges.push_back({ s.Slots[k].Next, k, true });
+        s.Edges.push_back({ s.Slots[k].Prev, k, false });
+      }
+    }
+    std::sort(s.Edges.begin(), s.Edges.end(), [](const EdgeEntry& a, const EdgeEntry& b) {
+      return a.Other < b.Other || (a.Other == b.Other && a.Slot < b.Slot);
+    });
+    auto free = [&s](const EdgeEntry& e) {
+      return (e.Out ? s.Slots[e.Slot].Left : s.Slots[e.Slot].Right) < 0;
+    };
+    const size_t n = s.Edges.size();
+    for (size_t a = 0; a < n; ++a)
+    {
+      const EdgeEntry& ea = s.Edges[a];
+      if (!free(ea))
+      {
+        continue;
+      }
+      for (size_t b = a + 1; b < n && s.Edges[b].Other == ea.Other; ++b)
+      {
+        const EdgeEntry& eb = s.Edges[b];
+        if (eb.Out != ea.Out && free(eb))
+        {
+          (ea.Out ? s.Slots[ea.Slot].Left : s.Slots[ea.Slot].Right) = eb.Slot;
+          (eb.Out ? s.Slots[eb.Slot].Left : s.Slots[eb.Slot].Right) = ea.Slot;
+          break;
+        }
+      }
+    }
+  }
+
+  // Grows group `group` from slot `start` through neighbours of the same handedness, in
+  // the reference's depth-first order (left before right). `flags` and `touched` are the
+  // global triangle state when the fan may hold GroupWithAny triangles (whose handedness
+  // the first group to reach them decides), null otherwise.
+  static void Flood(Scratch& s, Index start, Index group, std::uint8_t* flags, std::uint8_t* touched)
+  {
+    auto claim = [&](Slot& slot) {
+      slot.Group = group;
+      if (touched)
+      {
+        touched[slot.Triangle] |= static_cast<std::uint8_t>(1 << slot.Corner);
+      }
+      s.Stack.push_back(slot.Right);
+      s.Stack.push_back(slot.Left);
+    };
+    Slot& first = s.Slots[start];
+    const bool orient = (flags ? flags[first.Triangle] : first.Flags) & OrientPreserving;
+    s.Stack.clear();
+    claim(first);
+    while (!s.Stack.empty())
+    {
+      const Index k = s.Stack.back();
+      s.Stack.pop_back();
+      if (k < 0 || s.Slots[k].Group >= 0)
+      {
+        continue;
+      }
+      Slot& slot = s.Slots[k];
+      std::uint8_t f = slot.Flags;
+      if (flags)
+      {
+        std::uint8_t& global = flags[slot.Triangle];
+        if ((global & GroupWithAny) && touched[slot.Triangle] == 0)
+        {
+          global = static_cast<std::uint8_t>((global & ~OrientPreserving) | (orient ? OrientPreserving : 0));
+        }
+        f = global;
+      }
+      if (static_cast<bool>(f & OrientPreserving) != orient)
+      {
+        continue;
+      }
+      claim(slot);
+    }
+  }
+
+  // Grouping when GroupWithAny triangles exist: their handedness depends on which group
+  // reaches them first, so the fans that hold them are grouped one after the other in the
+  // reference's order (triangle by triangle, corner by corner).
+  bool GroupInReferenceOrder()
+  {
+    this->HasAny.assign(this->NumberOfPoints, 0);
+    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+    {
+      if ((this->Flags[t] & GroupWithAny) && !(this->Flags[t] & Degenerate))
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          this->HasAny[this->VertexOf(3 * t + i)] = 1;
+        }
+      }
+    }
+    this->Assigned.assign(this->FanCorners.size(), -1);
+    std::vector<std::uint8_t> touched(this->NumberOfTriangles, 0);
+    Scratch& s = this->Scratches.Local();
+    Index groups = 0;
+    for (vtkIdType t = 0; t < this->NumberOfTriangles; ++t)
+    {
+      if ((t & 0xffff) == 0 && this->Filter->GetAbortExecute())
+      {
+        return false;
+      }
+      if (this->Flags[t] & (Degenerate | GroupWithAny))
+      {
+        continue;
+      }
+      for (int i = 0; i < 3; ++i)
+      {
+        const Index v = this->VertexOf(3 * t + i);
+        if (!this->HasAny[v])
+        {
+          continue;
+        }
+        const Index* begin = this->FanCorners.data() + this->FanOffsets[v];
+        const Index* end = this->FanCorners.data() + this->FanOffsets[v + 1];
+        const Index local = static_cast<Index>(std::lower_bound(begin, end, 3 * t + i) - begin);
+        Index* groupsOfFan = this->Assigned.data() + this->FanOffsets[v];
+        if (groupsOfFan[local] >= 0)
+        {
+          continue;
+        }
+        this->LoadFan(v, s, groupsOfFan);
+        BuildAdjacency(s);
+        Flood(s, local, groups++, this->Flags.data(), touched.data());
+        for (size_t k = 0; k < s.Slots.size(); ++k)
+        {
+          groupsOfFan[k] = s.Slots[k].Group;
+        }
+      }
+    }
+    return true;
+  }
+
+  // The frame of each corner of the fan of welded vertex v.
+  void FanFrames(Index v, Scratch& s) const
+  {
+    const bool given = this->AnyGroupWithAny && this->HasAny[v];
+    this->LoadFan(v, s, given ? this->Assigned.data() + this->FanOffsets[v] : nullptr);
+    const Index count = static_cast<Index>(s.Slots.size());
+    Index groups = 0;
+    if (given)
+    {
+      // Renumber the groups found in reference order 0, 1, ... within the fan.
+      s.GroupIds.clear();
+      for (Slot& slot : s.Slots)
+      {
+        slot.Flags = this->Flags[slot.Triangle]; // handedness decided while grouping
+        if (slot.Group >= 0)
+        {
+          const Index global = slot.Group;
+          const auto found = std::find(s.GroupIds.begin(), s.GroupIds.end(), global);
+          slot.Group = static_cast<Index>(found - s.GroupIds.begin());
+          if (found == s.GroupIds.end())
+          {
+            s.GroupIds.push_back(global);
+          }
+        }
+      }
+      groups = static_cast<Index>(s.GroupIds.size());
+    }
+    else
+    {
+      BuildAdjacency(s);
+      for (Index k = 0; k < count; ++k)
+      {
+        if (!(s.Slots[k].Flags & (Degenerate | GroupWithAny)) && s.Slots[k].Group < 0)
+        {
+          Flood(s, k, groups++, nullptr, nullptr);
+        }
+      }
+    }
+
+    const glm::vec3 n = this->Normals->Vec3(v);
+    const glm::vec3 center = this->Points->Vec3(v);
+    for (Slot& slot : s.Slots)
+    {
+      slot.Frame = glm::vec4(1, 0, 0, -1); // the reference's frame for corners no group reaches
+      if (slot.Flags & (Degenerate | GroupWithAny))
+      {
+        continue;
+      }
+      const TriangleTangent tangent = this->Tangent(slot.Triangle);
+      slot.Os = ProjectNormalized(tangent.Os, n);
+      slot.Ot = ProjectNormalized(tangent.Ot, n);
+      const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
+      const glm::vec3 prev = this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3));
+      const glm::vec3 next = this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3));
+      const glm::vec3 v1 = ProjectNormalized(prev - center, n);
+      const glm::vec3 v2 = ProjectNormalized(next - center, n);
+      slot.Angle = std::acos(std::clamp(Dot(v1, v2), -1.0f, 1.0f));
+    }
+
+    // Group members are gathered by a scan per group: fans hold a handful of groups.
+    for (Index g = 0; g < groups; ++g)
+    {
+      s.Members.clear();
+      for (Index k = 0; k < count; ++k)
+      {
+        if (s.Slots[k].Group == g && !(s.Slots[k].Flags & Degenerate))
+        {
+          s.Members.push_back(k);
+        }
+      }
+      if (s.Members.empty())
+      {
+        continue;
+      }
+      const float w = (s.Slots[s.Members[0]].Flags & OrientPreserving) ? 1.0f : -1.0f;
+      if (this->AllCompatible(s))
+      {
+        const glm::vec3 os = this->Average(s, s.Members);
+        for (Index k : s.Members)
+        {
+          s.Slots[k].Frame = glm::vec4(os, w);
+        }
+        continue;
+      }
+      // Some tangents in the group point exactly opposite ways: each corner averages over
+      // the members compatible with it (its "subgroup"), as the reference does.
+      s.SubGroups.clear();
+      s.SubFrames.clear();
+      for (Index a : s.Members)
+      {
+        const Slot& sa = s.Slots[a];
+        s.SubMembers.clear();
+        for (Index b : s.Members)
+        {
+          const Slot& sb = s.Slots[b];
+          if (((sa.Flags | sb.Flags) & GroupWithAny) || a == b ||
+            (Dot(sa.Os, sb.Os) > ThresholdCos && Dot(sa.Ot, sb.Ot) > ThresholdCos))
+          {
+            s.SubMembers.push_back(b);
+          }
+        }
+        auto found = std::find(s.SubGroups.begin(), s.SubGroups.end(), s.SubMembers);
+        if (found == s.SubGroups.end())
+        {
+          s.SubGroups.push_back(s.SubMembers);
+          s.SubFrames.push_back(this->Average(s, s.SubMembers));
+          found = s.SubGroups.end() - 1;
+        }
+        s.Slots[a].Frame = glm::vec4(s.SubFrames[found - s.SubGroups.begin()], w);
+      }
+    }
+
+    // Degenerate triangles take the frame of the vertex's first corner in a good triangle.
+    const Slot* firstGood = nullptr;
+    for (const Slot& slot : s.Slots)
+    {
+      if (!(slot.Flags & Degenerate))
+      {
+        firstGood = &slot;
+        break;
+      }
+    }
+    for (Slot& slot : s.Slots)
+    {
+      if ((slot.Flags & Degenerate) && firstGood)
+      {
+        slot.Frame = firstGood->Frame;
+      }
+      if (!Finite(glm::vec3(slot.Frame)))
+      {
+        slot.Frame = glm::vec4(AnyTangent(n), slot.Frame.w);
+      }
+    }
+  }
+
+  // True when no two tangents (nor bitangents) of the group's textured members can be
+  // exactly opposite: all lie within 85 degrees of the first one's. Then every corner's
+  // subgroup is the whole group.
+  static bool AllCompatible(const Scratch& s)
+  {
+    const Slot* reference = nullptr;
+    for (Index k : s.Members)
+    {
+      const Slot& slot = s.Slots[k];
+      if (slot.Flags & GroupWithAny)
+      {
+        continue;
+      }
+      if (!reference)
+      {
+        reference = &slot;
+      }
+      if (!(Dot(slot.Os, reference->Os) > 0.1f && Dot(slot.Ot, reference->Ot) > 0.1f))
+      {
+        return false;
+      }
+    }
+    return true;
+  }
+
+  // The angle-weighted average tangent of `members` (the reference skips a NaN weight only
+  // by producing NaN; here a non-finite contribution is left out).
+  static glm::vec3 Average(const Scratch& s, const std::vector<Index>& members)
+  {
+    glm::vec3 os(0.0f);
+    for (Index k : members)
+    {
+      const Slot& slot = s.Slots[k];
+      if (!(slot.Flags & GroupWithAny) && std::isfinite(slot.Angle) && Finite(slot.Os))
+      {
+        os = os + slot.Angle * slot.Os;
+      }
+    }
+    return SafeNormalize(os);
+  }
+
+  // Splits the fan's corners by point and by frame, and writes the points' outputs.
+  void WriteFan(Scratch& s) const
+  {
+    s.FanPoints.clear();
+    for (const Slot& slot : s.Slots)
+    {
+      if (std::find(s.FanPoints.begin(), s.FanPoints.end(), slot.Point) == s.FanPoints.end())
+      {
+        s.FanPoints.push_back(slot.Point);
+      }
+    }
+    for (Index p : s.FanPoints)
+    {
+      s.Classes.clear();
+      for (const Slot& slot : s.Slots)
+      {
+        if (slot.Point != p)
+        {
+          continue;
+        }
+        Index c = 0;
+        while (c < static_cast<Index>(s.Classes.size()) && !SameFrame(s.Classes[c].Frame, slot.Frame))
+        {
+          ++c;
+        }
+        if (c == static_cast<Index>(s.Classes.size()))
+        {
+          s.Classes.push_back({ slot.Frame, glm::vec3(0.0f), glm::vec3(0.0f), 0.0f });
+        }
+        if (c > 0 && this->Split)
+        {
+          s.Splits.push_back({ 3 * static_cast<vtkIdType>(slot.Triangle) + slot.Corner, p, c });
+        }
+        if (this->Derivatives && !(slot.Flags & (Degenerate | GroupWithAny)))
+        {
+          this->AddDerivatives(slot, s.Classes[c]);
+        }
+      }
+      for (Index c = 0; c < static_cast<Index>(s.Classes.size()) && (c == 0 || this->Split); ++c)
+      {
+        PointClass& pc = s.Classes[c];
+        pc.Frame.w *= this->Handedness;
+        if (pc.Weight > 0)
+        {
+          pc.Du /= pc.Weight;
+          pc.Dv /= pc.Weight;
+        }
+        if (c == 0)
+        {
+          std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
+          if (this->Derivatives)
+          {
+            std::memcpy(this->Du + 3 * static_cast<vtkIdType>(p), &pc.Du[0], 3 * sizeof(float));
+            std::memcpy(this->Dv + 3 * static_cast<vtkIdType>(p), &pc.Dv[0], 3 * sizeof(float));
+          }
+        }
+        else
+        {
+          s.Extras.push_back({ p, c, pc.Frame, pc.Du, pc.Dv });
+        }
+      }
+    }
+  }
+
+  void AddDerivatives(const Slot& slot, PointClass& pc) const
+  {
+    const IdT* c = this->Connectivity + 3 * static_cast<vtkIdType>(slot.Triangle);
+    glm::vec3 du, dv;
+    if (detailmapping::TriangleDerivatives(this->Points->Vec3(c[0]), this->Points->Vec3(c[1]),
+          this->Points->Vec3(c[2]), this->TCoords->Vec2(c[0]), this->TCoords->Vec2(c[1]),
+          this->TCoords->Vec2(c[2]), du, dv) &&
+      Finite(du) && Finite(dv) && std::isfinite(slot.Angle))
+    {
+      pc.Du += slot.Angle * du;
+      pc.Dv += slot.Angle * dv;
+      pc.Weight += slot.Angle;
+    }
+  }
+
+  void EvaluateFans()
+  {
+    vtkSMPTools::For(0, this->NumberOfPoints, [&](vtkIdType begin, vtkIdType end) {
+      Scratch& s = this->Scratches.Local();
+      for (vtkIdType v = begin; v < end; ++v)
+      {
+        if (this->FanOffsets[v] == this->FanOffsets[v + 1])
+        {
+          continue;
+        }
+        this->FanFrames(static_cast<Index>(v), s);
+        this->WriteFan(s);
+      }
+    });
+    for (Scratch& s : this->Scratches)
+    {
+      this->Extras.insert(this->Extras.end(), s.Extras.begin(), s.Extras.end());
+      this->Splits.insert(this->Splits.end(), s.Splits.begin(), s.Splits.end());
+    }
+    std::sort(this->Extras.begin(), this->Extras.end(), [](const ExtraPoint& a, const ExtraPoint& b) {
+      return a.Point < b.Point || (a.Point == b.Point && a.Class < b.Class);
+    });
+  }
+};
+
+// The triangles of the input's polys and strips, with their cell data, and how many
+// cells (verts and lines) come before them.
+struct Surface
+{
+  vtkSmartPointer<vtkCellArray> Triangles;
+  vtkSmartPointer<vtkCellData> CellData; // verts, lines, then triangles
+};
+
+Surface Triangulate(vtkPolyData* input)
+{
+  Surface surface;
+  vtkCellArray* polys = input->GetPolys();
+  const vtkIdType strips = input->GetNumberOfStrips();
+  if (strips == 0 && (polys->GetNumberOfCells() == 0 || polys->IsHomogeneous() == 3))
+  {
+    surface.Triangles = polys;
+    surface.CellData = input->GetCellData();
+    return surface;
+  }
+  const vtkIdType before = input->GetNumberOfVerts() + input->GetNumberOfLines();
+  const vtkIdType faces = polys->GetNumberOfCells() + strips;
+  vtkNew<vtkPolyData> faceMesh;
+  faceMesh->SetPoints(input->GetPoints());
+  faceMesh->SetPolys(polys);
+  faceMesh->SetStrips(input->GetStrips());
+  faceMesh->GetCellData()->CopyAllocate(input->GetCellData(), faces);
+  faceMesh->GetCellData()->CopyData(input->GetCellData(), 0, faces, before);
+  vtkNew<vtkTriangleFilter> triangulate;
+  triangulate->SetInputData(faceMesh);
+  triangulate->PassVertsOff();
+  triangulate->PassLinesOff();
+  triangulate->Update();
+  vtkPolyData* triangles = triangulate->GetOutput();
+  surface.Triangles = triangles->GetPolys();
+  surface.CellData = vtkSmartPointer<vtkCellData>::New();
+  const vtkIdType count = triangles->GetNumberOfCells();
+  surface.CellData->CopyAllocate(input->GetCellData(), before + count);
+  surface.CellData->CopyData(input->GetCellData(), 0, before, 0);
+  surface.CellData->CopyData(triangles->GetCellData(), before, count, 0);
+  return surface;
+}
+}
+
+//------------------------------------------------------------------------------
+vtkTangentFrames::vtkTangentFrames()
+{
+  this->SetTangentsArrayName("Tangents");
+}
+
+vtkTangentFrames::~vtkTangentFrames()
+{
+  this->SetTangentsArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkTangentFrames::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  const std::string name = this->TangentsArrayName ? this->TangentsArrayName : "Tangents";
+
+  const vtkIdType numberOfPoints = input->GetNumberOfPoints();
+  if (numberOfPoints == 0)
+  {
+    vtkWarningMacro("The input mesh is empty: the output is empty too.");
+    return 1;
+  }
+  vtkDataArray* tcoords = input->GetPointData()->GetTCoords();
+  if (!tcoords || tcoords->GetNumberOfComponents() < 2)
+  {
+    vtkErrorMacro("The input has no 2-component point texture coordinates: tangent frames "
+                  "need them. The output is empty.");
+    return 1;
+  }
+  if (tcoords->GetNumberOfComponents() > 2)
+  {
+    vtkWarningMacro("The texture coordinates have " << tcoords->GetNumberOfComponents()
+                                                    << " components: using the first two.");
+  }
+  if (input->GetNumberOfPolys() + input->GetNumberOfStrips() == 0)
+  {
+    vtkWarningMacro("The input has no polygons or strips: nothing to compute tangent frames "
+                    "on. It passes through unchanged.");
+    output->ShallowCopy(input);
+    return 1;
+  }
+  if (numberOfPoints >= std::numeric_limits<Index>::max() / 2)
+  {
+    vtkErrorMacro("The input has too many points (" << numberOfPoints << ").");
+    return 1;
+  }
+
+  const Surface surface = Triangulate(input);
+  const vtkIdType numberOfTriangles = surface.Triangles->GetNumberOfCells();
+  if (3 * numberOfTriangles >= std::numeric_limits<Index>::max())
+  {
+    vtkErrorMacro("The input has too many triangles (" << numberOfTriangles << ").");
+    return 1;
+  }
+  this->UpdateProgress(0.1);
+
+  vtkSmartPointer<vtkDataArray> normals = input->GetPointData()->GetNormals();
+  if (!normals)
+  {
+    vtkWarningMacro("The input has no point normals: computing smooth ones.");
+    vtkNew<vtkPolyData> triangles;
+    triangles->SetPoints(input->GetPoints());
+    triangles->SetPolys(surface.Triangles);
+    vtkNew<vtkPolyDataNormals> smooth;
+    smooth->SetInputData(triangles);
+    smooth->SplittingOff();
+    smooth->ConsistencyOff();
+    smooth->AutoOrientNormalsOff();
+    smooth->ComputePointNormalsOn();
+    smooth->ComputeCellNormalsOff();
+    smooth->Update();
+    normals = smooth->GetOutput()->GetPointData()->GetNormals();
+  }
+  this->UpdateProgress(0.2);
+
+  const FloatView points(input->GetPoints()->GetData(), 3);
+  const FloatView normalView(normals, 3);
+  const FloatView tcoordView(tcoords, 2);
+  const bool split = this->SplitVertices;
+  const bool derivatives = this->OutputBitangents;
+
+  auto allocate = [numberOfPoints](int components) {
+    return static_cast<float*>(std::malloc(sizeof(float) * components * numberOfPoints));
+  };
+  float* tangents = allocate(4);
+  float* du = derivatives ? allocate(3) : nullptr;
+  float* dv = derivatives ? allocate(3) : nullptr;
+  const float handedness = this->FlipHandedness ? -1.0f : 1.0f;
+  // Points that no triangle uses.
+  vtkSMPTools::For(0, numberOfPoints, [&](vtkIdType begin, vtkIdType end) {
+    for (vtkIdType i = begin; i < end; ++i)
+    {
+      const float unused[4] = { 0, 0, 0, handedness };
+      std::memcpy(tangents + 4 * i, unused, sizeof unused);
+      if (derivatives)
+      {
+        std::fill(du + 3 * i, du + 3 * i + 3, 0.0f);
+        std::fill(dv + 3 * i, dv + 3 * i + 3, 0.0f);
+      }
+    }
+  });
+
+  std::vector<ExtraPoint> extras;
+  std::vector<SplitCorner> splits;
+  auto run = [&](auto* connectivity) {
+    using IdT = std::remove_const_t<std::remove_pointer_t<decltype(connectivity)>>;
+    MikkTSpace<IdT> mikk;
+    mikk.NumberOfPoints = numberOfPoints;
+    mikk.NumberOfTriangles = numberOfTriangles;
+    mikk.Connectivity = connectivity;
+    mikk.Points = &points;
+    mikk.Normals = &normalView;
+    mikk.TCoords = &tcoordView;
+    mikk.Split = split;
+    mikk.Derivatives = derivatives;
+    mikk.Handedness = handedness;
+    mikk.Filter = this;
+    mikk.Tangents = tangents;
+    mikk.Du = du;
+    mikk.Dv = dv;
+    const bool done = mikk.Execute();
+    extras = std::move(mikk.Extras);
+    splits = std::move(mikk.Splits);
+    return done;
+  };
+  const bool done = surface.Triangles->IsStorage64Bit()
+    ? run(surface.Triangles->GetConnectivityArray64()->GetPointer(0))
+    : run(surface.Triangles->GetConnectivityArray32()->GetPointer(0));
+  if (!done)
+  {
+    std::free(tangents);
+    std::free(du);
+    std::free(dv);
+    return 1;
+  }
+
+  // Output points: the input's, then one per extra frame.
+  const vtkIdType extra = static_cast<vtkIdType>(extras.size());
+  const vtkIdType total = numberOfPoints + extra;
+  auto grow = [&](float*& data, int components, auto member) {
+    if (!data)
+    {
+      return;
+    }
+    data = static_cast<float*>(std::realloc(data, sizeof(float) * components * total));
+    for (vtkIdType e = 0; e < extra; ++e)
+    {
+      const float* value = &(extras[e].*member)[0];
+      std::memcpy(data + components * (numberOfPoints + e), value, components * sizeof(float));
+    }
+  };
+  grow(tangents, 4, &ExtraPoint::Frame);
+  grow(du, 3, &ExtraPoint::Du);
+  grow(dv, 3, &ExtraPoint::Dv);
+
+  // Arrays this filter writes replace the input's of the same names.
+  const std::string xyzName = name + "XYZ";
+  vtkNew<vtkPointData> source;
+  source->ShallowCopy(input->GetPointData());
+  for (const std::string& replaced : { name, xyzName, std::string("dPdu"), std::string("dPdv") })
+  {
+    source->RemoveArray(replaced.c_str());
+  }
+  if (normals != input->GetPointData()->GetNormals())
+  {
+    source->SetNormals(normals);
+  }
+
+  output->SetVerts(input->GetVerts());
+  output->SetLines(input->GetLines());
+  output->GetCellData()->ShallowCopy(surface.CellData);
+  if (extra == 0)
+  {
+    output->SetPoints(input->GetPoints());
+    output->GetPointData()->ShallowCopy(source);
+    output->SetPolys(surface.Triangles);
+  }
+  else
+  {
+    vtkNew<vtkIdList> from;
+    vtkNew<vtkIdList> to;
+    from->SetNumberOfIds(extra);
+    to->SetNumberOfIds(extra);
+    for (vtkIdType e = 0; e < extra; ++e)
+    {
+      from->SetId(e, extras[e].Point);
+      to->SetId(e, numberOfPoints + e);
+    }
+    vtkNew<vtkPoints> newPoints;
+    newPoints->SetDataType(input->GetPoints()->GetDataType());
+    newPoints->SetNumberOfPoints(total);
+    newPoints->GetData()->InsertTuples(0, numberOfPoints, 0, input->GetPoints()->GetData());
+    newPoints->GetData()->InsertTuples(to, from, input->GetPoints()->GetData());
+    output->SetPoints(newPoints);
+    vtkPointData* outPD = output->GetPointData();
+    outPD->CopyAllocate(source, total);
+    outPD->CopyData(source, 0, numberOfPoints, 0);
+    outPD->CopyData(source, from, to);
+
+    // The corners of split points move to the new points.
+    auto lookup = [&](const SplitCorner& c) {
+      const auto it = std::lower_bound(extras.begin(), extras.end(), c, [](const ExtraPoint& e, const SplitCorner& k) {
+        return e.Point < k.Point || (e.Point == k.Point && e.Class < k.Class);
+      });
+      return numberOfPoints + (it - extras.begin());
+    };
+    vtkNew<vtkCellArray> polys;
+    polys->DeepCopy(surface.Triangles);
+    auto remap = [&](auto* connectivity) {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(splits.size()), [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          connectivity[splits[i].Corner] = lookup(splits[i]);
+        }
+      });
+    };
+    if (polys->IsStorage64Bit())
+    {
+      remap(polys->GetConnectivityArray64()->GetPointer(0));
+    }
+    else
+    {
+      remap(polys->GetConnectivityArray32()->GetPointer(0));
+    }
+    output->SetPolys(polys);
+  }
+
+  vtkPointData* outPD = output->GetPointData();
+  auto tangentArray = AdoptBuffer(tangents, total, 4, name.c_str());
+  outPD->AddArray(tangentArray);
+  if (this->GenerateVTKTangents)
+  {
+    vtkNew<vtkFloatArray> xyz;
+    xyz->SetName(xyzName.c_str());
+    xyz->SetNumberOfComponents(3);
+    xyz->SetNumberOfTuples(total);
+    float* out = xyz->GetPointer(0);
+    vtkSMPTools::For(0, total, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        std::memcpy(out + 3 * i, tangents + 4 * i, 3 * sizeof(float));
+      }
+    });
+    outPD->SetTangents(xyz);
+  }
+  if (derivatives)
+  {
+    outPD->AddArray(AdoptBuffer(du, total, 3, "dPdu"));
+    outPD->AddArray(AdoptBuffer(dv, total, 3, "dPdv"));
+  }
+  this->UpdateProgress(1.0);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+void vtkTangentFrames::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "(none)")
+     << "\n";
+  os << indent << "SplitVertices: " << this->SplitVertices << "\n";
+  os << indent << "GenerateVTKTangents: " << this->GenerateVTKTangents << "\n";
+  os << indent << "FlipHandedness: " << this->FlipHandedness << "\n";
+  os << indent << "OutputBitangents: " << this->OutputBitangents << "\n";
+}

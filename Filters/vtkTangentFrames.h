@@ -1,0 +1,124 @@
+/**
+ * @class   vtkTangentFrames
+ * @brief   MikkTSpace tangent frames per point, identical to the reference implementation
+ *
+ * vtkTangentFrames computes the tangent frames that normal maps are baked in by Blender,
+ * Substance, xNormal and glTF pipelines: the MikkTSpace frames of Morten S. Mikkelsen.
+ * The input is a vtkPolyData with 2-component texture coordinates and point normals. The
+ * output is the same surface with a 4-component float point array (named "Tangents" by
+ * default): xyz is the unit tangent, orthogonal to the normal, and w = +-1 with
+ * bitangent = w * cross(N, T).
+ *
+ * The frames are computed per triangle corner exactly as the MikkTSpace reference does
+ * on the same triangles: vertices with identical position, normal and texture coordinate
+ * are welded, each triangle gets its tangent direction from its texture mapping (and its
+ * handedness from the sign of its texture area), the corners around a vertex are grouped
+ * across shared edges where the handedness agrees, and each group's tangent is the
+ * angle-weighted average of its triangles' tangents projected onto the tangent plane.
+ * Triangles with repeated positions or collinear texture coordinates get the frame the
+ * reference gives them. Polygons and strips are triangulated first (so the frames are
+ * those of the output triangles); verts and lines pass through untouched, as do cell data.
+ *
+ * Points are split where their corners get different frames (UV seams, mirrored UVs),
+ * unless SplitVertices is off; every other point array is copied to the new points. With
+ * SplitVertices off each point keeps the frame MikkTSpace gives its first corner (in cell
+ * order), so along seams and mirror lines the triangles on the other side are shaded with
+ * a frame that is not theirs: a baked normal map then shows visible creases there, and a
+ * mirrored half gets the wrong handedness.
+ *
+ * MikkTSpace assumes the texture's V axis points up the image, as it does in VTK and
+ * OpenGL. FlipHandedness negates w: turn it on when the texture coordinates come straight
+ * from a file whose V axis runs down the image (glTF, DirectX-style assets), so that the
+ * frames match the normal maps made for that convention, or when writing glTF TANGENT
+ * attributes from VTK texture coordinates.
+ *
+ * Missing point normals are computed (smooth, with vtkPolyDataNormals) with a warning.
+ * Corners the reference leaves without a frame (a triangle whose texture area is zero and
+ * that no group reaches, or a degenerate triangle at a vertex no other triangle uses) get
+ * the reference's default (1, 0, 0, -1); NaN or Inf in the input never reaches the output.
+ * Points used by no triangle get (0, 0, 0, 1).
+ *
+ * The filter is threaded with vtkSMPTools.
+ */
+#ifndef vtkTangentFrames_h
+#define vtkTangentFrames_h
+
+#include "DetailMappingFiltersModule.h" // For export macro
+#include "vtkPolyDataAlgorithm.h"
+
+class DETAILMAPPINGFILTERS_EXPORT vtkTangentFrames : public vtkPolyDataAlgorithm
+{
+public:
+  static vtkTangentFrames* New();
+  vtkTypeMacro(vtkTangentFrames, vtkPolyDataAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  ///@{
+  /**
+   * The name of the 4-component tangent array (default "Tangents"). An input array of
+   * that name is replaced.
+   */
+  vtkSetStringMacro(TangentsArrayName);
+  vtkGetStringMacro(TangentsArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * Split points whose corners get different frames (default on). See the class
+   * description for what is lost when this is off.
+   */
+  vtkSetMacro(SplitVertices, bool);
+  vtkGetMacro(SplitVertices, bool);
+  vtkBooleanMacro(SplitVertices, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Also set the xyz part as the active 3-component TANGENTS attribute (default on), named
+   * after the tangent array with "XYZ" appended ("TangentsXYZ"). VTK's own PBR normal
+   * mapping (the "normalTex" texture) reads it; it has no handedness.
+   */
+  vtkSetMacro(GenerateVTKTangents, bool);
+  vtkGetMacro(GenerateVTKTangents, bool);
+  vtkBooleanMacro(GenerateVTKTangents, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Negate w (default off): the glTF convention, whose V axis runs down the image.
+   */
+  vtkSetMacro(FlipHandedness, bool);
+  vtkGetMacro(FlipHandedness, bool);
+  vtkBooleanMacro(FlipHandedness, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Also output the unnormalized surface derivatives dP/du and dP/dv as 3-component point
+   * arrays named "dPdu" and "dPdv" (default off): per point, the angle-weighted average of
+   * the derivatives of the triangles whose corners share that point's frame. Displacement
+   * and bump mapping differentiate with them.
+   */
+  vtkSetMacro(OutputBitangents, bool);
+  vtkGetMacro(OutputBitangents, bool);
+  vtkBooleanMacro(OutputBitangents, bool);
+  ///@}
+
+protected:
+  vtkTangentFrames();
+  ~vtkTangentFrames() override;
+
+  int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
+
+  char* TangentsArrayName = nullptr;
+  bool SplitVertices = true;
+  bool GenerateVTKTangents = true;
+  bool FlipHandedness = false;
+  bool OutputBitangents = false;
+
+private:
+  vtkTangentFrames(const vtkTangentFrames&) = delete;
+  void operator=(const vtkTangentFrames&) = delete;
+};
+
+#endif
