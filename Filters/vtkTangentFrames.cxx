@@ -295,6 +295,8 @@ public:
   float* Dv = nullptr;
   std::vector<ExtraPoint> Extras;
   std::vector<SplitCorner> Splits;
+  vtkIdType NonFinitePoints = 0;    // points with NaN or Inf in position, normal or tcoords
+  vtkIdType TexturedTriangles = 0;  // triangles with an area and a texture mapping
 
   bool Execute()
   {
@@ -367,21 +369,26 @@ private:
       k[6] = t.x;
       k[7] = t.y;
     };
+    vtkSMPThreadLocal<vtkIdType> nonFinite(0);
     vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType& bad = nonFinite.Local();
       for (vtkIdType i = begin; i < end; ++i)
       {
         float k[8];
         key(i, k);
         bool finite = true;
+        bool infinite = false;
         std::uint64_t h = 1469598103934665603ull;
         for (float& value : k)
         {
           finite = finite && !std::isnan(value);
+          infinite = infinite || std::isinf(value);
           value += 0.0f; // -0 becomes +0
           std::uint32_t bits;
           std::memcpy(&bits, &value, sizeof bits);
           h = (h ^ bits) * 1099511628211ull;
         }
+        bad += !finite || infinite;
         if (!finite)
         {
           this->Canonical[i] = -1; // its own class
@@ -419,6 +426,10 @@ private:
         this->Canonical[i] = static_cast<Index>(s); // the slot, for now
       }
     });
+    for (vtkIdType bad : nonFinite)
+    {
+      this->NonFinitePoints += bad;
+    }
     vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
@@ -439,9 +450,11 @@ private:
   void ClassifyTriangles()
   {
     this->Flags.resize(this->NumberOfTriangles);
-    vtkSMPThreadLocal<int> anyLocal(0); // not bool: the sequential backend keeps a std::vector
+    vtkSMPThreadLocal<vtkIdType> textured(0);
+    vtkSMPThreadLocal<vtkIdType> degenerate(0);
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
-      int& any = anyLocal.Local();
+      vtkIdType& good = textured.Local();
+      vtkIdType& bad = degenerate.Local();
       for (vtkIdType t = begin; t < end; ++t)
       {
         const IdT* c = this->Connectivity + 3 * t;
@@ -451,16 +464,23 @@ private:
         if (Equal(p0, p1) || Equal(p0, p2) || Equal(p1, p2))
         {
           this->Flags[t] = Degenerate;
+          ++bad;
           continue;
         }
         this->Flags[t] = this->Tangent(t).Flags;
-        any |= this->Flags[t] & GroupWithAny;
+        good += !(this->Flags[t] & GroupWithAny);
       }
     });
-    for (int any : anyLocal)
+    vtkIdType degenerateTriangles = 0;
+    for (vtkIdType count : degenerate)
     {
-      this->AnyGroupWithAny = this->AnyGroupWithAny || any != 0;
+      degenerateTriangles += count;
     }
+    for (vtkIdType count : textured)
+    {
+      this->TexturedTriangles += count;
+    }
+    this->AnyGroupWithAny = this->TexturedTriangles + degenerateTriangles < this->NumberOfTriangles;
   }
 
   // The corners at each welded vertex, in triangle order (counting sort).
@@ -1085,6 +1105,8 @@ int vtkTangentFrames::RequestData(
 
   std::vector<ExtraPoint> extras;
   std::vector<SplitCorner> splits;
+  vtkIdType nonFinite = 0;
+  vtkIdType textured = 0;
   auto run = [&](auto* connectivity) {
     using IdT = std::remove_const_t<std::remove_pointer_t<decltype(connectivity)>>;
     MikkTSpace<IdT> mikk;
@@ -1104,6 +1126,8 @@ int vtkTangentFrames::RequestData(
     const bool done = mikk.Execute();
     extras = std::move(mikk.Extras);
     splits = std::move(mikk.Splits);
+    nonFinite = mikk.NonFinitePoints;
+    textured = mikk.TexturedTriangles;
     return done;
   };
   const bool done = surface.Triangles->IsStorage64Bit()
@@ -1115,6 +1139,16 @@ int vtkTangentFrames::RequestData(
     std::free(du);
     std::free(dv);
     return 1;
+  }
+  if (nonFinite > 0)
+  {
+    vtkWarningMacro(<< nonFinite << " points have NaN or infinite coordinates, normals or texture "
+                    "coordinates: the frames around them are arbitrary unit tangents.");
+  }
+  if (textured == 0)
+  {
+    vtkWarningMacro("No triangle has both an area and a texture mapping (all are degenerate or "
+                    "have collinear texture coordinates): every frame is the default one.");
   }
 
   // Output points: the input's, then one per extra frame.
