@@ -1,6 +1,7 @@
 set(classes
   vtkHeightMapToNormalMap
   vtkNormalMapToHeightMap
+  vtkTangentFrames
   vtkWarpByHeightMap)
 
 vtk_module_add_module(DetailMapping::Filters
