@@ -19,9 +19,15 @@ namespace detailmapping
  * P is usually a glm::tvec3<T>; any glm vector of T works, e.g. a tvec4 holding the
  * position and a scalar differentiates both at once.
  */
-template <typename V, typename T>
-bool TriangleDerivatives(const V& p0, const V& p1, const V& p2, const glm::tvec2<T>& t0,
-  const glm::tvec2<T>& t1, const glm::tvec2<T>& t2, V& dPdu, V& dPdv)
+template<typename V, typename T>
+bool TriangleDerivatives(const V& p0,
+  const V& p1,
+  const V& p2,
+  const glm::tvec2<T>& t0,
+  const glm::tvec2<T>& t1,
+  const glm::tvec2<T>& t2,
+  V& dPdu,
+  V& dPdv)
 {
   const V d1 = p1 - p0;
   const V d2 = p2 - p0;
@@ -41,10 +47,52 @@ bool TriangleDerivatives(const V& p0, const V& p1, const V& p2, const glm::tvec2
 /**
  * The bitangent of a MikkTSpace frame: w * cross(N, T).
  */
-template <typename T>
+template<typename T>
 glm::tvec3<T> Bitangent(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
 {
   return tangent.w * glm::cross(normal, glm::tvec3<T>(tangent));
+}
+
+/**
+ * An orthonormal tangent frame: Tangent along +u, Bitangent along +v (or -v on mirrored
+ * charts), Normal.
+ */
+template<typename T>
+struct Frame
+{
+  glm::tvec3<T> Tangent, Bitangent, Normal;
+
+  glm::tvec3<T> ToWorld(const glm::tvec3<T>& n) const
+  {
+    return n.x * this->Tangent + n.y * this->Bitangent + n.z * this->Normal;
+  }
+  glm::tvec3<T> ToTangent(const glm::tvec3<T>& n) const
+  {
+    return glm::tvec3<T>(
+      glm::dot(n, this->Tangent), glm::dot(n, this->Bitangent), glm::dot(n, this->Normal));
+  }
+};
+
+/**
+ * The frame vtkDetailMappingMapper decodes tangent-space normals with, from an
+ * interpolated normal and an interpolated MikkTSpace tangent (xyz, w): N normalized, T the
+ * tangent made orthogonal to N and normalized, B = sign(w) cross(N, T). A bake that
+ * encodes with this frame decodes exactly in the renderer.
+ */
+template<typename T>
+Frame<T> OrthonormalFrame(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
+{
+  Frame<T> f;
+  f.Normal = glm::normalize(normal);
+  glm::tvec3<T> t = glm::tvec3<T>(tangent) - f.Normal * glm::dot(f.Normal, glm::tvec3<T>(tangent));
+  if (!(glm::dot(t, t) > T(1e-30)))
+  {
+    t = glm::cross(
+      f.Normal, std::abs(f.Normal.x) < T(0.9) ? glm::tvec3<T>(1, 0, 0) : glm::tvec3<T>(0, 1, 0));
+  }
+  f.Tangent = glm::normalize(t);
+  f.Bitangent = (tangent.w < T(0) ? T(-1) : T(1)) * glm::cross(f.Normal, f.Tangent);
+  return f;
 }
 }
 

@@ -1,0 +1,173 @@
+/**
+ * @class   vtkNormalMapBaker
+ * @brief   bake a high-poly mesh's normals and heights into maps for a low-poly mesh
+ *
+ * vtkNormalMapBaker makes the maps with which a simplified mesh looks like the detailed
+ * one it came from (the lecture's "Creating Normal Maps"). Port 0 takes the low-poly
+ * mesh: triangles (polygons and strips are triangulated) with 2-component texture
+ * coordinates, point normals and 4-component MikkTSpace tangents from vtkTangentFrames
+ * (computed, with a warning, when missing). Port 1 takes the high-poly mesh; its point
+ * normals are used (computed, with a warning, when missing).
+ *
+ * The low-poly triangles are rasterized in texture space: every texel of the
+ * Resolution[0] x Resolution[1] output has SamplesPerTexel x SamplesPerTexel stratified
+ * samples, and each sample inside a triangle gets that triangle's interpolated position,
+ * normal and tangent. From there a ray is cast both ways along the normal, at most
+ * MaxRayDistance each way, and the nearest hit on the high-poly mesh gives
+ *  - the high-poly's interpolated normal, encoded in the low-poly's tangent frame (the
+ *    orthonormal frame vtkDetailMappingMapper decodes with: N, T made orthogonal to N,
+ *    B = w cross(N, T); see detailmapping::OrthonormalFrame) or, with
+ *    SetNormalSpaceToObject(), as it is;
+ *  - the signed distance from the low-poly surface to the hit along the normal.
+ * The output's point data hold "Normals" (3-component float unit vectors, the active
+ * scalars), "Height" (float, the mean signed distance over the texel's hits: with the
+ * mapper's MidLevel 0 and HeightScale 1, or after rescaling, it displaces the low-poly onto
+ * the high-poly) and "Coverage" (float, the fraction of the texel's samples whose ray hit).
+ * Texels that no sample hit hold (0, 0, 1) (tangent space) or the low-poly normal (object
+ * space), height 0 and coverage 0, except that Padding texels around every covered region
+ * are filled from their neighbours, so that bilinear filtering and mipmaps don't bleed
+ * background into the seams.
+ *
+ * Rays are cast with Embree (the default) or with VTK's vtkStaticCellLocator
+ * (SetRayEngineToCellLocator, much slower, kept for comparison and for builds without
+ * Embree). The work is threaded with vtkSMPTools over rows of texels, with progress
+ * events and abort checks. Samples that two low-poly triangles both cover (overlapping
+ * UVs) are baked from the last one and counted (GetNumberOfContestedTexels, with a warning).
+ */
+#ifndef vtkNormalMapBaker_h
+#define vtkNormalMapBaker_h
+
+#include "DetailMappingFiltersModule.h" // For export macro
+#include "vtkImageAlgorithm.h"
+
+class DETAILMAPPINGFILTERS_EXPORT vtkNormalMapBaker : public vtkImageAlgorithm
+{
+public:
+  static vtkNormalMapBaker* New();
+  vtkTypeMacro(vtkNormalMapBaker, vtkImageAlgorithm);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum NormalSpaces
+  {
+    TANGENT = 0,
+    OBJECT = 1
+  };
+  enum RayEngines
+  {
+    EMBREE = 0,
+    CELL_LOCATOR = 1
+  };
+
+  ///@{
+  /**
+   * The low-poly mesh (port 0) and the high-poly mesh (port 1).
+   */
+  void SetLowPolyConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(0, output); }
+  void SetHighPolyConnection(vtkAlgorithmOutput* output) { this->SetInputConnection(1, output); }
+  void SetLowPolyData(vtkDataObject* data) { this->SetInputData(0, data); }
+  void SetHighPolyData(vtkDataObject* data) { this->SetInputData(1, data); }
+  ///@}
+
+  ///@{
+  /**
+   * The size of the maps in texels (default 512 x 512); 1 to 16384 each way.
+   */
+  vtkSetVector2Macro(Resolution, int);
+  vtkGetVector2Macro(Resolution, int);
+  ///@}
+
+  ///@{
+  /**
+   * The space the normals are stored in: TANGENT (the default) or OBJECT.
+   */
+  vtkSetClampMacro(NormalSpace, int, TANGENT, OBJECT);
+  vtkGetMacro(NormalSpace, int);
+  void SetNormalSpaceToTangent() { this->SetNormalSpace(TANGENT); }
+  void SetNormalSpaceToObject() { this->SetNormalSpace(OBJECT); }
+  ///@}
+
+  ///@{
+  /**
+   * How far each way along the low-poly normal a ray looks for the high-poly mesh, in the
+   * meshes' units (default 0.1). Must be positive.
+   */
+  vtkSetMacro(MaxRayDistance, double);
+  vtkGetMacro(MaxRayDistance, double);
+  ///@}
+
+  ///@{
+  /**
+   * Supersampling: SamplesPerTexel x SamplesPerTexel samples in each texel (default 1,
+   * at most 16).
+   */
+  vtkSetClampMacro(SamplesPerTexel, int, 1, 16);
+  vtkGetMacro(SamplesPerTexel, int);
+  ///@}
+
+  ///@{
+  /**
+   * How many texels around the covered regions are filled from their neighbours
+   * (default 4).
+   */
+  vtkSetClampMacro(Padding, int, 0, 1024);
+  vtkGetMacro(Padding, int);
+  ///@}
+
+  ///@{
+  /**
+   * The ray caster: EMBREE (the default) or CELL_LOCATOR (vtkStaticCellLocator).
+   */
+  vtkSetClampMacro(RayEngine, int, EMBREE, CELL_LOCATOR);
+  vtkGetMacro(RayEngine, int);
+  void SetRayEngineToEmbree() { this->SetRayEngine(EMBREE); }
+  void SetRayEngineToCellLocator() { this->SetRayEngine(CELL_LOCATOR); }
+  ///@}
+
+  ///@{
+  /**
+   * The name of the low-poly's 4-component tangent array (default "Tangents").
+   */
+  vtkSetStringMacro(TangentsArrayName);
+  vtkGetStringMacro(TangentsArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * What the last bake did: rays cast, texels that overlapping UVs contest, texels with a
+   * hit.
+   */
+  vtkGetMacro(NumberOfRays, vtkIdType);
+  vtkGetMacro(NumberOfContestedTexels, vtkIdType);
+  vtkGetMacro(NumberOfCoveredTexels, vtkIdType);
+  ///@}
+
+protected:
+  vtkNormalMapBaker();
+  ~vtkNormalMapBaker() override;
+
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestInformation(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request,
+    vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
+  int Resolution[2] = { 512, 512 };
+  int NormalSpace = TANGENT;
+  double MaxRayDistance = 0.1;
+  int SamplesPerTexel = 1;
+  int Padding = 4;
+  int RayEngine = EMBREE;
+  char* TangentsArrayName = nullptr;
+
+  vtkIdType NumberOfRays = 0;
+  vtkIdType NumberOfContestedTexels = 0;
+  vtkIdType NumberOfCoveredTexels = 0;
+
+private:
+  vtkNormalMapBaker(const vtkNormalMapBaker&) = delete;
+  void operator=(const vtkNormalMapBaker&) = delete;
+};
+
+#endif
