@@ -228,6 +228,7 @@ struct Texel
 {
   glm::dvec3 Normal{ 0.0 };
   glm::dvec3 LowNormal{ 0.0 };
+  glm::dvec4 LowTangent{ 0.0 };
   double Height = 0.0;
   int Hits = 0;
   int Covered = 0;
@@ -456,6 +457,7 @@ int vtkNormalMapBaker::RequestData(vtkInformation*,
   // Rasterize and cast, a row of texels at a time.
   const int k = this->SamplesPerTexel;
   const double range = this->MaxRayDistance;
+  const double start = 1e-7 * std::max(high->GetLength(), range);
   const bool tangentSpace = this->NormalSpace == TANGENT;
   std::vector<Texel> texels(static_cast<size_t>(w) * h);
   std::atomic<vtkIdType> rays(0);
@@ -528,14 +530,21 @@ int vtkNormalMapBaker::RequestData(vtkInformation*,
           const detailmapping::Frame<double> frame = detailmapping::OrthonormalFrame(n, tangent);
           ++texel.Covered;
           texel.LowNormal += frame.Normal;
+          texel.LowTangent += glm::dvec4(frame.Tangent, tangent.w < 0.0 ? -1.0 : 1.0);
+          // Each ray starts a hair behind the sample, so that a high-poly surface through
+          // the sample itself is found (at distance 0) by both.
           Hit out, in;
-          const bool outward = caster->Cast(p, frame.Normal, range, out);
-          const bool inward = caster->Cast(p, -frame.Normal, range, in);
+          const bool outward =
+            caster->Cast(p - start * frame.Normal, frame.Normal, range + start, out);
+          const bool inward =
+            caster->Cast(p + start * frame.Normal, -frame.Normal, range + start, in);
           rowRays += 2;
           if (!outward && !inward)
           {
             continue;
           }
+          out.Distance -= start;
+          in.Distance -= start;
           const bool useOut = outward && (!inward || out.Distance <= in.Distance);
           const Hit& hit = useOut ? out : in;
           const vtkIdType* corner = highCorners.data() + 3 * hit.Triangle;
@@ -658,6 +667,32 @@ int vtkNormalMapBaker::RequestData(vtkInformation*,
   output->GetPointData()->SetScalars(normalArray);
   output->GetPointData()->AddArray(heightArray);
   output->GetPointData()->AddArray(coverageArray);
+  if (this->OutputFrames)
+  {
+    vtkNew<vtkFloatArray> frameNormals, frameTangents;
+    frameNormals->SetName("FrameNormals");
+    frameNormals->SetNumberOfComponents(3);
+    frameNormals->SetNumberOfTuples(static_cast<vtkIdType>(count));
+    frameTangents->SetName("FrameTangents");
+    frameTangents->SetNumberOfComponents(4);
+    frameTangents->SetNumberOfTuples(static_cast<vtkIdType>(count));
+    for (size_t t = 0; t < count; ++t)
+    {
+      const Texel& texel = texels[t];
+      const double n = std::max(1, texel.Covered);
+      const vtkIdType id = static_cast<vtkIdType>(t);
+      for (int c = 0; c < 3; ++c)
+      {
+        frameNormals->SetComponent(id, c, texel.LowNormal[c] / n);
+      }
+      for (int c = 0; c < 4; ++c)
+      {
+        frameTangents->SetComponent(id, c, texel.LowTangent[c] / n);
+      }
+    }
+    output->GetPointData()->AddArray(frameNormals);
+    output->GetPointData()->AddArray(frameTangents);
+  }
 
   if (this->NumberOfContestedTexels > 0)
   {
@@ -686,6 +721,7 @@ void vtkNormalMapBaker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "RayEngine: " << (this->RayEngine == EMBREE ? "Embree" : "vtkStaticCellLocator")
      << "\n";
+  os << indent << "OutputFrames: " << this->OutputFrames << "\n";
   os << indent << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "")
      << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";

@@ -125,6 +125,18 @@ public:
 
   ///@{
   /**
+   * Also output the low-poly frame each texel was baked in (default off): "FrameNormals"
+   * (3 components) and "FrameTangents" (4 components, MikkTSpace w in the fourth), the
+   * mean over the texel's samples; with detailmapping::OrthonormalFrame they decode a
+   * tangent-space bake on the CPU. Zero where no low-poly triangle covers the texel.
+   */
+  vtkSetMacro(OutputFrames, bool);
+  vtkGetMacro(OutputFrames, bool);
+  vtkBooleanMacro(OutputFrames, bool);
+  ///@}
+
+  ///@{
+  /**
    * The name of the low-poly's 4-component tangent array (default "Tangents").
    */
   vtkSetStringMacro(TangentsArrayName);
@@ -159,6 +171,7 @@ protected:
   int SamplesPerTexel = 1;
   int Padding = 4;
   int RayEngine = EMBREE;
+  bool OutputFrames = false;
   char* TangentsArrayName = nullptr;
 
   vtkIdType NumberOfRays = 0;
