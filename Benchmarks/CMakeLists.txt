@@ -12,3 +12,6 @@ function (detailmapping_add_benchmark name)
   add_custom_target(run-${name} COMMAND ${name} USES_TERMINAL)
   add_dependencies(bench run-${name})
 endfunction ()
+
+detailmapping_add_benchmark(BenchNormalMapBaker
+  LIBRARIES DetailMapping::Filters VTK::FiltersSources VTK::FiltersCore VTK::CommonSystem)

@@ -356,13 +356,19 @@ int vtkNormalMapBaker::RequestData(vtkInformation*,
     return 1;
   }
 
-  // The high-poly as triangles with point normals.
-  vtkNew<vtkTriangleFilter> highTriangles;
-  highTriangles->SetInputData(highInput);
-  highTriangles->PassVertsOff();
-  highTriangles->PassLinesOff();
-  highTriangles->Update();
-  vtkSmartPointer<vtkPolyData> high = highTriangles->GetOutput();
+  // The high-poly as triangles with point normals (a mesh of triangles is used as it is:
+  // copying a million of them costs more than casting a million rays).
+  vtkSmartPointer<vtkPolyData> high = highInput;
+  if (highInput->GetNumberOfStrips() > 0 || highInput->GetNumberOfVerts() > 0 ||
+    highInput->GetNumberOfLines() > 0 || highInput->GetPolys()->IsHomogeneous() != 3)
+  {
+    vtkNew<vtkTriangleFilter> highTriangles;
+    highTriangles->SetInputData(highInput);
+    highTriangles->PassVertsOff();
+    highTriangles->PassLinesOff();
+    highTriangles->Update();
+    high = highTriangles->GetOutput();
+  }
   if (high->GetNumberOfPolys() == 0)
   {
     vtkErrorMacro("The high-poly mesh has no triangles to cast rays at.");
