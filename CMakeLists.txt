@@ -94,6 +94,8 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${detailmapping_cmake_destination}/DetailMappingConfigVersion.cmake"
   DESTINATION "${detailmapping_cmake_destination}")
 
+add_subdirectory(Utilities)
+
 if (DETAILMAPPING_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
 endif ()

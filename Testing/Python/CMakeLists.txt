@@ -1,7 +1,9 @@
 # Python tests run /usr/bin/python3 with the build tree's detailmapping package on PYTHONPATH.
 #   unit tests:  python3 <test>.py
 #   image tests: python3 <test>.py -D <data> -B <baselines> -T <temp>   (vtkmodules.test.Testing)
+# DETAILMAP names the detailmap tool for the tests that run it.
 set(detailmapping_python_unit_tests
+  TestDetailmapTool
   TestPythonImport)
 set(detailmapping_python_image_tests)
 
@@ -10,7 +12,7 @@ foreach (test IN LISTS detailmapping_python_unit_tests detailmapping_python_imag
     COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/${test}.py"
       -D "${DETAILMAPPING_DATA_DIR}" -B "${DETAILMAPPING_BASELINE_DIR}" -T "${DETAILMAPPING_TEMP_DIR}")
   set_tests_properties(Python.${test} PROPERTIES
-    ENVIRONMENT "PYTHONPATH=${DETAILMAPPING_PYTHONPATH}")
+    ENVIRONMENT "PYTHONPATH=${DETAILMAPPING_PYTHONPATH};DETAILMAP=$<TARGET_FILE:detailmap>")
 endforeach ()
 foreach (test IN LISTS detailmapping_python_unit_tests)
   set_tests_properties(Python.${test} PROPERTIES LABELS "unit;python")

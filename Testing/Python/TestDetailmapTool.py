@@ -1,0 +1,183 @@
+"""The detailmap command-line tool, run as a user runs it: every subcommand's output
+checked against the filters it wraps, --help, progress lines, and one-line failures with a
+non-zero exit status for bad input."""
+import os
+import subprocess
+
+from vtkmodules.test import Testing
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+
+from detailmapping import (vtkHeightMapToNormalMap, vtkOIIOImageReader, vtkTangentFrames,
+                           vtkWarpByHeightMap)
+
+TOOL = os.environ["DETAILMAP"]
+
+
+def run(*args):
+    """(exit status, stdout, stderr) of detailmap ARGS."""
+    done = subprocess.run([TOOL] + list(args), capture_output=True, text=True, timeout=300)
+    return done.returncode, done.stdout, done.stderr
+
+
+def temp(name):
+    return os.path.join(Testing.VTK_TEMP_DIR, "TestDetailmapTool-" + name)
+
+
+def data(name):
+    return os.path.join(Testing.VTK_DATA_ROOT, name)
+
+
+def read_image(path):
+    reader = vtkOIIOImageReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def read_mesh(path):
+    reader = vtkXMLPolyDataReader()
+    reader.SetFileName(path)
+    reader.Update()
+    return reader.GetOutput()
+
+
+def write_plane(path, resolution=1, tcoords=True):
+    plane = vtkPlaneSource()
+    plane.SetResolution(resolution, resolution)
+    plane.Update()
+    mesh = plane.GetOutput()
+    if not tcoords:
+        mesh.GetPointData().SetTCoords(None)
+    writer = vtkXMLPolyDataWriter()
+    writer.SetInputData(mesh)
+    writer.SetFileName(path)
+    writer.Write()
+
+
+class TestDetailmapTool(Testing.vtkTest):
+    def assertFails(self, args, needle, status=1):
+        code, _, err = run(*args)
+        self.assertEqual(code, status, err)
+        last = err.strip().splitlines()[-1]
+        self.assertTrue(last.startswith("detailmap "), err)
+        self.assertIn(needle, last)
+
+    def testHelp(self):
+        for command in ("height2normal", "bake", "tangents", "displace"):
+            code, out, _ = run(command, "--help")
+            self.assertEqual(code, 0)
+            self.assertTrue(out.startswith("usage: detailmap " + command), out)
+        code, _, err = run()
+        self.assertEqual(code, 2)
+        self.assertIn("usage", err)
+
+    def testHeightToNormal(self):
+        out = temp("normal.png")
+        code, _, err = run("height2normal", data("bricks-height.png"), out, "--scale", "0.02",
+                           "--kernel", "sobel", "--bits", "16")
+        self.assertEqual(code, 0, err)
+        # Not on a terminal: plain progress lines.
+        self.assertIn("height2normal: vtkHeightMapToNormalMap 100%", err)
+        expected = vtkHeightMapToNormalMap()
+        expected.SetInputData(read_image(data("bricks-height.png")))
+        expected.SetHeightScale(0.02)
+        expected.SetKernelToSobel()
+        expected.SetOutputEncodingToUnsignedShort()
+        expected.Update()
+        got = read_image(out).GetPointData().GetScalars()
+        want = expected.GetOutput().GetPointData().GetScalars()
+        self.assertEqual(got.GetNumberOfTuples(), want.GetNumberOfTuples())
+        self.assertEqual(got.GetDataTypeAsString(), "unsigned short")
+        for t in range(0, want.GetNumberOfTuples(), 97):
+            self.assertEqual(got.GetTuple3(t), want.GetTuple3(t))
+
+    def testMeshCommands(self):
+        plane = temp("plane.vtp")
+        write_plane(plane, resolution=4)
+        framed = temp("framed.vtp")
+        code, _, err = run("tangents", plane, framed)
+        self.assertEqual(code, 0, err)
+        tangents = read_mesh(framed).GetPointData().GetArray("Tangents")
+        self.assertIsNotNone(tangents)
+        self.assertEqual(tangents.GetNumberOfComponents(), 4)
+        for t in range(tangents.GetNumberOfTuples()):
+            self.assertAlmostEqual(tangents.GetComponent(t, 0), 1.0, places=6)
+            self.assertEqual(tangents.GetComponent(t, 3), 1.0)
+
+        displaced = temp("displaced.vtp")
+        code, _, err = run("displace", plane, data("bricks-height.png"), displaced,
+                           "--scale", "0.1", "--midlevel", "0.5", "--subdivide", "2")
+        self.assertEqual(code, 0, err)
+        mesh = read_mesh(displaced)
+        self.assertEqual(mesh.GetNumberOfPolys(), 4 * 4 * 2 * 16)
+        warp = vtkWarpByHeightMap()
+        warp.SetInputData(read_mesh(plane))
+        warp.SetHeightMapData(read_image(data("bricks-height.png")))
+        warp.SetScaleFactor(0.1)
+        warp.SetMidLevel(0.5)
+        warp.Update()
+        # The plane's own points are kept by the subdivision: they moved as the filter moves them.
+        z = {}
+        for p in range(warp.GetOutput().GetNumberOfPoints()):
+            x, y, zz = warp.GetOutput().GetPoint(p)
+            z[(round(x, 6), round(y, 6))] = zz
+        matched = 0
+        for p in range(mesh.GetNumberOfPoints()):
+            x, y, zz = mesh.GetPoint(p)
+            key = (round(x, 6), round(y, 6))
+            if key in z:
+                self.assertAlmostEqual(zz, z[key], places=6)
+                matched += 1
+        self.assertEqual(matched, 25)
+
+        # Bake the displaced plane onto the flat one.
+        prefix = temp("bake")
+        code, out, err = run("bake", "--low", framed, "--high", displaced, "--out", prefix,
+                             "--size", "64", "--max-distance", "0.2", "--padding", "2")
+        self.assertEqual(code, 0, err)
+        self.assertIn("4096 of 4096 texels covered", out)
+        normals = read_image(prefix + "-normal.png")
+        heights = read_image(prefix + "-height.exr")
+        self.assertEqual(normals.GetDimensions(), (64, 64, 1))
+        self.assertEqual(normals.GetPointData().GetScalars().GetDataTypeAsString(), "unsigned short")
+        self.assertEqual(heights.GetPointData().GetScalars().GetDataTypeAsString(), "float")
+        low, high = heights.GetPointData().GetScalars().GetRange()
+        self.assertGreaterEqual(low, -0.05 - 1e-6)  # 0.1 * (h - 0.5) with h in [0, 1]
+        self.assertLessEqual(high, 0.05 + 1e-6)
+        self.assertGreater(high - low, 0.05)
+
+    def testBadInput(self):
+        self.assertFails(["height2normal", data("no-such.png"), temp("x.png")], "no such file")
+        noise = temp("noise.png")
+        with open(noise, "wb") as f:
+            f.write(os.urandom(2048))
+        self.assertFails(["height2normal", noise, temp("x.png")], noise)
+        self.assertFails(["height2normal", data("bricks-height.png"), temp("x.png"),
+                          "--size", "0", "1"], "SurfaceSize")
+        self.assertFails(["height2normal", data("bricks-height.png"), temp("x.png"),
+                          "--bits", "12"], "--bits", status=2)
+        self.assertFails(["height2normal", data("bricks-height.png")], "IN and OUT", status=2)
+        self.assertFails(["tangents", temp("no-such.vtp"), temp("x.vtp")], "no such file")
+        bare = temp("bare.vtp")
+        write_plane(bare, tcoords=False)
+        self.assertFails(["tangents", bare, temp("x.vtp")], "texture coordinates")
+        plane = temp("plane1.vtp")
+        write_plane(plane)
+        self.assertFails(["bake", "--low", bare, "--high", plane, "--out", temp("b")],
+                         "texture coordinates")
+        self.assertFails(["bake", "--low", plane, "--high", plane, "--out", temp("b"),
+                          "--size", "0"], "Resolution")
+        self.assertFails(["bake", "--low", plane, "--high", plane, "--out", temp("b"),
+                          "--size", "20000"], "Resolution")
+        self.assertFails(["bake", "--low", plane, "--high", plane, "--out", temp("b"),
+                          "--max-distance", "0"], "MaxRayDistance")
+        self.assertFails(["bake", "--low", plane, "--out", temp("b")], "--high", status=2)
+        self.assertFails(["displace", plane, noise, temp("x.vtp")], noise)
+        self.assertFails(["displace", plane, data("bricks-height.png"), temp("x.stl")],
+                         "unknown mesh format")
+        self.assertFails(["bake", "--nope"], "unknown option", status=2)
+
+
+if __name__ == "__main__":
+    Testing.main([(TestDetailmapTool, "test")])
