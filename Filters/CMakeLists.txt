@@ -2,13 +2,15 @@ set(classes
   vtkHeightMapToNormalMap
   vtkNormalMapBaker
   vtkNormalMapToHeightMap
+  vtkSeamPreservingDecimation
   vtkTangentFrames
   vtkWarpByHeightMap)
 
-# Embree casts the baker's rays.
+# Embree casts the baker's rays; meshoptimizer simplifies meshes without tearing UV seams.
 vtk_module_find_package(PACKAGE embree VERSION 3)
+vtk_module_find_package(PACKAGE meshoptimizer)
 
 vtk_module_add_module(DetailMapping::Filters
   CLASSES ${classes})
 vtk_module_link(DetailMapping::Filters
-  PRIVATE embree)
+  PRIVATE embree meshoptimizer::meshoptimizer)

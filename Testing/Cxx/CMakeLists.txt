@@ -7,6 +7,7 @@ set(detailmapping_unit_tests
   TestOIIOImageBadInput
   TestNormalMapBaker
   TestNormalMapToHeightMap
+  TestSeamPreservingDecimation
   TestTangentFrames
   TestTangentFramesBadInput)
 set(detailmapping_image_tests
