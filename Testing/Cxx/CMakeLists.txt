@@ -5,7 +5,8 @@ set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
   TestOIIOImageBadInput)
-set(detailmapping_image_tests)
+set(detailmapping_image_tests
+  TestDetailMappingTechniques)
 
 set(test_sources)
 foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests)
@@ -15,7 +16,7 @@ create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
   EXTRA_INCLUDE vtkTestDriver.h)
 add_executable(DetailMappingCxxTests ${driver_sources})
 target_link_libraries(DetailMappingCxxTests PRIVATE
-  DetailMapping::Core
+  DetailMapping::Core DetailMapping::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
   VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)

@@ -1,0 +1,61 @@
+// vtkDetailMappingMapper, fragment stage declarations.
+in vec2 dmTCoordVSOutput;
+#ifdef DM_TANGENTS
+in vec4 dmTangentVCVSOutput;
+#endif
+#ifdef DM_DERIVATIVES
+in vec3 dmDPduVCVSOutput;
+in vec3 dmDPdvVCVSOutput;
+#endif
+uniform int dmCameraParallel;
+uniform mat3 dmMCVCNormalMatrix; // model to view for normals
+uniform mat3 dmWCVCMatrix;       // world to view
+
+#ifdef DM_HEIGHT_MAP
+// A single full-precision channel; d = dmHeightScale * (h - dmMidLevel) along the normal.
+uniform sampler2D heightTex;
+uniform vec2 dmHeightTexelSize;
+uniform float dmHeightScale;
+uniform float dmMidLevel;
+uniform vec2 dmHeightRange; // the smallest and largest h of the map
+#endif
+#ifdef DM_NORMAL_MAP
+uniform sampler2D detailNormalTex; // linear, c = 0.5 n + 0.5
+#endif
+uniform int dmMinSteps;
+uniform int dmMaxSteps;
+uniform int dmRefinementSteps;
+
+// Screen-space derivatives, taken in uniform control flow: texture lookups inside the
+// ray-march loops use them through textureGrad.
+vec2 dmUVdx;
+vec2 dmUVdy;
+vec3 dmPositionDx;
+vec3 dmPositionDy;
+
+// The tangent frame at this fragment, in view coordinates. T, B, N are orthonormal and N is
+// the normal of the side being seen; Side is -1 on back faces, where the relief is seen
+// from below. UVToLateral maps a step in (u, v) to a step along (T, B) in mesh units: its
+// columns are dP/du and dP/dv in (T, B) coordinates.
+struct dmFrame
+{
+  vec3 T;
+  vec3 B;
+  vec3 N;
+  float Side;
+  mat2 UVToLateral;
+  mat2 LateralToUV;
+  vec3 View; // unit vector from the fragment to the eye, in (T, B, N) coordinates
+};
+
+#ifdef DM_HEIGHT_MAP
+// The displacement of the surface at uv, in mesh units, along the seen side's normal.
+float dmDisplacement(vec2 uv, dmFrame f)
+{
+  float h = textureGrad(heightTex, uv, dmUVdx, dmUVdy).r;
+  return f.Side * dmHeightScale * (h - dmMidLevel);
+}
+#endif
+
+// Views closer to grazing than this are treated as this grazing: v_z divides the offsets.
+const float dmMinViewZ = 0.05;

@@ -1,0 +1,9 @@
+  // vtkDetailMappingMapper: pass the texture coordinates and the tangent frame on.
+  dmTCoordVSOutput = dmTCoordMC;
+#ifdef DM_TANGENTS
+  dmTangentVCVSOutput = vec4(dmMCVCVectorMatrix * tangentMC4.xyz, tangentMC4.w);
+#endif
+#ifdef DM_DERIVATIVES
+  dmDPduVCVSOutput = dmMCVCVectorMatrix * dPduMC;
+  dmDPdvVCVSOutput = dmMCVCVectorMatrix * dPdvMC;
+#endif

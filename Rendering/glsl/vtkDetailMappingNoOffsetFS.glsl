@@ -1,0 +1,5 @@
+// No parallax: the detail is read where the polygon is.
+vec2 dmDetailTCoord(vec2 uv, dmFrame f)
+{
+  return uv;
+}

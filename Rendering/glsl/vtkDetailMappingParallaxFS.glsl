@@ -1,0 +1,12 @@
+// Parallax mapping: one height lookup shifts the texture coordinates towards the eye,
+// T_p = T + h v_xy / v_z; with offset limiting (Welsh 2004), p_adj = p + h v_xy.
+vec2 dmDetailTCoord(vec2 uv, dmFrame f)
+{
+  float d = dmDisplacement(uv, f);
+#ifdef DM_OFFSET_LIMITED
+  vec2 lateral = d * f.View.xy;
+#else
+  vec2 lateral = d * f.View.xy / max(f.View.z, dmMinViewZ);
+#endif
+  return uv + f.LateralToUV * lateral;
+}

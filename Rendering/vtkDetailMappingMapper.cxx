@@ -1,0 +1,647 @@
+#include "vtkDetailMappingMapper.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkMatrix4x4.h"
+#include "vtkObjectFactory.h"
+#include "vtkOpenGLHelper.h"
+#include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLVertexBufferObjectGroup.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
+#include "vtkRenderer.h"
+#include "vtkShader.h"
+#include "vtkShaderProgram.h"
+#include "vtkTextureObject.h"
+#include "vtk_glew.h"
+
+#include "vtkDetailMappingDecFS.h"
+#include "vtkDetailMappingDecVS.h"
+#include "vtkDetailMappingFrameFS.h"
+#include "vtkDetailMappingHeightNormalFS.h"
+#include "vtkDetailMappingImplFS.h"
+#include "vtkDetailMappingImplVS.h"
+#include "vtkDetailMappingMapNormalFS.h"
+#include "vtkDetailMappingNoOffsetFS.h"
+#include "vtkDetailMappingParallaxFS.h"
+#include "vtkDetailMappingRayMarchFS.h"
+#include "vtkDetailMappingUniformFlowFS.h"
+
+#include <algorithm>
+#include <sstream>
+#include <vector>
+
+vtkStandardNewMacro(vtkDetailMappingMapper);
+
+namespace
+{
+const char* const TechniqueNames[] = { "None", "Bump", "NormalMap", "Parallax",
+  "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion" };
+const char* const SpaceNames[] = { "Tangent", "Object", "World" };
+const char* const ConventionNames[] = { "OpenGL", "DirectX" };
+
+constexpr int MaximumRefinementSteps = 32;
+
+bool UsesHeight(int technique)
+{
+  return technique == vtkDetailMappingMapper::BUMP || technique >= vtkDetailMappingMapper::PARALLAX;
+}
+
+bool Marches(int technique)
+{
+  return technique >= vtkDetailMappingMapper::STEEP_PARALLAX;
+}
+
+// A 3x3 matrix for glUniformMatrix3fv, which reads columns.
+void ToColumnMajor(const double m[3][3], float out[9])
+{
+  for (int c = 0; c < 3; ++c)
+  {
+    for (int r = 0; r < 3; ++r)
+    {
+      out[c * 3 + r] = static_cast<float>(m[r][c]);
+    }
+  }
+}
+
+bool Substitute(std::string& source, const char* tag, const std::string& text)
+{
+  return vtkShaderProgram::Substitute(source, tag, std::string(tag) + "\n" + text, false);
+}
+}
+
+//------------------------------------------------------------------------------
+vtkDetailMappingMapper::vtkDetailMappingMapper()
+{
+  this->SetTangentsArrayName("Tangents");
+  this->SetDPduArrayName("dPdu");
+  this->SetDPdvArrayName("dPdv");
+}
+
+//------------------------------------------------------------------------------
+vtkDetailMappingMapper::~vtkDetailMappingMapper()
+{
+  this->SetHeightMap(nullptr);
+  this->SetNormalMap(nullptr);
+  this->SetTangentsArrayName(nullptr);
+  this->SetDPduArrayName(nullptr);
+  this->SetDPdvArrayName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+const char* vtkDetailMappingMapper::GetTechniqueAsString(int technique)
+{
+  return technique >= NONE && technique < NUMBER_OF_TECHNIQUES ? TechniqueNames[technique]
+                                                                : "Unknown";
+}
+
+//------------------------------------------------------------------------------
+vtkCxxSetObjectMacro(vtkDetailMappingMapper, HeightMap, vtkImageData);
+vtkCxxSetObjectMacro(vtkDetailMappingMapper, NormalMap, vtkImageData);
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::WarnOnce(const std::string& text)
+{
+  if (this->Warned.insert(text).second)
+  {
+    vtkWarningMacro(<< text);
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkDetailMappingMapper::CheckMap(vtkImageData* image, const char* what, bool heightMap)
+{
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  std::ostringstream problem;
+  if (!scalars || dims[0] < 1 || dims[1] < 1 || dims[2] != 1)
+  {
+    problem << "the " << what << " is not a 2D image with scalars";
+  }
+  else
+  {
+    const int components = scalars->GetNumberOfComponents();
+    if (heightMap && components != 1)
+    {
+      problem << "the height map has " << components << " components, it needs 1";
+    }
+    else if (!heightMap && (components < 2 || components > 4))
+    {
+      problem << "the normal map has " << components << " components, it needs 2, 3 or 4";
+    }
+    else if (!heightMap && components == 2 && this->NormalMapSpace != TANGENT_SPACE)
+    {
+      problem << "a 2-component normal map must be in tangent space";
+    }
+    else
+    {
+      return components;
+    }
+  }
+  this->WarnOnce(problem.str() + ": it is ignored");
+  return 0;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDetailMappingMapper::UploadMap(
+  vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map)
+{
+  auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
+  if (!window)
+  {
+    return false;
+  }
+  if (map.Texture && map.Source == image && map.SourceTime == image->GetMTime() &&
+    map.Texture->GetContext() == window && map.Texture->GetHandle())
+  {
+    return true;
+  }
+  const char* what = heightMap ? "height map" : "normal map";
+  if (!window->GetDefaultTextureInternalFormat(VTK_FLOAT, heightMap ? 1 : 3, false, true, false))
+  {
+    this->WarnOnce(std::string("this OpenGL context has no float textures for the ") + what);
+    return false;
+  }
+
+  // Every map goes up as 32-bit float: a 16-bit height keeps all its steps, and integer
+  // maps are normalized to [0, 1] as OpenGL would.
+  int dims[3];
+  image->GetDimensions(dims);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const int components = scalars->GetNumberOfComponents();
+  const int uploaded = heightMap ? 1 : (components == 2 ? 2 : 3);
+  const int type = scalars->GetDataType();
+  const double scale =
+    (type == VTK_FLOAT || type == VTK_DOUBLE) ? 1.0 : 1.0 / scalars->GetDataTypeMax();
+  const vtkIdType count = scalars->GetNumberOfTuples();
+  std::vector<float> texels(static_cast<size_t>(count) * uploaded);
+  double range[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
+  for (vtkIdType i = 0; i < count; ++i)
+  {
+    for (int c = 0; c < uploaded; ++c)
+    {
+      texels[i * uploaded + c] = static_cast<float>(scale * scalars->GetComponent(i, c));
+    }
+    range[0] = std::min(range[0], static_cast<double>(texels[i * uploaded]));
+    range[1] = std::max(range[1], static_cast<double>(texels[i * uploaded]));
+  }
+
+  if (!map.Texture)
+  {
+    map.Texture = vtkSmartPointer<vtkTextureObject>::New();
+  }
+  map.Texture->SetContext(window);
+  map.Texture->SetWrapS(vtkTextureObject::Repeat);
+  map.Texture->SetWrapT(vtkTextureObject::Repeat);
+  map.Texture->SetMinificationFilter(vtkTextureObject::LinearMipmapLinear);
+  map.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
+  if (!map.Texture->Create2DFromRaw(dims[0], dims[1], uploaded, VTK_FLOAT, texels.data()))
+  {
+    this->WarnOnce(std::string("the ") + what + " could not be uploaded to the GPU");
+    return false;
+  }
+  map.Texture->Activate();
+  glGenerateMipmap(GL_TEXTURE_2D);
+  map.Texture->Deactivate();
+  map.Source = image;
+  map.SourceTime = image->GetMTime();
+  map.Components = uploaded;
+  map.Range[0] = range[0];
+  map.Range[1] = range[1];
+  return true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
+{
+  RenderState state;
+  vtkPointData* pd = this->CurrentInput->GetPointData();
+  int technique = this->Technique;
+  const std::string name = GetTechniqueAsString(technique);
+  vtkDataArray* tcoords = pd->GetTCoords();
+  if (technique != NONE && (!tcoords || tcoords->GetNumberOfComponents() < 2))
+  {
+    this->WarnOnce(name + " needs texture coordinates and the mesh has none: rendering with None");
+    technique = NONE;
+  }
+
+  bool height = false;
+  bool normal = false;
+  if (technique != NONE)
+  {
+    height = this->HeightMap && this->CheckMap(this->HeightMap, "height map", true) &&
+      this->UploadMap(ren, this->HeightMap, true, this->HeightTexture);
+    normal = this->NormalMap && this->CheckMap(this->NormalMap, "normal map", false) &&
+      this->UploadMap(ren, this->NormalMap, false, this->NormalTexture);
+    const bool relief = height && this->HeightScale != 0.0;
+    std::string problem;
+    if (technique == NORMAL_MAP && !normal)
+    {
+      problem = "no usable normal map is set";
+    }
+    else if (UsesHeight(technique) && !height)
+    {
+      problem = "no usable height map is set";
+    }
+    else if (UsesHeight(technique) && !relief)
+    {
+      problem = "HeightScale is 0, so the relief is flat";
+    }
+    if (!problem.empty())
+    {
+      const int fallback = technique != NORMAL_MAP && normal ? NORMAL_MAP
+        : technique == NORMAL_MAP && relief                 ? BUMP
+                                                            : NONE;
+      this->WarnOnce(name + ": " + problem + ": rendering with " + GetTechniqueAsString(fallback));
+      technique = fallback;
+    }
+    if (UsesHeight(technique) && this->HeightScale < 0.0)
+    {
+      this->WarnOnce("HeightScale is negative: the relief is turned inside out, as "
+                     "vtkWarpByHeightMap would displace it");
+    }
+  }
+
+  if (technique != NONE)
+  {
+    state.HeightMap = UsesHeight(technique);
+    state.NormalChannels = technique != BUMP && normal ? this->NormalTexture.Components : 0;
+    const bool needsTangents = !(technique == NORMAL_MAP && this->NormalMapSpace != TANGENT_SPACE);
+    const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
+    vtkDataArray* tangents = pd->GetArray(tangentsName);
+    state.Tangents = tangents && tangents->GetNumberOfComponents() == 4;
+    if (needsTangents && !state.Tangents)
+    {
+      std::ostringstream text;
+      text << name << " needs 4-component MikkTSpace tangents in the point array \"" << tangentsName
+           << "\"; ";
+      if (tangents)
+      {
+        text << "it has " << tangents->GetNumberOfComponents() << " components";
+      }
+      else
+      {
+        text << "the mesh has none";
+      }
+      text << ": computing per-triangle frames from screen-space derivatives instead "
+              "(vtkTangentFrames makes smooth ones)";
+      this->WarnOnce(text.str());
+    }
+    vtkDataArray* dPdu = pd->GetArray(this->DPduArrayName ? this->DPduArrayName : "");
+    vtkDataArray* dPdv = pd->GetArray(this->DPdvArrayName ? this->DPdvArrayName : "");
+    state.Derivatives =
+      dPdu && dPdv && dPdu->GetNumberOfComponents() == 3 && dPdv->GetNumberOfComponents() == 3;
+  }
+
+  if (Marches(technique))
+  {
+    const int limit = GetMaximumStepsLimit();
+    state.MinSteps = std::max(1, std::min(this->MinSteps, limit));
+    state.MaxSteps = std::max(1, std::min(this->MaxSteps, limit));
+    state.RefinementSteps = std::max(0, std::min(this->RefinementSteps, MaximumRefinementSteps));
+    if (state.MinSteps != this->MinSteps || state.MaxSteps != this->MaxSteps)
+    {
+      std::ostringstream text;
+      text << "MinSteps " << this->MinSteps << " and MaxSteps " << this->MaxSteps
+           << " are clamped to [1, " << limit << "]";
+      this->WarnOnce(text.str());
+    }
+    if (state.MaxSteps < state.MinSteps)
+    {
+      std::ostringstream text;
+      text << "MaxSteps " << this->MaxSteps << " is less than MinSteps " << this->MinSteps
+           << ": marching " << state.MinSteps << " steps";
+      this->WarnOnce(text.str());
+      state.MaxSteps = state.MinSteps;
+    }
+    if (technique == RELIEF && state.RefinementSteps != this->RefinementSteps)
+    {
+      std::ostringstream text;
+      text << "RefinementSteps " << this->RefinementSteps << " is clamped to [0, "
+           << MaximumRefinementSteps << "]";
+      this->WarnOnce(text.str());
+    }
+  }
+  state.Technique = technique;
+  this->State = state;
+  this->RenderedTechnique = technique;
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDetailMappingMapper::BufferKey() const
+{
+  std::ostringstream key;
+  key << (this->State.Technique != NONE) << this->State.Tangents << this->State.Derivatives
+      << (this->TangentsArrayName ? this->TangentsArrayName : "") << "|"
+      << (this->DPduArrayName ? this->DPduArrayName : "") << "|"
+      << (this->DPdvArrayName ? this->DPdvArrayName : "");
+  return key.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDetailMappingMapper::ShaderKey() const
+{
+  std::ostringstream key;
+  key << this->State.Technique << this->State.Tangents << this->State.Derivatives
+      << this->State.HeightMap << this->State.NormalChannels << this->NormalMapSpace
+      << this->NormalMapConvention;
+  return key.str();
+}
+
+//------------------------------------------------------------------------------
+std::string vtkDetailMappingMapper::ShaderDefines(bool overrideTCoord) const
+{
+  const RenderState& s = this->State;
+  std::ostringstream defines;
+  defines << "// vtkDetailMappingMapper technique: " << GetTechniqueAsString(s.Technique) << "\n";
+  auto define = [&defines](bool on, const char* name) {
+    if (on)
+    {
+      defines << "#define " << name << "\n";
+    }
+  };
+  define(s.Tangents, "DM_TANGENTS");
+  define(s.Derivatives, "DM_DERIVATIVES");
+  define(s.HeightMap, "DM_HEIGHT_MAP");
+  define(s.NormalChannels > 0, "DM_NORMAL_MAP");
+  if (s.NormalChannels > 0)
+  {
+    defines << "#define DM_NORMAL_CHANNELS " << s.NormalChannels << "\n";
+  }
+  define(this->NormalMapConvention == DIRECTX, "DM_NORMAL_DIRECTX");
+  define(this->NormalMapSpace == OBJECT_SPACE, "DM_NORMAL_OBJECT_SPACE");
+  define(this->NormalMapSpace == WORLD_SPACE, "DM_NORMAL_WORLD_SPACE");
+  define(s.Technique == PARALLAX_OFFSET_LIMITED, "DM_OFFSET_LIMITED");
+  define(s.Technique == PARALLAX_OCCLUSION, "DM_VIEW_DEPENDENT_STEPS");
+  define(s.Technique == RELIEF, "DM_REFINE_BINARY");
+  define(s.Technique == PARALLAX_OCCLUSION, "DM_REFINE_LINEAR");
+  define(overrideTCoord, "DM_OVERRIDE_TCOORD");
+  return defines.str();
+}
+
+//------------------------------------------------------------------------------
+bool vtkDetailMappingMapper::IsSurface(const vtkOpenGLHelper* helper) const
+{
+  return helper == &this->Primitives[PrimitiveTris] ||
+    helper == &this->Primitives[PrimitiveTriStrips];
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act)
+{
+  this->ResolveRenderState(ren);
+  this->Superclass::RenderPieceStart(ren, act);
+  if (this->State.HeightMap)
+  {
+    this->HeightTexture.Texture->Activate();
+  }
+  if (this->State.NormalChannels)
+  {
+    this->NormalTexture.Texture->Activate();
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
+{
+  if (this->State.HeightMap)
+  {
+    this->HeightTexture.Texture->Deactivate();
+  }
+  if (this->State.NormalChannels)
+  {
+    this->NormalTexture.Texture->Deactivate();
+  }
+  this->Superclass::RenderPieceFinish(ren, act);
+}
+
+//------------------------------------------------------------------------------
+bool vtkDetailMappingMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  return this->Superclass::GetNeedToRebuildBufferObjects(ren, act) ||
+    this->LastBufferKey != this->BufferKey();
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
+{
+  // Cached before the superclass builds (and uploads) every VBO; a null array removes one.
+  vtkPointData* pd = this->CurrentInput->GetPointData();
+  const bool on = this->State.Technique != NONE;
+  this->VBOs->CacheDataArray("dmTCoordMC", on ? pd->GetTCoords() : nullptr, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray("tangentMC4",
+    on && this->State.Tangents ? pd->GetArray(this->TangentsArrayName) : nullptr, ren, VTK_FLOAT);
+  const bool derivatives = on && this->State.Derivatives;
+  this->VBOs->CacheDataArray(
+    "dPduMC", derivatives ? pd->GetArray(this->DPduArrayName) : nullptr, ren, VTK_FLOAT);
+  this->VBOs->CacheDataArray(
+    "dPdvMC", derivatives ? pd->GetArray(this->DPdvArrayName) : nullptr, ren, VTK_FLOAT);
+  this->LastBufferKey = this->BufferKey();
+  this->Superclass::BuildBufferObjects(ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::UpdateShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  this->CurrentHelper = &cellBO;
+  this->Superclass::UpdateShaders(cellBO, ren, act);
+  this->CurrentHelper = nullptr;
+  if (!cellBO.Program && this->Injected[&cellBO])
+  {
+    const std::string text = std::string("the shaders for technique ") +
+      GetTechniqueAsString(this->State.Technique) +
+      " did not build; VTK's shader log above lists their source (which names the technique) "
+      "and the compiler's messages";
+    if (this->Warned.insert(text).second)
+    {
+      vtkErrorMacro(<< text);
+    }
+  }
+}
+
+//------------------------------------------------------------------------------
+bool vtkDetailMappingMapper::GetNeedToRebuildShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
+  const std::string key = this->ShaderKey();
+  std::string& last = this->ShaderKeys[&cellBO];
+  if (last != key)
+  {
+    last = key;
+    rebuild = true;
+  }
+  return rebuild;
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::ReplaceShaderValues(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  bool& injected = this->Injected[this->CurrentHelper];
+  injected = false;
+  if (this->State.Technique == NONE || !this->IsSurface(this->CurrentHelper))
+  {
+    return;
+  }
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  const bool geometryShader =
+    shaders[vtkShader::Geometry] && !shaders[vtkShader::Geometry]->GetSource().empty();
+  const bool lit = fs.find("vec3 normalVCVSOutput") != std::string::npos &&
+    fs.find("vec4 vertexVC") != std::string::npos;
+  if (geometryShader || !lit || vs.find("//VTK::Normal::Dec") == std::string::npos ||
+    vs.find("//VTK::Normal::Impl") == std::string::npos)
+  {
+    this->WarnOnce(std::string(GetTechniqueAsString(this->State.Technique)) +
+      ": this actor's shaders have no lit surface normal to perturb (lighting off, or "
+      "a representation without one): rendering it without detail");
+    return;
+  }
+
+  // Parallax moves the texture coordinates VTK's own textures are read at: the varying
+  // becomes a variable that is set here. Colour coordinates of scalars interpolated
+  // before mapping are left alone.
+  const std::string varying = "in vec2 tcoordVCVSOutput;";
+  const bool overrideTCoord = fs.find(varying) != std::string::npos &&
+    !(this->InterpolateScalarsBeforeMapping && this->ColorCoordinates);
+  if (overrideTCoord)
+  {
+    vtkShaderProgram::Substitute(fs, varying,
+      "vec2 tcoordVCVSOutput; // vtkDetailMappingMapper: the detail-mapped coordinates", false);
+  }
+
+  const std::string defines = this->ShaderDefines(overrideTCoord);
+  Substitute(vs, "//VTK::Normal::Dec", defines + vtkDetailMappingDecVS);
+  Substitute(vs, "//VTK::Normal::Impl", vtkDetailMappingImplVS);
+
+  const int technique = this->State.Technique;
+  const char* offset = technique == PARALLAX || technique == PARALLAX_OFFSET_LIMITED
+    ? vtkDetailMappingParallaxFS
+    : Marches(technique) ? vtkDetailMappingRayMarchFS
+                         : vtkDetailMappingNoOffsetFS;
+  const char* normal =
+    this->State.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
+  Substitute(fs, "//VTK::Normal::Dec",
+    defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal);
+  Substitute(fs, "//VTK::UniformFlow::Impl",
+    std::string(vtkDetailMappingUniformFlowFS) +
+      (overrideTCoord ? "  tcoordVCVSOutput = dmTCoordVSOutput;\n" : ""));
+  Substitute(fs, "//VTK::Normal::Impl", vtkDetailMappingImplFS);
+
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+  injected = true;
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::SetMapperShaderParameters(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
+  if (!cellBO.Program || !this->Injected[&cellBO])
+  {
+    return;
+  }
+  vtkShaderProgram* program = cellBO.Program;
+  const RenderState& s = this->State;
+
+  // Model to view for vectors, its inverse transpose for normals, and world to view.
+  vtkCamera* camera = ren->GetActiveCamera();
+  vtkMatrix4x4* view = camera->GetModelViewTransformMatrix();
+  vtkMatrix4x4* model = act->GetMatrix();
+  double wcvc[3][3];
+  double mcvc[3][3];
+  for (int r = 0; r < 3; ++r)
+  {
+    for (int c = 0; c < 3; ++c)
+    {
+      wcvc[r][c] = view->GetElement(r, c);
+      mcvc[r][c] = 0.0;
+      for (int k = 0; k < 3; ++k)
+      {
+        mcvc[r][c] += view->GetElement(r, k) * model->GetElement(k, c);
+      }
+    }
+  }
+  double inverse[3][3];
+  double normals[3][3];
+  vtkMath::Invert3x3(mcvc, inverse);
+  vtkMath::Transpose3x3(inverse, normals);
+  float uniform[9];
+  ToColumnMajor(mcvc, uniform);
+  program->SetUniformMatrix3x3("dmMCVCVectorMatrix", uniform);
+  ToColumnMajor(normals, uniform);
+  program->SetUniformMatrix3x3("dmMCVCNormalMatrix", uniform);
+  ToColumnMajor(wcvc, uniform);
+  program->SetUniformMatrix3x3("dmWCVCMatrix", uniform);
+  program->SetUniformi("dmCameraParallel", camera->GetParallelProjection());
+
+  if (s.HeightMap)
+  {
+    vtkTextureObject* height = this->HeightTexture.Texture;
+    program->SetUniformi("heightTex", height->GetTextureUnit());
+    const float texel[2] = { 1.0f / height->GetWidth(), 1.0f / height->GetHeight() };
+    program->SetUniform2f("dmHeightTexelSize", texel);
+    program->SetUniformf("dmHeightScale", static_cast<float>(this->HeightScale));
+    program->SetUniformf("dmMidLevel", static_cast<float>(this->MidLevel));
+    const float range[2] = { static_cast<float>(this->HeightTexture.Range[0]),
+      static_cast<float>(this->HeightTexture.Range[1]) };
+    program->SetUniform2f("dmHeightRange", range);
+  }
+  if (s.NormalChannels)
+  {
+    program->SetUniformi("detailNormalTex", this->NormalTexture.Texture->GetTextureUnit());
+  }
+  if (Marches(s.Technique))
+  {
+    program->SetUniformi("dmMinSteps", s.MinSteps);
+    program->SetUniformi("dmMaxSteps", s.MaxSteps);
+    program->SetUniformi("dmRefinementSteps", s.RefinementSteps);
+  }
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::ReleaseGraphicsResources(vtkWindow* window)
+{
+  for (MapTexture* map : { &this->HeightTexture, &this->NormalTexture })
+  {
+    if (map->Texture)
+    {
+      map->Texture->ReleaseGraphicsResources(window);
+    }
+    map->Source = nullptr;
+  }
+  this->ShaderKeys.clear();
+  this->Injected.clear();
+  this->Superclass::ReleaseGraphicsResources(window);
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "Technique: " << GetTechniqueAsString(this->Technique) << "\n";
+  os << indent << "RenderedTechnique: " << GetTechniqueAsString(this->RenderedTechnique) << "\n";
+  os << indent << "HeightMap: " << this->HeightMap << "\n";
+  os << indent << "NormalMap: " << this->NormalMap << "\n";
+  os << indent << "NormalMapSpace: " << SpaceNames[this->NormalMapSpace] << "\n";
+  os << indent << "NormalMapConvention: " << ConventionNames[this->NormalMapConvention] << "\n";
+  os << indent << "HeightScale: " << this->HeightScale << "\n";
+  os << indent << "MidLevel: " << this->MidLevel << "\n";
+  os << indent << "MinSteps: " << this->MinSteps << "\n";
+  os << indent << "MaxSteps: " << this->MaxSteps << "\n";
+  os << indent << "RefinementSteps: " << this->RefinementSteps << "\n";
+  os << indent << "TangentsArrayName: "
+     << (this->TangentsArrayName ? this->TangentsArrayName : "(none)") << "\n";
+  os << indent << "DPduArrayName: " << (this->DPduArrayName ? this->DPduArrayName : "(none)")
+     << "\n";
+  os << indent << "DPdvArrayName: " << (this->DPdvArrayName ? this->DPdvArrayName : "(none)")
+     << "\n";
+}

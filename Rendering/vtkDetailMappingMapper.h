@@ -1,0 +1,275 @@
+/**
+ * @class   vtkDetailMappingMapper
+ * @brief   poly-data mapper that renders meso-scale surface detail: bump, normal,
+ *          parallax, steep-parallax, relief and parallax-occlusion mapping
+ *
+ * vtkDetailMappingMapper is a vtkOpenGLPolyDataMapper that injects detail mapping into
+ * VTK's own shaders, so VTK's lighting, scalar colouring, actor textures, picking and render
+ * passes keep working. The techniques:
+ *
+ * - NONE: VTK's plain shading.
+ * - BUMP: Blinn 1978, the normal from four finite-difference height lookups,
+ *   N' = N + b_u T + b_v B.
+ * - NORMAL_MAP: a normal map in tangent space (decoded in the MikkTSpace frame, handedness
+ *   honoured), object space or world space.
+ * - PARALLAX: T_p = T + h v_xy / v_z.
+ * - PARALLAX_OFFSET_LIMITED: p_adj = p + h v_xy.
+ * - STEEP_PARALLAX: a linear march through MaxSteps fixed layers.
+ * - RELIEF: the same linear search, then RefinementSteps of binary search (Policarpo 2005).
+ * - PARALLAX_OCCLUSION: a linear march of MinSteps (head-on) to MaxSteps (grazing) steps,
+ *   then the intersection of the ray with the segment between the bracketing samples
+ *   (Tatarchuk 2006).
+ *
+ * The parallax techniques shade with the normal map where one is set, else with the height
+ * map's finite differences. The surface they imitate is the one vtkWarpByHeightMap builds:
+ * d = HeightScale * (h - MidLevel) along the normal, in the mesh's units. Marches turn
+ * heights into texture-space steps through the unnormalized dP/du and dP/dv point arrays
+ * ("dPdu", "dPdv") where the mesh has them, else through screen-space derivatives.
+ *
+ * Inputs the techniques need: texture coordinates; 4-component MikkTSpace tangents (a point
+ * array, "Tangents" by default: xyz unit tangent, w = +-1, bitangent = w cross(N, T)) for
+ * tangent-space work; a height map (one channel, uploaded as 32-bit float; 8- and 16-bit
+ * integer maps are normalized to [0, 1]) and/or a normal map (2, 3 or 4 channels, linear,
+ * c = 0.5 n + 0.5). Both maps are sampled with repeat wrapping and mipmaps, and neither
+ * enters VTK's colour-texture path. Where an input is missing or wrong the mapper warns once
+ * and renders the best technique still possible (see GetRenderedTechnique()); without
+ * tangents it builds frames from screen-space derivatives.
+ */
+#ifndef vtkDetailMappingMapper_h
+#define vtkDetailMappingMapper_h
+
+#include "DetailMappingRenderingModule.h" // For export macro
+#include "vtkOpenGLPolyDataMapper.h"
+#include "vtkSmartPointer.h" // For vtkSmartPointer
+
+#include <map>    // For std::map
+#include <set>    // For std::set
+#include <string> // For std::string
+
+class vtkImageData;
+class vtkTextureObject;
+
+class DETAILMAPPINGRENDERING_EXPORT vtkDetailMappingMapper : public vtkOpenGLPolyDataMapper
+{
+public:
+  static vtkDetailMappingMapper* New();
+  vtkTypeMacro(vtkDetailMappingMapper, vtkOpenGLPolyDataMapper);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  enum TechniqueType
+  {
+    NONE = 0,
+    BUMP,
+    NORMAL_MAP,
+    PARALLAX,
+    PARALLAX_OFFSET_LIMITED,
+    STEEP_PARALLAX,
+    RELIEF,
+    PARALLAX_OCCLUSION,
+    NUMBER_OF_TECHNIQUES
+  };
+
+  enum NormalMapSpaceType
+  {
+    TANGENT_SPACE = 0,
+    OBJECT_SPACE,
+    WORLD_SPACE
+  };
+
+  enum NormalMapConventionType
+  {
+    OPENGL = 0, // green is +Y (bitangent)
+    DIRECTX     // green is -Y
+  };
+
+  ///@{
+  /**
+   * The technique. Default NONE.
+   */
+  vtkSetClampMacro(Technique, int, NONE, PARALLAX_OCCLUSION);
+  vtkGetMacro(Technique, int);
+  void SetTechniqueToNone() { this->SetTechnique(NONE); }
+  void SetTechniqueToBump() { this->SetTechnique(BUMP); }
+  void SetTechniqueToNormalMap() { this->SetTechnique(NORMAL_MAP); }
+  void SetTechniqueToParallax() { this->SetTechnique(PARALLAX); }
+  void SetTechniqueToParallaxOffsetLimited() { this->SetTechnique(PARALLAX_OFFSET_LIMITED); }
+  void SetTechniqueToSteepParallax() { this->SetTechnique(STEEP_PARALLAX); }
+  void SetTechniqueToRelief() { this->SetTechnique(RELIEF); }
+  void SetTechniqueToParallaxOcclusion() { this->SetTechnique(PARALLAX_OCCLUSION); }
+  ///@}
+
+  /**
+   * The name of a technique ("None", "Bump", "NormalMap", "Parallax",
+   * "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion").
+   */
+  static const char* GetTechniqueAsString(int technique);
+
+  /**
+   * The technique the last render used, after the fallbacks for missing inputs.
+   */
+  vtkGetMacro(RenderedTechnique, int);
+
+  ///@{
+  /**
+   * The height map: one channel (float, or 8-/16-bit integers read as [0, 1]).
+   */
+  virtual void SetHeightMap(vtkImageData* image);
+  vtkGetObjectMacro(HeightMap, vtkImageData);
+  ///@}
+
+  ///@{
+  /**
+   * The normal map: 2 (z reconstructed), 3 or 4 (alpha ignored) linear channels.
+   */
+  virtual void SetNormalMap(vtkImageData* image);
+  vtkGetObjectMacro(NormalMap, vtkImageData);
+  ///@}
+
+  ///@{
+  /**
+   * The space the normal map's normals are in. Default TANGENT_SPACE.
+   */
+  vtkSetClampMacro(NormalMapSpace, int, TANGENT_SPACE, WORLD_SPACE);
+  vtkGetMacro(NormalMapSpace, int);
+  void SetNormalMapSpaceToTangent() { this->SetNormalMapSpace(TANGENT_SPACE); }
+  void SetNormalMapSpaceToObject() { this->SetNormalMapSpace(OBJECT_SPACE); }
+  void SetNormalMapSpaceToWorld() { this->SetNormalMapSpace(WORLD_SPACE); }
+  ///@}
+
+  ///@{
+  /**
+   * The green-channel convention of a tangent-space normal map. Default OPENGL.
+   */
+  vtkSetClampMacro(NormalMapConvention, int, OPENGL, DIRECTX);
+  vtkGetMacro(NormalMapConvention, int);
+  void SetNormalMapConventionToOpenGL() { this->SetNormalMapConvention(OPENGL); }
+  void SetNormalMapConventionToDirectX() { this->SetNormalMapConvention(DIRECTX); }
+  ///@}
+
+  ///@{
+  /**
+   * The displacement d = HeightScale * (h - MidLevel) along the normal, in the mesh's units,
+   * as in vtkWarpByHeightMap (ScaleFactor, MidLevel). Defaults 1 and 0.
+   */
+  vtkSetMacro(HeightScale, double);
+  vtkGetMacro(HeightScale, double);
+  vtkSetMacro(MidLevel, double);
+  vtkGetMacro(MidLevel, double);
+  ///@}
+
+  ///@{
+  /**
+   * Steps of the ray marches. MinSteps and MaxSteps bound parallax-occlusion mapping's
+   * view-dependent count; steep parallax and relief mapping march MaxSteps fixed layers;
+   * relief mapping then refines with RefinementSteps binary-search steps. Defaults 8, 32, 6.
+   * Out-of-range values are clamped at render time, with a warning.
+   */
+  vtkSetMacro(MinSteps, int);
+  vtkGetMacro(MinSteps, int);
+  vtkSetMacro(MaxSteps, int);
+  vtkGetMacro(MaxSteps, int);
+  vtkSetMacro(RefinementSteps, int);
+  vtkGetMacro(RefinementSteps, int);
+  ///@}
+
+  /**
+   * The most steps a march may take; larger MaxSteps are clamped to it.
+   */
+  static int GetMaximumStepsLimit() { return 512; }
+
+  ///@{
+  /**
+   * The 4-component point array of MikkTSpace tangents. Default "Tangents".
+   */
+  vtkSetStringMacro(TangentsArrayName);
+  vtkGetStringMacro(TangentsArrayName);
+  ///@}
+
+  ///@{
+  /**
+   * The 3-component point arrays of unnormalized dP/du and dP/dv, used when present.
+   * Defaults "dPdu" and "dPdv".
+   */
+  vtkSetStringMacro(DPduArrayName);
+  vtkGetStringMacro(DPduArrayName);
+  vtkSetStringMacro(DPdvArrayName);
+  vtkGetStringMacro(DPdvArrayName);
+  ///@}
+
+  void ReleaseGraphicsResources(vtkWindow* window) override;
+
+protected:
+  vtkDetailMappingMapper();
+  ~vtkDetailMappingMapper() override;
+
+  void RenderPieceStart(vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceFinish(vtkRenderer* ren, vtkActor* act) override;
+  void BuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
+  void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+
+  int Technique = NONE;
+  int RenderedTechnique = NONE;
+  vtkImageData* HeightMap = nullptr;
+  vtkImageData* NormalMap = nullptr;
+  int NormalMapSpace = TANGENT_SPACE;
+  int NormalMapConvention = OPENGL;
+  double HeightScale = 1.0;
+  double MidLevel = 0.0;
+  int MinSteps = 8;
+  int MaxSteps = 32;
+  int RefinementSteps = 6;
+  char* TangentsArrayName = nullptr;
+  char* DPduArrayName = nullptr;
+  char* DPdvArrayName = nullptr;
+
+private:
+  vtkDetailMappingMapper(const vtkDetailMappingMapper&) = delete;
+  void operator=(const vtkDetailMappingMapper&) = delete;
+
+  // What the next shaders and buffers hold, decided from the inputs at each render.
+  struct RenderState
+  {
+    int Technique = NONE;
+    bool Tangents = false;
+    bool Derivatives = false;
+    bool HeightMap = false;
+    int NormalChannels = 0; // 0: no normal map
+    int MinSteps = 1;
+    int MaxSteps = 1;
+    int RefinementSteps = 0;
+  };
+  // A map uploaded to the GPU, and what it was uploaded from.
+  struct MapTexture
+  {
+    vtkSmartPointer<vtkTextureObject> Texture;
+    vtkImageData* Source = nullptr;
+    vtkMTimeType SourceTime = 0;
+    int Components = 0;
+    double Range[2] = { 0.0, 1.0 };
+  };
+
+  void ResolveRenderState(vtkRenderer* ren);
+  int CheckMap(vtkImageData* image, const char* what, bool heightMap);
+  bool UploadMap(vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map);
+  void WarnOnce(const std::string& text);
+  std::string BufferKey() const;
+  std::string ShaderKey() const;
+  std::string ShaderDefines(bool overrideTCoord) const;
+  bool IsSurface(const vtkOpenGLHelper* helper) const;
+
+  RenderState State;
+  MapTexture HeightTexture;
+  MapTexture NormalTexture;
+  std::set<std::string> Warned;
+  std::string LastBufferKey;
+  std::map<const vtkOpenGLHelper*, std::string> ShaderKeys;
+  std::map<const vtkOpenGLHelper*, bool> Injected;
+  const vtkOpenGLHelper* CurrentHelper = nullptr;
+};
+
+#endif

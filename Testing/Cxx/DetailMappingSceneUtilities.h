@@ -1,0 +1,219 @@
+// The standard scene of the DetailMapping rendering tests: a procedural brick height field
+// with its analytic gradient, the height and normal maps made from it, planes with analytic
+// tangent frames (and the truly displaced plane), a sphere with analytic dP/du and dP/dv.
+#ifndef DetailMappingSceneUtilities_h
+#define DetailMappingSceneUtilities_h
+
+#include "vtkFloatArray.h"
+#include "vtkImageData.h"
+#include "vtkMath.h"
+#include "vtkNew.h"
+#include "vtkPlaneSource.h"
+#include "vtkPointData.h"
+#include "vtkPoints.h"
+#include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
+#include "vtkTexturedSphereSource.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace dmscene
+{
+// Bricks of 1/2 x 1/4 in texture space, every other row shifted by half a brick, with
+// mortar joints and smooth (C1) bevels: h = 1 on a brick's face, 0 in the joints.
+struct Bricks
+{
+  double Mortar = 0.012; // half the joint width, in texture units
+  double Bevel = 0.035;
+
+  // h(u, v) and its gradient (dh/du, dh/dv).
+  double Height(double u, double v, double gradient[2]) const
+  {
+    const double y = 4.0 * v;
+    const double row = std::floor(y);
+    const double x = 2.0 * u + 0.5 * (static_cast<long>(row) & 1);
+    const double fx = x - std::floor(x);
+    const double fy = y - row;
+    // Distances to the nearest vertical and horizontal joint centre, in texture units.
+    const double ex = 0.5 * std::min(fx, 1.0 - fx);
+    const double ey = 0.25 * std::min(fy, 1.0 - fy);
+    const bool vertical = ex < ey;
+    const double e = vertical ? ex : ey;
+    const double t = std::max(0.0, std::min(1.0, (e - this->Mortar) / this->Bevel));
+    const double slope = 6.0 * t * (1.0 - t) / this->Bevel; // dh/de
+    gradient[0] = vertical ? slope * (fx < 0.5 ? 1.0 : -1.0) : 0.0;
+    gradient[1] = vertical ? 0.0 : slope * (fy < 0.5 ? 1.0 : -1.0);
+    return t * t * (3.0 - 2.0 * t);
+  }
+  double Height(double u, double v) const
+  {
+    double gradient[2];
+    return this->Height(u, v, gradient);
+  }
+};
+
+// A size x size float height map of the bricks, texel centres at (i + 0.5) / size.
+inline vtkSmartPointer<vtkImageData> HeightMap(const Bricks& bricks, int size)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size, size, 1);
+  image->AllocateScalars(VTK_FLOAT, 1);
+  auto* h = static_cast<float*>(image->GetScalarPointer());
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      h[j * size + i] = static_cast<float>(bricks.Height((i + 0.5) / size, (j + 0.5) / size));
+    }
+  }
+  return image;
+}
+
+// The tangent-space normal map (8-bit, c = 0.5 n + 0.5, OpenGL green) of the surface
+// displaced by scale * h on a mesh whose |dP/du| and |dP/dv| are lengthU and lengthV.
+inline vtkSmartPointer<vtkImageData> NormalMap(
+  const Bricks& bricks, int size, double scale, double lengthU, double lengthV)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(size, size, 1);
+  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
+  auto* c = static_cast<unsigned char*>(image->GetScalarPointer());
+  for (int j = 0; j < size; ++j)
+  {
+    for (int i = 0; i < size; ++i)
+    {
+      double g[2];
+      bricks.Height((i + 0.5) / size, (j + 0.5) / size, g);
+      double n[3] = { -scale * g[0] / lengthU, -scale * g[1] / lengthV, 1.0 };
+      vtkMath::Normalize(n);
+      for (int k = 0; k < 3; ++k)
+      {
+        c[3 * (j * size + i) + k] =
+          static_cast<unsigned char>(std::lround(255.0 * (0.5 * n[k] + 0.5)));
+      }
+    }
+  }
+  return image;
+}
+
+// A unit square in the xy plane centred at the origin, UVs 0..1 along x and y, with normals,
+// MikkTSpace tangents (1, 0, 0, 1) and dP/du = (1, 0, 0), dP/dv = (0, 1, 0).
+// With `displacement` > 0 the points are moved by displacement * h along z, with the
+// displaced surface's analytic normals and no tangents: the ground truth.
+inline vtkSmartPointer<vtkPolyData> Plane(
+  int resolution, const Bricks* bricks = nullptr, double displacement = 0.0)
+{
+  vtkNew<vtkPlaneSource> source;
+  source->SetOrigin(-0.5, -0.5, 0.0);
+  source->SetPoint1(0.5, -0.5, 0.0);
+  source->SetPoint2(-0.5, 0.5, 0.0);
+  source->SetResolution(resolution, resolution);
+  source->Update();
+  auto plane = vtkSmartPointer<vtkPolyData>::New();
+  plane->DeepCopy(source->GetOutput());
+  const vtkIdType n = plane->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  normals->SetNumberOfTuples(n);
+  vtkDataArray* tcoords = plane->GetPointData()->GetTCoords();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    if (bricks && displacement != 0.0)
+    {
+      const double* uv = tcoords->GetTuple2(i);
+      double g[2];
+      const double h = bricks->Height(uv[0], uv[1], g);
+      double p[3];
+      plane->GetPoint(i, p);
+      p[2] += displacement * h;
+      plane->GetPoints()->SetPoint(i, p);
+      double normal[3] = { -displacement * g[0], -displacement * g[1], 1.0 };
+      vtkMath::Normalize(normal);
+      normals->SetTuple(i, normal);
+    }
+    else
+    {
+      normals->SetTuple3(i, 0.0, 0.0, 1.0);
+    }
+  }
+  plane->GetPointData()->SetNormals(normals);
+  if (bricks && displacement != 0.0)
+  {
+    return plane;
+  }
+  vtkNew<vtkFloatArray> tangents;
+  tangents->SetName("Tangents");
+  tangents->SetNumberOfComponents(4);
+  tangents->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> dPdu;
+  dPdu->SetName("dPdu");
+  dPdu->SetNumberOfComponents(3);
+  dPdu->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> dPdv;
+  dPdv->SetName("dPdv");
+  dPdv->SetNumberOfComponents(3);
+  dPdv->SetNumberOfTuples(n);
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    tangents->SetTuple4(i, 1.0, 0.0, 0.0, 1.0);
+    dPdu->SetTuple3(i, 1.0, 0.0, 0.0);
+    dPdv->SetTuple3(i, 0.0, 1.0, 0.0);
+  }
+  plane->GetPointData()->AddArray(tangents);
+  plane->GetPointData()->AddArray(dPdu);
+  plane->GetPointData()->AddArray(dPdv);
+  return plane;
+}
+
+// vtkTexturedSphereSource's sphere (u = longitude / 2 pi, v = latitude from the south
+// pole / pi) with analytic tangents (4-component, w = 1) and unnormalized dP/du, dP/dv.
+inline vtkSmartPointer<vtkPolyData> Sphere(double radius, int resolution)
+{
+  vtkNew<vtkTexturedSphereSource> source;
+  source->SetRadius(radius);
+  source->SetThetaResolution(2 * resolution);
+  source->SetPhiResolution(resolution);
+  source->Update();
+  auto sphere = vtkSmartPointer<vtkPolyData>::New();
+  sphere->DeepCopy(source->GetOutput());
+  const vtkIdType n = sphere->GetNumberOfPoints();
+  vtkNew<vtkFloatArray> tangents;
+  tangents->SetName("Tangents");
+  tangents->SetNumberOfComponents(4);
+  tangents->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> dPdu;
+  dPdu->SetName("dPdu");
+  dPdu->SetNumberOfComponents(3);
+  dPdu->SetNumberOfTuples(n);
+  vtkNew<vtkFloatArray> dPdv;
+  dPdv->SetName("dPdv");
+  dPdv->SetNumberOfComponents(3);
+  dPdv->SetNumberOfTuples(n);
+  vtkDataArray* tcoords = sphere->GetPointData()->GetTCoords();
+  for (vtkIdType i = 0; i < n; ++i)
+  {
+    // P = r (sin(phi) cos(theta), sin(phi) sin(theta), cos(phi)), theta = 2 pi u,
+    // phi = pi (1 - v).
+    const double* uv = tcoords->GetTuple2(i);
+    const double theta = 2.0 * vtkMath::Pi() * uv[0];
+    const double phi = vtkMath::Pi() * (1.0 - uv[1]);
+    const double su = 2.0 * vtkMath::Pi() * radius * std::sin(phi);
+    const double sv = vtkMath::Pi() * radius;
+    double du[3] = { -su * std::sin(theta), su * std::cos(theta), 0.0 };
+    double dv[3] = { -sv * std::cos(phi) * std::cos(theta), -sv * std::cos(phi) * std::sin(theta),
+      sv * std::sin(phi) };
+    dPdu->SetTuple(i, du);
+    dPdv->SetTuple(i, dv);
+    double t[3] = { -std::sin(theta), std::cos(theta), 0.0 };
+    tangents->SetTuple4(i, t[0], t[1], t[2], 1.0);
+  }
+  sphere->GetPointData()->AddArray(tangents);
+  sphere->GetPointData()->AddArray(dPdu);
+  sphere->GetPointData()->AddArray(dPdv);
+  return sphere;
+}
+}
+
+#endif
