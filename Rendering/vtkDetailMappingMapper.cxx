@@ -9,6 +9,7 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
+#include "vtkOpenGLShaderCache.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -31,6 +32,7 @@
 #include "vtkDetailMappingUniformFlowFS.h"
 
 #include <algorithm>
+#include <functional>
 #include <sstream>
 #include <vector>
 
@@ -112,59 +114,58 @@ void vtkDetailMappingMapper::WarnOnce(const std::string& text)
 }
 
 //------------------------------------------------------------------------------
-int vtkDetailMappingMapper::CheckMap(vtkImageData* image, const char* what, bool heightMap)
+std::string vtkDetailMappingMapper::CheckMap(vtkImageData* image, bool heightMap) const
 {
+  const char* what = heightMap ? "height map" : "normal map";
+  std::ostringstream problem;
+  if (!image)
+  {
+    problem << "no " << what << " is set";
+    return problem.str();
+  }
   int dims[3];
   image->GetDimensions(dims);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
-  std::ostringstream problem;
   if (!scalars || dims[0] < 1 || dims[1] < 1 || dims[2] != 1)
   {
     problem << "the " << what << " is not a 2D image with scalars";
+    return problem.str();
   }
-  else
+  const int components = scalars->GetNumberOfComponents();
+  if (heightMap && components != 1)
   {
-    const int components = scalars->GetNumberOfComponents();
-    if (heightMap && components != 1)
-    {
-      problem << "the height map has " << components << " components, it needs 1";
-    }
-    else if (!heightMap && (components < 2 || components > 4))
-    {
-      problem << "the normal map has " << components << " components, it needs 2, 3 or 4";
-    }
-    else if (!heightMap && components == 2 && this->NormalMapSpace != TANGENT_SPACE)
-    {
-      problem << "a 2-component normal map must be in tangent space";
-    }
-    else
-    {
-      return components;
-    }
+    problem << "the height map has " << components << " components, it needs 1";
   }
-  this->WarnOnce(problem.str() + ": it is ignored");
-  return 0;
+  else if (!heightMap && (components < 2 || components > 4))
+  {
+    problem << "the normal map has " << components << " components, it needs 2, 3 or 4";
+  }
+  else if (!heightMap && components == 2 && this->NormalMapSpace != TANGENT_SPACE)
+  {
+    problem << "a 2-component normal map must be in tangent space";
+  }
+  return problem.str();
 }
 
 //------------------------------------------------------------------------------
-bool vtkDetailMappingMapper::UploadMap(
+std::string vtkDetailMappingMapper::UploadMap(
   vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map)
 {
+  const std::string problem = this->CheckMap(image, heightMap);
   auto* window = vtkOpenGLRenderWindow::SafeDownCast(ren->GetRenderWindow());
-  if (!window)
+  if (!problem.empty() || !window)
   {
-    return false;
+    return problem;
   }
   if (map.Texture && map.Source == image && map.SourceTime == image->GetMTime() &&
     map.Texture->GetContext() == window && map.Texture->GetHandle())
   {
-    return true;
+    return problem;
   }
-  const char* what = heightMap ? "height map" : "normal map";
+  const std::string what = heightMap ? "height map" : "normal map";
   if (!window->GetDefaultTextureInternalFormat(VTK_FLOAT, heightMap ? 1 : 3, false, true, false))
   {
-    this->WarnOnce(std::string("this OpenGL context has no float textures for the ") + what);
-    return false;
+    return "this OpenGL context has no float textures for the " + what;
   }
 
   // Every map goes up as 32-bit float: a 16-bit height keeps all its steps, and integer
@@ -201,8 +202,7 @@ bool vtkDetailMappingMapper::UploadMap(
   map.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   if (!map.Texture->Create2DFromRaw(dims[0], dims[1], uploaded, VTK_FLOAT, texels.data()))
   {
-    this->WarnOnce(std::string("the ") + what + " could not be uploaded to the GPU");
-    return false;
+    return "the " + what + " could not be uploaded to the GPU";
   }
   map.Texture->Activate();
   glGenerateMipmap(GL_TEXTURE_2D);
@@ -212,7 +212,7 @@ bool vtkDetailMappingMapper::UploadMap(
   map.Components = uploaded;
   map.Range[0] = range[0];
   map.Range[1] = range[1];
-  return true;
+  return problem;
 }
 
 //------------------------------------------------------------------------------
@@ -233,19 +233,22 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
   bool normal = false;
   if (technique != NONE)
   {
-    height = this->HeightMap && this->CheckMap(this->HeightMap, "height map", true) &&
+    // Either map may serve a fallback, so both are checked (and uploaded when changed).
+    const std::string heightProblem =
       this->UploadMap(ren, this->HeightMap, true, this->HeightTexture);
-    normal = this->NormalMap && this->CheckMap(this->NormalMap, "normal map", false) &&
+    const std::string normalProblem =
       this->UploadMap(ren, this->NormalMap, false, this->NormalTexture);
+    height = heightProblem.empty();
+    normal = normalProblem.empty();
     const bool relief = height && this->HeightScale != 0.0;
     std::string problem;
     if (technique == NORMAL_MAP && !normal)
     {
-      problem = "no usable normal map is set";
+      problem = normalProblem;
     }
     else if (UsesHeight(technique) && !height)
     {
-      problem = "no usable height map is set";
+      problem = heightProblem;
     }
     else if (UsesHeight(technique) && !relief)
     {
@@ -258,6 +261,10 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
                                                             : NONE;
       this->WarnOnce(name + ": " + problem + ": rendering with " + GetTechniqueAsString(fallback));
       technique = fallback;
+    }
+    else if (technique >= PARALLAX && this->NormalMap && !normal)
+    {
+      this->WarnOnce(name + ": " + normalProblem + ": shading with the height map's normals");
     }
     if (UsesHeight(technique) && this->HeightScale < 0.0)
     {
@@ -451,17 +458,38 @@ void vtkDetailMappingMapper::UpdateShaders(
   this->CurrentHelper = &cellBO;
   this->Superclass::UpdateShaders(cellBO, ren, act);
   this->CurrentHelper = nullptr;
-  if (!cellBO.Program && this->Injected[&cellBO])
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::BuildShaders(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::BuildShaders(shaders, ren, act);
+  if (!this->Injected[this->CurrentHelper])
   {
-    const std::string text = std::string("the shaders for technique ") +
-      GetTechniqueAsString(this->State.Technique) +
-      " did not build; VTK's shader log above lists their source (which names the technique) "
-      "and the compiler's messages";
-    if (this->Warned.insert(text).second)
-    {
-      vtkErrorMacro(<< text);
-    }
+    return;
   }
+  // VTK 9.1 dereferences a null program when shaders fail to build, so they are readied
+  // here first (the shader cache keeps the program for the superclass). On failure VTK has
+  // logged the source, which begins with the technique's name; the actor is then drawn
+  // with VTK's plain shaders, and these sources are not tried again.
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  if (window->GetShaderCache()->ReadyShaderProgram(shaders))
+  {
+    return;
+  }
+  this->FailedShaders.insert(this->InjectedHash);
+  this->Injected[this->CurrentHelper] = false;
+  const std::string text = std::string("the shaders for technique ") +
+    GetTechniqueAsString(this->State.Technique) +
+    " did not compile (VTK's shader log above shows their source, which begins with "
+    "\"// vtkDetailMappingMapper technique: " +
+    GetTechniqueAsString(this->State.Technique) + "\"): rendering with None";
+  if (this->Warned.insert(text).second)
+  {
+    vtkErrorMacro(<< text);
+  }
+  this->Superclass::BuildShaders(shaders, ren, act);
 }
 
 //------------------------------------------------------------------------------
@@ -535,6 +563,11 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
       (overrideTCoord ? "  tcoordVCVSOutput = dmTCoordVSOutput;\n" : ""));
   Substitute(fs, "//VTK::Normal::Impl", vtkDetailMappingImplFS);
 
+  this->InjectedHash = std::hash<std::string>()(vs + fs);
+  if (this->FailedShaders.count(this->InjectedHash))
+  {
+    return;
+  }
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
   injected = true;
@@ -545,7 +578,11 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
-  if (!cellBO.Program || !this->Injected[&cellBO])
+  if (this->IsSurface(&cellBO))
+  {
+    this->RenderedTechnique = this->Injected[&cellBO] ? this->State.Technique : NONE;
+  }
+  if (!this->Injected[&cellBO])
   {
     return;
   }

@@ -208,6 +208,8 @@ protected:
   bool GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act) override;
   void UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
   bool GetNeedToRebuildShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void BuildShaders(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
@@ -254,8 +256,9 @@ private:
   };
 
   void ResolveRenderState(vtkRenderer* ren);
-  int CheckMap(vtkImageData* image, const char* what, bool heightMap);
-  bool UploadMap(vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map);
+  // Each returns what is wrong with the map ("" when it is usable).
+  std::string CheckMap(vtkImageData* image, bool heightMap) const;
+  std::string UploadMap(vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map);
   void WarnOnce(const std::string& text);
   std::string BufferKey() const;
   std::string ShaderKey() const;
@@ -266,6 +269,8 @@ private:
   MapTexture HeightTexture;
   MapTexture NormalTexture;
   std::set<std::string> Warned;
+  std::set<std::size_t> FailedShaders;
+  std::size_t InjectedHash = 0;
   std::string LastBufferKey;
   std::map<const vtkOpenGLHelper*, std::string> ShaderKeys;
   std::map<const vtkOpenGLHelper*, bool> Injected;

@@ -4,7 +4,8 @@
 set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
-  TestOIIOImageBadInput)
+  TestOIIOImageBadInput
+  TestDetailMappingFallbacks)
 set(detailmapping_image_tests
   TestDetailMappingTechniques)
 

@@ -1,0 +1,264 @@
+// Missing and bad input to vtkDetailMappingMapper: each case warns once, names what is
+// wrong, renders the best technique still possible (GetRenderedTechnique), and gives a lit
+// image, never a black one. A shader that does not compile gives an error naming the
+// technique, and VTK's shader log names it too.
+#include "DetailMappingSceneUtilities.h"
+#include "DetailMappingTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDetailMappingMapper.h"
+#include "vtkNew.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkShaderProperty.h"
+#include "vtkStringOutputWindow.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <functional>
+
+namespace
+{
+using Technique = vtkDetailMappingMapper::TechniqueType;
+
+// One window for every case: Xvfb runs out of connections for a window per case.
+vtkRenderWindow* Window()
+{
+  static vtkNew<vtkRenderWindow> window;
+  return window;
+}
+
+struct Scene
+{
+  vtkRenderWindow* Window = ::Window();
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkActor> Actor;
+  vtkNew<vtkDetailMappingMapper> Mapper;
+  vtkNew<dmtest::MessageCatcher> Messages;
+
+  Scene(vtkPolyData* mesh)
+  {
+    this->Window->SetSize(48, 48);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->AddActor(this->Actor);
+    this->Actor->SetMapper(this->Mapper);
+    this->Mapper->SetInputData(mesh);
+    this->Messages->Watch(this->Mapper);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetPosition(0.0, -1.2, 1.2);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    this->Renderer->ResetCamera();
+  }
+  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
+
+  // The mean brightness (0..255) of the window's pixels.
+  double Render()
+  {
+    this->Window->Render();
+    vtkNew<vtkUnsignedCharArray> pixels;
+    this->Window->GetPixelData(0, 0, 47, 47, 1, pixels);
+    double sum = 0.0;
+    for (vtkIdType i = 0; i < pixels->GetNumberOfValues(); ++i)
+    {
+      sum += pixels->GetValue(i);
+    }
+    return sum / pixels->GetNumberOfValues();
+  }
+};
+}
+
+int TestDetailMappingFallbacks(int, char*[])
+{
+  dmtest::Checker check;
+  dmscene::Bricks bricks;
+  auto height = dmscene::HeightMap(bricks, 64);
+  auto normal = dmscene::NormalMap(bricks, 64, 0.05, 1.0, 1.0);
+  auto plane = dmscene::Plane(1);
+
+  // One case: a mesh, a configuration, the technique that must render, and the words the
+  // single warning must contain (none: no warning at all).
+  auto run = [&](const std::string& what, vtkPolyData* mesh,
+               const std::function<void(vtkDetailMappingMapper*)>& configure, int expected,
+               const std::vector<std::string>& words) {
+    Scene scene(mesh);
+    scene.Mapper->SetHeightMap(height);
+    scene.Mapper->SetNormalMap(normal);
+    scene.Mapper->SetHeightScale(0.05);
+    configure(scene.Mapper);
+    const double first = scene.Render();
+    const double second = scene.Render();
+    check(scene.Mapper->GetRenderedTechnique() == expected,
+      what + ": renders " + vtkDetailMappingMapper::GetTechniqueAsString(expected) + ", got " +
+        vtkDetailMappingMapper::GetTechniqueAsString(scene.Mapper->GetRenderedTechnique()));
+    check(scene.Messages->Errors.empty(), what + ": no errors");
+    if (words.empty())
+    {
+      check(scene.Messages->Warnings.empty(), what + ": no warning");
+    }
+    else
+    {
+      check(scene.Messages->Warnings.size() == 1, what + ": one warning over two renders, got " +
+          std::to_string(scene.Messages->Warnings.size()));
+      check(scene.Messages->WarningMentions(words), what + ": the warning says what is wrong");
+    }
+    for (const auto& text : scene.Messages->Warnings)
+    {
+      std::cout << what << ": " << text << "\n";
+    }
+    for (const auto& text : scene.Messages->Errors)
+    {
+      std::cout << what << ": error: " << text << "\n";
+    }
+    check(first > 20.0 && std::abs(first - second) < 1e-9,
+      what + ": a lit image, the same twice (mean " + std::to_string(first) + ")");
+  };
+
+  auto without = [&](const char* array, bool tcoords) {
+    auto mesh = vtkSmartPointer<vtkPolyData>::New();
+    mesh->DeepCopy(plane);
+    if (array)
+    {
+      mesh->GetPointData()->RemoveArray(array);
+    }
+    if (tcoords)
+    {
+      mesh->GetPointData()->SetTCoords(nullptr);
+    }
+    return mesh;
+  };
+  auto image = [](int components) {
+    auto map = vtkSmartPointer<vtkImageData>::New();
+    map->SetDimensions(8, 8, 1);
+    map->AllocateScalars(VTK_UNSIGNED_CHAR, components);
+    map->GetPointData()->GetScalars()->Fill(128);
+    return map;
+  };
+
+  run("all inputs", plane, [](vtkDetailMappingMapper* m) { m->SetTechniqueToParallaxOcclusion(); },
+    Technique::PARALLAX_OCCLUSION, {});
+  run("no tangents", without("Tangents", false),
+    [](vtkDetailMappingMapper* m) { m->SetTechniqueToRelief(); }, Technique::RELIEF,
+    { "Relief", "tangents", "Tangents", "screen-space" });
+  run("3-component tangents", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToNormalMap();
+      m->SetTangentsArrayName("dPdu");
+    },
+    Technique::NORMAL_MAP, { "NormalMap", "3 components" });
+  run("object space needs no tangents", without("Tangents", false),
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToNormalMap();
+      m->SetNormalMapSpaceToObject();
+    },
+    Technique::NORMAL_MAP, {});
+  run("no texture coordinates", without(nullptr, true),
+    [](vtkDetailMappingMapper* m) { m->SetTechniqueToBump(); }, Technique::NONE,
+    { "Bump", "texture coordinates" });
+  run("no height map, a normal map", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToParallax();
+      m->SetHeightMap(nullptr);
+    },
+    Technique::NORMAL_MAP, { "Parallax", "height map", "NormalMap" });
+  run("no maps at all", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToSteepParallax();
+      m->SetHeightMap(nullptr);
+      m->SetNormalMap(nullptr);
+    },
+    Technique::NONE, { "SteepParallax", "height map", "None" });
+  run("no normal map", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToNormalMap();
+      m->SetNormalMap(nullptr);
+    },
+    Technique::BUMP, { "NormalMap", "normal map", "Bump" });
+  run("3-component height map", plane,
+    [&](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToBump();
+      m->SetHeightMap(image(3));
+      m->SetNormalMap(nullptr);
+    },
+    Technique::NONE, { "Bump", "height map has 3 components", "None" });
+  run("1-component normal map", plane,
+    [&](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToNormalMap();
+      m->SetNormalMap(image(1));
+    },
+    Technique::BUMP, { "NormalMap", "normal map has 1 components", "Bump" });
+  run("2-component normal map", plane,
+    [&](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToNormalMap();
+      m->SetNormalMap(image(2));
+    },
+    Technique::NORMAL_MAP, {});
+  run("HeightScale 0", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToRelief();
+      m->SetNormalMap(nullptr);
+      m->SetHeightScale(0.0);
+    },
+    Technique::NONE, { "Relief", "HeightScale is 0" });
+  run("negative HeightScale", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToParallaxOcclusion();
+      m->SetHeightScale(-0.05);
+    },
+    Technique::PARALLAX_OCCLUSION, { "HeightScale is negative" });
+  run("MaxSteps < MinSteps", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToParallaxOcclusion();
+      m->SetMinSteps(16);
+      m->SetMaxSteps(4);
+    },
+    Technique::PARALLAX_OCCLUSION, { "MaxSteps 4", "MinSteps 16" });
+  run("absurd MaxSteps", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToSteepParallax();
+      m->SetMaxSteps(1000000);
+    },
+    Technique::STEEP_PARALLAX, { "MaxSteps 1000000", "clamped" });
+
+  // An unlit actor has no normal to perturb: warned, drawn in its colour.
+  {
+    Scene scene(plane);
+    scene.Mapper->SetTechniqueToBump();
+    scene.Mapper->SetHeightMap(height);
+    scene.Actor->GetProperty()->LightingOff();
+    const double mean = scene.Render();
+    scene.Render();
+    check(scene.Messages->Warnings.size() == 1 &&
+        scene.Messages->WarningMentions({ "Bump", "no lit surface normal" }),
+      "unlit actor: one warning");
+    check(mean > 20.0, "unlit actor: drawn");
+  }
+
+  // A detail shader that fails to compile (here because a user replacement clashes with
+  // one of its names): an error that names the technique and holds VTK's shader log,
+  // plain shading, no crash.
+  {
+    vtkNew<vtkStringOutputWindow> log;
+    vtkSmartPointer<vtkOutputWindow> previous = vtkOutputWindow::GetInstance();
+    vtkOutputWindow::SetInstance(log);
+    Scene scene(plane);
+    scene.Mapper->SetTechniqueToRelief();
+    scene.Mapper->SetHeightMap(height);
+    scene.Actor->GetShaderProperty()->AddFragmentShaderReplacement(
+      "//VTK::Normal::Dec", true, "//VTK::Normal::Dec\n#define dmBuildFrame 1\n", false);
+    const double mean = scene.Render();
+    scene.Render();
+    vtkOutputWindow::SetInstance(previous);
+    check(scene.Messages->Errors.size() == 1 &&
+        scene.Messages->ErrorMentions({ "technique Relief", "did not compile" }),
+      "compile error: one error naming the technique");
+    const std::string text = log->GetOutput();
+    check(text.find("// vtkDetailMappingMapper technique: Relief") != std::string::npos &&
+        text.find("error") != std::string::npos,
+      "compile error: VTK's shader log shows the source with the technique's name");
+    check(scene.Mapper->GetRenderedTechnique() == Technique::NONE, "compile error: renders None");
+    check(mean > 20.0, "compile error: still drawn");
+  }
+  return check.Result();
+}
