@@ -32,6 +32,7 @@
 #include "vtkDetailMappingUniformFlowFS.h"
 
 #include <algorithm>
+#include <cmath>
 #include <functional>
 #include <sstream>
 #include <vector>
@@ -67,11 +68,6 @@ void ToColumnMajor(const double m[3][3], float out[9])
       out[c * 3 + r] = static_cast<float>(m[r][c]);
     }
   }
-}
-
-bool Substitute(std::string& source, const char* tag, const std::string& text)
-{
-  return vtkShaderProgram::Substitute(source, tag, std::string(tag) + "\n" + text, false);
 }
 }
 
@@ -511,21 +507,42 @@ bool vtkDetailMappingMapper::GetNeedToRebuildShaders(
 void vtkDetailMappingMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
-  this->Superclass::ReplaceShaderValues(shaders, ren, act);
   bool& injected = this->Injected[this->CurrentHelper];
   injected = false;
-  if (this->State.Technique == NONE || !this->IsSurface(this->CurrentHelper))
+  const bool wanted = this->State.Technique != NONE && this->IsSurface(this->CurrentHelper);
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  if (wanted)
+  {
+    // Our own tags go into the templates first: VTK consumes some of its tags (flat
+    // shading replaces //VTK::Normal::Impl), and the detail must be in place after VTK's
+    // normal and before its lighting.
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl", "//VTK::DetailMapping::Impl\n  //VTK::Normal::Impl", false);
+    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
+    vtkShaderProgram::Substitute(fs, "//VTK::UniformFlow::Impl", "//VTK::UniformFlow::Impl\n  //VTK::DetailMapping::UniformFlow", false);
+    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", "//VTK::DetailMapping::Impl\n  //VTK::Light::Impl", false);
+    shaders[vtkShader::Vertex]->SetSource(vs);
+    shaders[vtkShader::Fragment]->SetSource(fs);
+  }
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+  if (!wanted)
   {
     return;
   }
-  std::string vs = shaders[vtkShader::Vertex]->GetSource();
-  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  vs = shaders[vtkShader::Vertex]->GetSource();
+  fs = shaders[vtkShader::Fragment]->GetSource();
   const bool geometryShader =
     shaders[vtkShader::Geometry] && !shaders[vtkShader::Geometry]->GetSource().empty();
   const bool lit = fs.find("vec3 normalVCVSOutput") != std::string::npos &&
     fs.find("vec4 vertexVC") != std::string::npos;
-  if (geometryShader || !lit || vs.find("//VTK::Normal::Dec") == std::string::npos ||
-    vs.find("//VTK::Normal::Impl") == std::string::npos)
+  bool tagged = true;
+  for (const char* tag : { "//VTK::DetailMapping::Dec", "//VTK::DetailMapping::Impl" })
+  {
+    tagged = tagged && vs.find(tag) != std::string::npos && fs.find(tag) != std::string::npos;
+  }
+  tagged = tagged && fs.find("//VTK::DetailMapping::UniformFlow") != std::string::npos;
+  if (geometryShader || !lit || !tagged)
   {
     this->WarnOnce(std::string(GetTechniqueAsString(this->State.Technique)) +
       ": this actor's shaders have no lit surface normal to perturb (lighting off, or "
@@ -546,8 +563,8 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   }
 
   const std::string defines = this->ShaderDefines(overrideTCoord);
-  Substitute(vs, "//VTK::Normal::Dec", defines + vtkDetailMappingDecVS);
-  Substitute(vs, "//VTK::Normal::Impl", vtkDetailMappingImplVS);
+  vtkShaderProgram::Substitute(vs, "//VTK::DetailMapping::Dec", defines + vtkDetailMappingDecVS);
+  vtkShaderProgram::Substitute(vs, "//VTK::DetailMapping::Impl", vtkDetailMappingImplVS);
 
   const int technique = this->State.Technique;
   const char* offset = technique == PARALLAX || technique == PARALLAX_OFFSET_LIMITED
@@ -556,12 +573,12 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
                          : vtkDetailMappingNoOffsetFS;
   const char* normal =
     this->State.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
-  Substitute(fs, "//VTK::Normal::Dec",
+  vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Dec",
     defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal);
-  Substitute(fs, "//VTK::UniformFlow::Impl",
+  vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::UniformFlow",
     std::string(vtkDetailMappingUniformFlowFS) +
       (overrideTCoord ? "  tcoordVCVSOutput = dmTCoordVSOutput;\n" : ""));
-  Substitute(fs, "//VTK::Normal::Impl", vtkDetailMappingImplFS);
+  vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Impl", vtkDetailMappingImplFS);
 
   this->InjectedHash = std::hash<std::string>()(vs + fs);
   if (this->FailedShaders.count(this->InjectedHash))
@@ -626,7 +643,18 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
     program->SetUniformi("heightTex", height->GetTextureUnit());
     const float texel[2] = { 1.0f / height->GetWidth(), 1.0f / height->GetHeight() };
     program->SetUniform2f("dmHeightTexelSize", texel);
-    program->SetUniformf("dmHeightScale", static_cast<float>(this->HeightScale));
+    // Heights are in the mesh's units: the actor's scale (its mean, exact when uniform)
+    // applies to them as to the mesh.
+    double actor[3][3];
+    for (int r = 0; r < 3; ++r)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        actor[r][c] = model->GetElement(r, c);
+      }
+    }
+    const double actorScale = std::cbrt(std::abs(vtkMath::Determinant3x3(actor)));
+    program->SetUniformf("dmHeightScale", static_cast<float>(this->HeightScale * actorScale));
     program->SetUniformf("dmMidLevel", static_cast<float>(this->MidLevel));
     const float range[2] = { static_cast<float>(this->HeightTexture.Range[0]),
       static_cast<float>(this->HeightTexture.Range[1]) };

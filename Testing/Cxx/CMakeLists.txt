@@ -5,7 +5,8 @@ set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
   TestOIIOImageBadInput
-  TestDetailMappingFallbacks)
+  TestDetailMappingFallbacks
+  TestDetailMappingConsistency)
 set(detailmapping_image_tests
   TestDetailMappingTechniques)
 

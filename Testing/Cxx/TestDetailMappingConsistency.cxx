@@ -1,0 +1,378 @@
+// vtkDetailMappingMapper gives the same picture whichever way the same surface reaches it:
+// with or without dP/du and dP/dv, with or without tangents (screen-space frames), moved by
+// the actor or by its points; it honours the MikkTSpace handedness on mirrored UVs (the
+// two halves of a mirrored plane light identically, and wrong handedness would not); it
+// follows run-time changes without stale shaders; several actors share one mapper; back
+// faces are lit.
+#include "DetailMappingSceneUtilities.h"
+#include "DetailMappingTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkCellArray.h"
+#include "vtkDetailMappingMapper.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTransform.h"
+#include "vtkTransformPolyDataFilter.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <vector>
+
+namespace
+{
+constexpr int Size = 96;
+constexpr double HeightScale = 0.05;
+
+using Pixels = std::vector<unsigned char>;
+
+// One window for every case (each window is an X connection).
+vtkRenderWindow* Window()
+{
+  static vtkNew<vtkRenderWindow> window;
+  return window;
+}
+
+struct Scene
+{
+  vtkRenderWindow* Window = ::Window();
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<dmtest::MessageCatcher> Messages;
+
+  Scene()
+  {
+    this->Window->SetSize(Size, Size);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(false);
+    light->SetPosition(-0.6, 0.8, 0.5);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    this->Renderer->AddLight(light);
+    this->View(0.0, -1.1, 1.3);
+  }
+  ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
+
+  void View(double x, double y, double z)
+  {
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(x, y, z);
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(40.0);
+    this->Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+  }
+
+  vtkSmartPointer<vtkActor> Add(vtkDetailMappingMapper* mapper)
+  {
+    auto actor = vtkSmartPointer<vtkActor>::New();
+    actor->SetMapper(mapper);
+    actor->GetProperty()->SetColor(0.9, 0.7, 0.5);
+    this->Renderer->AddActor(actor);
+    this->Messages->Watch(mapper);
+    return actor;
+  }
+
+  Pixels Render()
+  {
+    this->Window->Render();
+    vtkNew<vtkUnsignedCharArray> pixels;
+    this->Window->GetPixelData(0, 0, Size - 1, Size - 1, 1, pixels);
+    return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Size * Size);
+  }
+};
+
+double Difference(const Pixels& a, const Pixels& b)
+{
+  double sum = 0.0;
+  for (size_t i = 0; i < a.size(); ++i)
+  {
+    sum += std::abs(a[i] - b[i]);
+  }
+  return sum / a.size();
+}
+
+double Mean(const Pixels& a)
+{
+  double sum = 0.0;
+  for (unsigned char value : a)
+  {
+    sum += value;
+  }
+  return sum / a.size();
+}
+
+// Left against mirrored right half, per channel.
+double MirrorDifference(const Pixels& a)
+{
+  double sum = 0.0;
+  for (int y = 0; y < Size; ++y)
+  {
+    for (int x = 0; x < Size / 2; ++x)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        sum += std::abs(a[3 * (y * Size + x) + c] - a[3 * (y * Size + Size - 1 - x) + c]);
+      }
+    }
+  }
+  return sum / (3.0 * Size * Size / 2);
+}
+
+vtkSmartPointer<vtkDetailMappingMapper> MakeMapper(vtkPolyData* mesh, vtkImageData* height,
+  vtkImageData* normal, int technique, double scale = HeightScale)
+{
+  auto mapper = vtkSmartPointer<vtkDetailMappingMapper>::New();
+  mapper->SetInputData(mesh);
+  mapper->SetHeightMap(height);
+  mapper->SetNormalMap(normal);
+  mapper->SetTechnique(technique);
+  mapper->SetHeightScale(scale);
+  return mapper;
+}
+
+vtkSmartPointer<vtkPolyData> Without(vtkPolyData* mesh, const std::vector<const char*>& arrays)
+{
+  auto copy = vtkSmartPointer<vtkPolyData>::New();
+  copy->DeepCopy(mesh);
+  for (const char* name : arrays)
+  {
+    copy->GetPointData()->RemoveArray(name);
+  }
+  return copy;
+}
+
+// A unit square whose right half (u = 2x) mirrors its left half (u = -2x): the halves have
+// their own points, the left one tangent (-1, 0, 0, leftW).
+vtkSmartPointer<vtkPolyData> MirroredPlane(double leftW)
+{
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  vtkNew<vtkCellArray> quads;
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> tangents;
+  tangents->SetName("Tangents");
+  tangents->SetNumberOfComponents(4);
+  for (int half = 0; half < 2; ++half)
+  {
+    const double side = half == 0 ? -1.0 : 1.0;
+    const vtkIdType first = points->GetNumberOfPoints();
+    const double corners[4][2] = { { 0, 0 }, { 0.5, 0 }, { 0.5, 1 }, { 0, 1 } };
+    for (const auto& corner : corners)
+    {
+      points->InsertNextPoint(side * corner[0], corner[1] - 0.5, 0.0);
+      tcoords->InsertNextTuple2(2.0 * corner[0], corner[1]);
+      normals->InsertNextTuple3(0.0, 0.0, 1.0);
+      tangents->InsertNextTuple4(side, 0.0, 0.0, half == 0 ? leftW : 1.0);
+    }
+    // counter-clockwise seen from +z on both halves
+    const vtkIdType quad[4] = { first, first + (half ? 1 : 3), first + 2, first + (half ? 3 : 1) };
+    quads->InsertNextCell(4, quad);
+  }
+  mesh->SetPoints(points);
+  mesh->SetPolys(quads);
+  mesh->GetPointData()->SetTCoords(tcoords);
+  mesh->GetPointData()->SetNormals(normals);
+  mesh->GetPointData()->AddArray(tangents);
+  return mesh;
+}
+}
+
+int TestDetailMappingConsistency(int, char*[])
+{
+  dmtest::Checker check;
+  dmscene::Bricks bricks;
+  auto height = dmscene::HeightMap(bricks, 128);
+  auto normal = dmscene::NormalMap(bricks, 128, HeightScale, 1.0, 1.0);
+  auto plane = dmscene::Plane(2);
+
+  // The same frames, three ways.
+  {
+    Pixels images[3];
+    const std::vector<std::vector<const char*>> removed = { {}, { "dPdu", "dPdv" },
+      { "dPdu", "dPdv", "Tangents" } };
+    for (int i = 0; i < 3; ++i)
+    {
+      Scene scene;
+      auto mesh = Without(plane, removed[i]);
+      auto mapper = MakeMapper(mesh, height, nullptr, vtkDetailMappingMapper::RELIEF);
+      scene.Add(mapper);
+      images[i] = scene.Render();
+      check(mapper->GetRenderedTechnique() == vtkDetailMappingMapper::RELIEF, "frames: Relief");
+    }
+    const double noDerivatives = Difference(images[0], images[1]);
+    const double noTangents = Difference(images[0], images[2]);
+    std::cout << "without dPdu/dPdv: " << noDerivatives << ", without tangents: " << noTangents
+              << "\n";
+    check(Mean(images[0]) > 15.0, "frames: lit");
+    check(noDerivatives < 1.0, "frames: screen-space dP/du, dP/dv match the arrays");
+    check(noTangents < 1.0, "frames: screen-space tangents match the arrays on a plane");
+  }
+
+  // The actor's transform (rotation, uniform scale 2, translation) against the same
+  // transform applied to the points, normals, tangents and derivatives, and HeightScale.
+  {
+    vtkNew<vtkTransform> transform;
+    transform->Translate(0.1, -0.05, 0.02);
+    transform->RotateZ(35.0);
+    transform->RotateX(-20.0);
+    transform->Scale(0.6, 0.6, 0.6);
+    // The third image forgets to scale HeightScale with the points: it must differ.
+    Pixels images[3];
+    for (int i = 0; i < 3; ++i)
+    {
+      Scene scene;
+      vtkSmartPointer<vtkDetailMappingMapper> mapper;
+      vtkNew<vtkTransformPolyDataFilter> moved;
+      if (i == 0)
+      {
+        mapper = MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
+        scene.Add(mapper)->SetUserTransform(transform);
+      }
+      else
+      {
+        moved->SetInputData(plane);
+        moved->SetTransform(transform);
+        moved->Update();
+        auto mesh = vtkSmartPointer<vtkPolyData>::New();
+        mesh->DeepCopy(moved->GetOutput());
+        // vtkTransformPolyDataFilter moves points and normals: move the frame arrays.
+        for (const char* name : { "Tangents", "dPdu", "dPdv" })
+        {
+          vtkDataArray* vectors = mesh->GetPointData()->GetArray(name);
+          for (vtkIdType p = 0; p < vectors->GetNumberOfTuples(); ++p)
+          {
+            double v[4];
+            vectors->GetTuple(p, v);
+            double w[3];
+            transform->TransformVector(v, w);
+            if (vectors->GetNumberOfComponents() == 4)
+            {
+              vtkMath::Normalize(w);
+            }
+            vectors->SetComponent(p, 0, w[0]);
+            vectors->SetComponent(p, 1, w[1]);
+            vectors->SetComponent(p, 2, w[2]);
+          }
+        }
+        mapper = MakeMapper(mesh, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION,
+          (i == 1 ? 0.6 : 1.0) * HeightScale);
+        scene.Add(mapper);
+      }
+      images[i] = scene.Render();
+    }
+    const double difference = Difference(images[0], images[1]);
+    const double unscaled = Difference(images[0], images[2]);
+    std::cout << "actor transform against moved points: " << difference
+              << ", with HeightScale left unscaled: " << unscaled << "\n";
+    check(Mean(images[0]) > 10.0, "transform: lit");
+    check(difference < 1.0, "transform: the actor's transform acts like moving the points");
+    check(unscaled > 4.0 * (difference + 0.1), "transform: the comparison sees the height");
+  }
+
+  // Mirrored UVs: from straight above, with a light in the symmetry plane, both halves must
+  // light identically. With the left half's handedness wrong they must not (the check can
+  // fail).
+  {
+    auto mirroredNormal = dmscene::NormalMap(bricks, 128, HeightScale, 0.5, 1.0);
+    double mirror[2];
+    for (int i = 0; i < 2; ++i)
+    {
+      Scene scene;
+      scene.Renderer->RemoveAllLights();
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToSceneLight();
+      light->SetPositional(false);
+      light->SetPosition(0.0, 1.0, 0.6);
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+      scene.Renderer->AddLight(light);
+      vtkCamera* camera = scene.Renderer->GetActiveCamera();
+      camera->SetPosition(0.0, 0.0, 3.0);
+      camera->SetViewUp(0.0, 1.0, 0.0);
+      camera->ParallelProjectionOn();
+      camera->SetParallelScale(0.5);
+      scene.Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+      auto mesh = MirroredPlane(i == 0 ? -1.0 : 1.0);
+      auto mapper = MakeMapper(mesh, nullptr, mirroredNormal, vtkDetailMappingMapper::NORMAL_MAP);
+      scene.Add(mapper);
+      mirror[i] = MirrorDifference(scene.Render());
+    }
+    std::cout << "mirror difference: MikkTSpace handedness " << mirror[0] << ", ignored "
+              << mirror[1] << "\n";
+    check(mirror[0] < 1.0, "mirrored UVs: both halves light identically");
+    check(mirror[1] > 4.0 * (mirror[0] + 0.5), "mirrored UVs: wrong handedness would show");
+  }
+
+  // Run-time changes: technique, property and HeightScale, on one mapper; two actors
+  // sharing it.
+  {
+    Scene scene;
+    auto mapper = MakeMapper(plane, height, normal, vtkDetailMappingMapper::NONE);
+    vtkSmartPointer<vtkActor> actor = scene.Add(mapper);
+    const Pixels none = scene.Render();
+    mapper->SetTechniqueToParallaxOcclusion();
+    const Pixels pom = scene.Render();
+    check(Difference(none, pom) > 3.0, "run time: switching the technique changes the image");
+    mapper->SetHeightScale(2.0 * HeightScale);
+    const Pixels deeper = scene.Render();
+    check(Difference(pom, deeper) > 1.0, "run time: HeightScale changes the image");
+    actor->GetProperty()->SetInterpolationToFlat();
+    const Pixels flat = scene.Render();
+    check(Difference(deeper, flat) < 1e-9, "run time: flat interpolation keeps the detail");
+
+    actor->GetProperty()->SetColor(0.3, 0.7, 0.9);
+    const Pixels blue = scene.Render();
+    check(Difference(flat, blue) > 3.0 && mapper->GetRenderedTechnique() ==
+        vtkDetailMappingMapper::PARALLAX_OCCLUSION,
+      "run time: a property change is followed");
+    mapper->SetTechniqueToNone();
+    mapper->SetHeightScale(HeightScale);
+    actor->GetProperty()->SetColor(0.9, 0.7, 0.5);
+    actor->GetProperty()->SetInterpolationToPhong();
+    check(Difference(none, scene.Render()) < 1e-9, "run time: back to the first image");
+
+    // A second actor beside the first, sharing the mapper: the first one's pixels stay.
+    mapper->SetTechniqueToRelief();
+    const Pixels one = scene.Render();
+    vtkSmartPointer<vtkActor> second = scene.Add(mapper);
+    second->SetPosition(5.0, 0.0, 0.0);
+    const Pixels two = scene.Render();
+    check(Difference(one, two) < 1e-9, "shared mapper: the first actor is unchanged");
+    second->SetPosition(0.0, 0.0, 0.0);
+    actor->SetPosition(5.0, 0.0, 0.0);
+    check(Difference(one, scene.Render()) < 1e-9, "shared mapper: the second draws the same");
+  }
+
+  // Back faces: seen from below, the relief is lit and is not plain shading.
+  {
+    Pixels images[2];
+    for (int i = 0; i < 2; ++i)
+    {
+      Scene scene;
+      scene.View(0.0, -1.1, -1.3);
+      scene.Renderer->RemoveAllLights();
+      vtkNew<vtkLight> light;
+      light->SetLightTypeToSceneLight();
+      light->SetPositional(false);
+      light->SetPosition(-0.6, -0.8, -0.5);
+      light->SetFocalPoint(0.0, 0.0, 0.0);
+      scene.Renderer->AddLight(light);
+      scene.Add(MakeMapper(plane, height, nullptr,
+        i == 0 ? vtkDetailMappingMapper::NONE : vtkDetailMappingMapper::BUMP));
+      images[i] = scene.Render();
+    }
+    std::cout << "back face: mean " << Mean(images[1]) << ", against None "
+              << Difference(images[0], images[1]) << "\n";
+    check(Mean(images[1]) > 20.0, "back faces: lit");
+    check(Difference(images[0], images[1]) > 3.0, "back faces: the bump shows");
+  }
+  return check.Result();
+}
+
