@@ -6,7 +6,8 @@ set(detailmapping_unit_tests
   TestOIIOImageOrientation
   TestOIIOImageBadInput
   TestDetailMappingFallbacks
-  TestDetailMappingConsistency)
+  TestDetailMappingConsistency
+  TestDetailMappingFidelity)
 set(detailmapping_image_tests
   TestDetailMappingTechniques)
 

@@ -1,0 +1,192 @@
+// Fidelity against true displacement: the brick plane displaced on the CPU (256 x 256
+// quads, analytic normals) is the truth; each technique renders the flat plane with the same
+// height map, HeightScale and MidLevel. PSNR over the object's pixels at 0, 45 and 70
+// degrees from the normal. The lecture's ordering must hold at the oblique views: Relief
+// and POM closer to the truth than Parallax, which is closer than NormalMap; Relief and POM
+// stay above a floor at 45 degrees; Bump and a normal map made from the same heights give
+// nearly the same image. Each image is also written to the -T folder for inspection.
+#include "DetailMappingSceneUtilities.h"
+#include "DetailMappingTestUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDetailMappingMapper.h"
+#include "vtkLight.h"
+#include "vtkPNGWriter.h"
+#include "vtkNew.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkUnsignedCharArray.h"
+#include "vtkWindowToImageFilter.h"
+
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace
+{
+constexpr int Size = 160;
+constexpr double HeightScale = 0.06;
+constexpr double Background = 0.0;
+
+using Pixels = std::vector<unsigned char>;
+
+// PSNR (dB) of `image` against `truth` over the pixels where both show the object (the
+// silhouettes, which no technique but displacement moves, are left out).
+double PSNR(const Pixels& truth, const Pixels& image)
+{
+  double sum = 0.0;
+  long count = 0;
+  for (size_t p = 0; p < truth.size(); p += 3)
+  {
+    const bool object = truth[p] + truth[p + 1] + truth[p + 2] > 0 &&
+      image[p] + image[p + 1] + image[p + 2] > 0;
+    if (object)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double d = static_cast<double>(truth[p + c]) - image[p + c];
+        sum += d * d;
+      }
+      ++count;
+    }
+  }
+  const double mse = sum / (3.0 * std::max(count, 1L));
+  return 10.0 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
+}
+}
+
+int TestDetailMappingFidelity(int argc, char* argv[])
+{
+  dmtest::Checker check;
+  dmscene::Bricks bricks;
+  auto height = dmscene::HeightMap(bricks, 256);
+  auto normal = dmscene::NormalMap(bricks, 256, HeightScale, 1.0, 1.0);
+  auto plane = dmscene::Plane(1);
+  auto truth = dmscene::Plane(256, &bricks, HeightScale);
+
+  vtkNew<vtkRenderWindow> window;
+  window->SetSize(Size, Size);
+  window->SetMultiSamples(0);
+  vtkNew<vtkRenderer> renderer;
+  renderer->SetBackground(Background, Background, Background);
+  window->AddRenderer(renderer);
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(false);
+  light->SetPosition(-0.8, -0.4, 0.45);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->AddLight(light);
+  vtkNew<vtkLight> headlight;
+  headlight->SetLightTypeToHeadlight();
+  headlight->SetIntensity(0.4);
+  renderer->AddLight(headlight);
+  vtkNew<vtkDetailMappingMapper> mapper;
+  mapper->SetHeightMap(height);
+  mapper->SetHeightScale(HeightScale);
+  vtkNew<dmtest::MessageCatcher> messages;
+  messages->Watch(mapper);
+  vtkNew<vtkActor> actor;
+  actor->SetMapper(mapper);
+  actor->GetProperty()->SetColor(0.85, 0.6, 0.45);
+  actor->GetProperty()->SetSpecular(0.2);
+  actor->GetProperty()->SetSpecularPower(20.0);
+  renderer->AddActor(actor);
+
+  const std::string temp = dmtest::Argument(argc, argv, "-T");
+  auto render = [&](vtkPolyData* mesh, int technique, vtkImageData* normalMap,
+                  const std::string& name = std::string()) {
+    mapper->SetInputData(mesh);
+    mapper->SetTechnique(technique);
+    mapper->SetNormalMap(normalMap);
+    window->Render();
+    if (!name.empty() && !temp.empty())
+    {
+      vtkNew<vtkWindowToImageFilter> grab;
+      grab->SetInput(window);
+      vtkNew<vtkPNGWriter> writer;
+      writer->SetInputConnection(grab->GetOutputPort());
+      writer->SetFileName((temp + "/TestDetailMappingFidelity-" + name + ".png").c_str());
+      writer->Write();
+    }
+    vtkNew<vtkUnsignedCharArray> pixels;
+    window->GetPixelData(0, 0, Size - 1, Size - 1, 1, pixels);
+    return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Size * Size);
+  };
+
+  const int techniques[] = { vtkDetailMappingMapper::NONE, vtkDetailMappingMapper::BUMP,
+    vtkDetailMappingMapper::NORMAL_MAP, vtkDetailMappingMapper::PARALLAX,
+    vtkDetailMappingMapper::PARALLAX_OFFSET_LIMITED, vtkDetailMappingMapper::STEEP_PARALLAX,
+    vtkDetailMappingMapper::RELIEF, vtkDetailMappingMapper::PARALLAX_OCCLUSION };
+  std::printf("PSNR (dB) against true displacement\n%-22s %8s %8s %8s\n", "technique", "0 deg",
+    "45 deg", "70 deg");
+  double psnr[8][3];
+  double bumpAgainstNormalMap[3];
+  const double angles[3] = { 0.0, 45.0, 70.0 };
+  for (int a = 0; a < 3; ++a)
+  {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const double angle = vtkMath::RadiansFromDegrees(angles[a]);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
+    camera->SetViewUp(0.0, angles[a] == 0.0 ? 1.0 : 0.0, angles[a] == 0.0 ? 0.0 : 1.0);
+    camera->SetViewAngle(30.0);
+    renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+    const std::string degrees = std::to_string(static_cast<int>(angles[a]));
+    const Pixels reference =
+      render(truth, vtkDetailMappingMapper::NONE, nullptr, degrees + "-Displacement");
+    Pixels bump;
+    for (int t = 0; t < 8; ++t)
+    {
+      const int technique = techniques[t];
+      const Pixels image = render(plane, technique,
+        technique == vtkDetailMappingMapper::NORMAL_MAP ? normal.Get() : nullptr,
+        degrees + "-" + vtkDetailMappingMapper::GetTechniqueAsString(technique));
+      check(mapper->GetRenderedTechnique() == technique, "rendered as asked");
+      psnr[t][a] = PSNR(reference, image);
+      if (technique == vtkDetailMappingMapper::BUMP)
+      {
+        bump = image;
+      }
+      if (technique == vtkDetailMappingMapper::NORMAL_MAP)
+      {
+        bumpAgainstNormalMap[a] = PSNR(bump, image);
+      }
+    }
+  }
+  for (int t = 0; t < 8; ++t)
+  {
+    std::printf("%-22s %8.2f %8.2f %8.2f\n",
+      vtkDetailMappingMapper::GetTechniqueAsString(techniques[t]), psnr[t][0], psnr[t][1],
+      psnr[t][2]);
+  }
+  std::printf("%-22s %8.2f %8.2f %8.2f\n", "Bump vs NormalMap", bumpAgainstNormalMap[0],
+    bumpAgainstNormalMap[1], bumpAgainstNormalMap[2]);
+  check(messages->Warnings.empty() && messages->Errors.empty(), "no warnings");
+
+  enum
+  {
+    None = 0,
+    Bump,
+    NormalMap,
+    Parallax,
+    OffsetLimited,
+    Steep,
+    Relief,
+    Occlusion
+  };
+  for (int a = 1; a < 3; ++a)
+  {
+    const std::string at = " at " + std::to_string(static_cast<int>(angles[a])) + " degrees";
+    check(psnr[Relief][a] > psnr[Parallax][a], "Relief beats Parallax" + at);
+    check(psnr[Occlusion][a] > psnr[Parallax][a], "POM beats Parallax" + at);
+    check(psnr[Parallax][a] > psnr[NormalMap][a], "Parallax beats NormalMap" + at);
+  }
+  check(psnr[Relief][1] > 30.0 && psnr[Occlusion][1] > 30.0, "Relief and POM above 30 dB at 45");
+  for (int a = 0; a < 3; ++a)
+  {
+    check(bumpAgainstNormalMap[a] > 35.0, "Bump and NormalMap agree");
+  }
+  return check.Result();
+}
