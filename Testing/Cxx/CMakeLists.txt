@@ -9,7 +9,8 @@ set(detailmapping_unit_tests
   TestDetailMappingConsistency
   TestDetailMappingFidelity)
 set(detailmapping_image_tests
-  TestDetailMappingTechniques)
+  TestDetailMappingTechniques
+  TestDetailMappingScenes)
 
 set(test_sources)
 foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests)

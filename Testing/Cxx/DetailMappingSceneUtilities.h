@@ -168,8 +168,10 @@ inline vtkSmartPointer<vtkPolyData> Plane(
 }
 
 // vtkTexturedSphereSource's sphere (u = longitude / 2 pi, v = latitude from the south
-// pole / pi) with analytic tangents (4-component, w = 1) and unnormalized dP/du, dP/dv.
-inline vtkSmartPointer<vtkPolyData> Sphere(double radius, int resolution)
+// pole / pi, the texture repeated repeatU x repeatV times) with analytic tangents
+// (4-component, w = 1) and unnormalized dP/du, dP/dv.
+inline vtkSmartPointer<vtkPolyData> Sphere(
+  double radius, int resolution, double repeatU = 1.0, double repeatV = 1.0)
 {
   vtkNew<vtkTexturedSphereSource> source;
   source->SetRadius(radius);
@@ -201,13 +203,14 @@ inline vtkSmartPointer<vtkPolyData> Sphere(double radius, int resolution)
     const double phi = vtkMath::Pi() * (1.0 - uv[1]);
     const double su = 2.0 * vtkMath::Pi() * radius * std::sin(phi);
     const double sv = vtkMath::Pi() * radius;
-    double du[3] = { -su * std::sin(theta), su * std::cos(theta), 0.0 };
-    double dv[3] = { -sv * std::cos(phi) * std::cos(theta), -sv * std::cos(phi) * std::sin(theta),
-      sv * std::sin(phi) };
+    double du[3] = { -su * std::sin(theta) / repeatU, su * std::cos(theta) / repeatU, 0.0 };
+    double dv[3] = { -sv * std::cos(phi) * std::cos(theta) / repeatV,
+      -sv * std::cos(phi) * std::sin(theta) / repeatV, sv * std::sin(phi) / repeatV };
     dPdu->SetTuple(i, du);
     dPdv->SetTuple(i, dv);
     double t[3] = { -std::sin(theta), std::cos(theta), 0.0 };
     tangents->SetTuple4(i, t[0], t[1], t[2], 1.0);
+    tcoords->SetTuple2(i, repeatU * uv[0], repeatV * uv[1]);
   }
   sphere->GetPointData()->AddArray(tangents);
   sphere->GetPointData()->AddArray(dPdu);

@@ -167,7 +167,7 @@ int TestDetailMappingFidelity(int argc, char* argv[])
 
   enum
   {
-    None = 0,
+    Plain = 0,
     Bump,
     NormalMap,
     Parallax,
