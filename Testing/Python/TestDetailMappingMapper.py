@@ -1,0 +1,86 @@
+"""vtkDetailMappingMapper from Python: the class and its constants are wrapped, and it
+renders parallax-occlusion mapping on a plane with analytic tangents, falling back with a
+warning when the height map is unusable."""
+import math
+
+from vtkmodules.test import Testing
+from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkCommand, vtkFloatArray
+from vtkmodules.vtkCommonDataModel import vtkImageData
+from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderWindow, vtkRenderer
+import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
+
+from detailmapping import vtkDetailMappingMapper
+
+
+def height_map(size, components=1):
+    image = vtkImageData()
+    image.SetDimensions(size, size, 1)
+    image.AllocateScalars(VTK_FLOAT, components)
+    scalars = image.GetPointData().GetScalars()
+    for j in range(size):
+        for i in range(size):
+            h = 0.5 + 0.5 * math.sin(8 * math.pi * i / size) * math.sin(8 * math.pi * j / size)
+            for c in range(components):
+                scalars.SetComponent(j * size + i, c, h)
+    return image
+
+
+def plane():
+    source = vtkPlaneSource()
+    source.Update()
+    mesh = source.GetOutput()
+    tangents = vtkFloatArray()
+    tangents.SetName("Tangents")
+    tangents.SetNumberOfComponents(4)
+    for _ in range(mesh.GetNumberOfPoints()):
+        tangents.InsertNextTuple4(1.0, 0.0, 0.0, 1.0)
+    mesh.GetPointData().AddArray(tangents)
+    return mesh
+
+
+class TestDetailMappingMapper(Testing.vtkTest):
+    def render(self, mapper):
+        warnings = []
+        mapper.AddObserver(vtkCommand.WarningEvent, lambda obj, event: warnings.append(event))
+        actor = vtkActor()
+        actor.SetMapper(mapper)
+        renderer = vtkRenderer()
+        renderer.AddActor(actor)
+        renderer.GetActiveCamera().SetPosition(0.0, -1.5, 1.5)
+        renderer.ResetCamera()
+        window = vtkRenderWindow()
+        window.SetOffScreenRendering(1)
+        window.SetSize(48, 48)
+        window.AddRenderer(renderer)
+        window.Render()
+        return warnings
+
+    def testClass(self):
+        mapper = vtkDetailMappingMapper()
+        self.assertTrue(mapper.IsA("vtkOpenGLPolyDataMapper"))
+        mapper.SetTechniqueToRelief()
+        self.assertEqual(mapper.GetTechnique(), vtkDetailMappingMapper.RELIEF)
+        self.assertEqual(vtkDetailMappingMapper.GetTechniqueAsString(mapper.GetTechnique()), "Relief")
+        self.assertEqual(mapper.GetTangentsArrayName(), "Tangents")
+
+    def testRender(self):
+        mapper = vtkDetailMappingMapper()
+        mapper.SetInputData(plane())
+        mapper.SetHeightMap(height_map(32))
+        mapper.SetHeightScale(0.05)
+        mapper.SetTechniqueToParallaxOcclusion()
+        self.assertEqual(self.render(mapper), [])
+        self.assertEqual(mapper.GetRenderedTechnique(), vtkDetailMappingMapper.PARALLAX_OCCLUSION)
+
+    def testFallback(self):
+        mapper = vtkDetailMappingMapper()
+        mapper.SetInputData(plane())
+        mapper.SetHeightMap(height_map(8, 3))
+        mapper.SetTechniqueToBump()
+        self.assertEqual(len(self.render(mapper)), 1)
+        self.assertEqual(mapper.GetRenderedTechnique(), vtkDetailMappingMapper.NONE)
+
+
+if __name__ == "__main__":
+    Testing.main([(TestDetailMappingMapper, "test")])
