@@ -12,9 +12,9 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkTexturedSphereSource.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
@@ -54,21 +54,36 @@ struct Bricks
   }
 };
 
-// A size x size float height map of the bricks, texel centres at (i + 0.5) / size.
-inline vtkSmartPointer<vtkImageData> HeightMap(const Bricks& bricks, int size)
+// A size x size map whose texel (i, j), centred at (u, v) = ((i + 0.5) / size,
+// (j + 0.5) / size), holds texel(u, v, values): floats, or bytes 0..255 from values 0..1.
+template <typename Texel>
+vtkSmartPointer<vtkImageData> Map(int size, int type, int components, const Texel& texel)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(size, size, 1);
-  image->AllocateScalars(VTK_FLOAT, 1);
-  auto* h = static_cast<float*>(image->GetScalarPointer());
+  image->AllocateScalars(type, components);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  const bool bytes = type == VTK_UNSIGNED_CHAR;
   for (int j = 0; j < size; ++j)
   {
     for (int i = 0; i < size; ++i)
     {
-      h[j * size + i] = static_cast<float>(bricks.Height((i + 0.5) / size, (j + 0.5) / size));
+      double values[4];
+      texel((i + 0.5) / size, (j + 0.5) / size, values);
+      for (int k = 0; k < components; ++k)
+      {
+        scalars->SetComponent(j * size + i, k, bytes ? std::round(255.0 * values[k]) : values[k]);
+      }
     }
   }
   return image;
+}
+
+// A size x size float height map of the bricks.
+inline vtkSmartPointer<vtkImageData> HeightMap(const Bricks& bricks, int size)
+{
+  return Map(size, VTK_FLOAT, 1,
+    [&](double u, double v, double* h) { h[0] = bricks.Height(u, v); });
 }
 
 // The tangent-space normal map (8-bit, c = 0.5 n + 0.5, OpenGL green) of the surface
@@ -76,26 +91,35 @@ inline vtkSmartPointer<vtkImageData> HeightMap(const Bricks& bricks, int size)
 inline vtkSmartPointer<vtkImageData> NormalMap(
   const Bricks& bricks, int size, double scale, double lengthU, double lengthV)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(size, size, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* c = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int j = 0; j < size; ++j)
-  {
-    for (int i = 0; i < size; ++i)
+  return Map(size, VTK_UNSIGNED_CHAR, 3, [&](double u, double v, double* c) {
+    double g[2];
+    bricks.Height(u, v, g);
+    double n[3] = { -scale * g[0] / lengthU, -scale * g[1] / lengthV, 1.0 };
+    vtkMath::Normalize(n);
+    for (int k = 0; k < 3; ++k)
     {
-      double g[2];
-      bricks.Height((i + 0.5) / size, (j + 0.5) / size, g);
-      double n[3] = { -scale * g[0] / lengthU, -scale * g[1] / lengthV, 1.0 };
-      vtkMath::Normalize(n);
-      for (int k = 0; k < 3; ++k)
-      {
-        c[3 * (j * size + i) + k] =
-          static_cast<unsigned char>(std::lround(255.0 * (0.5 * n[k] + 0.5)));
-      }
+      c[k] = 0.5 * n[k] + 0.5;
     }
-  }
-  return image;
+  });
+}
+
+// A new float point array of `mesh`, with one tuple per point.
+inline vtkSmartPointer<vtkFloatArray> AddPointArray(
+  vtkPolyData* mesh, const char* name, int components)
+{
+  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetNumberOfTuples(mesh->GetNumberOfPoints());
+  mesh->GetPointData()->AddArray(array);
+  return array;
+}
+
+// One window for all the scenes of a test: each window is an X connection, and Xvfb has few.
+inline vtkRenderWindow* SharedWindow()
+{
+  static vtkNew<vtkRenderWindow> window;
+  return window;
 }
 
 // A unit square in the xy plane centred at the origin, UVs 0..1 along x and y, with normals,
@@ -143,27 +167,15 @@ inline vtkSmartPointer<vtkPolyData> Plane(
   {
     return plane;
   }
-  vtkNew<vtkFloatArray> tangents;
-  tangents->SetName("Tangents");
-  tangents->SetNumberOfComponents(4);
-  tangents->SetNumberOfTuples(n);
-  vtkNew<vtkFloatArray> dPdu;
-  dPdu->SetName("dPdu");
-  dPdu->SetNumberOfComponents(3);
-  dPdu->SetNumberOfTuples(n);
-  vtkNew<vtkFloatArray> dPdv;
-  dPdv->SetName("dPdv");
-  dPdv->SetNumberOfComponents(3);
-  dPdv->SetNumberOfTuples(n);
+  auto tangents = AddPointArray(plane, "Tangents", 4);
+  auto dPdu = AddPointArray(plane, "dPdu", 3);
+  auto dPdv = AddPointArray(plane, "dPdv", 3);
   for (vtkIdType i = 0; i < n; ++i)
   {
     tangents->SetTuple4(i, 1.0, 0.0, 0.0, 1.0);
     dPdu->SetTuple3(i, 1.0, 0.0, 0.0);
     dPdv->SetTuple3(i, 0.0, 1.0, 0.0);
   }
-  plane->GetPointData()->AddArray(tangents);
-  plane->GetPointData()->AddArray(dPdu);
-  plane->GetPointData()->AddArray(dPdv);
   return plane;
 }
 
@@ -181,18 +193,9 @@ inline vtkSmartPointer<vtkPolyData> Sphere(
   auto sphere = vtkSmartPointer<vtkPolyData>::New();
   sphere->DeepCopy(source->GetOutput());
   const vtkIdType n = sphere->GetNumberOfPoints();
-  vtkNew<vtkFloatArray> tangents;
-  tangents->SetName("Tangents");
-  tangents->SetNumberOfComponents(4);
-  tangents->SetNumberOfTuples(n);
-  vtkNew<vtkFloatArray> dPdu;
-  dPdu->SetName("dPdu");
-  dPdu->SetNumberOfComponents(3);
-  dPdu->SetNumberOfTuples(n);
-  vtkNew<vtkFloatArray> dPdv;
-  dPdv->SetName("dPdv");
-  dPdv->SetNumberOfComponents(3);
-  dPdv->SetNumberOfTuples(n);
+  auto tangents = AddPointArray(sphere, "Tangents", 4);
+  auto dPdu = AddPointArray(sphere, "dPdu", 3);
+  auto dPdv = AddPointArray(sphere, "dPdv", 3);
   vtkDataArray* tcoords = sphere->GetPointData()->GetTCoords();
   for (vtkIdType i = 0; i < n; ++i)
   {
@@ -212,9 +215,6 @@ inline vtkSmartPointer<vtkPolyData> Sphere(
     tangents->SetTuple4(i, t[0], t[1], t[2], 1.0);
     tcoords->SetTuple2(i, repeatU * uv[0], repeatV * uv[1]);
   }
-  sphere->GetPointData()->AddArray(tangents);
-  sphere->GetPointData()->AddArray(dPdu);
-  sphere->GetPointData()->AddArray(dPdv);
   return sphere;
 }
 }

@@ -29,16 +29,9 @@ constexpr double HeightScale = 0.05;
 
 using Pixels = std::vector<unsigned char>;
 
-// One window for every case (each window is an X connection).
-vtkRenderWindow* Window()
-{
-  static vtkNew<vtkRenderWindow> window;
-  return window;
-}
-
 struct Scene
 {
-  vtkRenderWindow* Window = ::Window();
+  vtkRenderWindow* Window = dmscene::SharedWindow();
   vtkNew<vtkRenderer> Renderer;
   vtkNew<dmtest::MessageCatcher> Messages;
 

@@ -22,16 +22,9 @@ namespace
 {
 using Technique = vtkDetailMappingMapper::TechniqueType;
 
-// One window for every case: Xvfb runs out of connections for a window per case.
-vtkRenderWindow* Window()
-{
-  static vtkNew<vtkRenderWindow> window;
-  return window;
-}
-
 struct Scene
 {
-  vtkRenderWindow* Window = ::Window();
+  vtkRenderWindow* Window = dmscene::SharedWindow();
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkActor> Actor;
   vtkNew<vtkDetailMappingMapper> Mapper;

@@ -61,24 +61,15 @@ void LookAt(vtkRenderer* renderer, double x, double y, double z)
 // Brick red on the bricks, grey in the joints: the albedo that goes with the height map.
 vtkSmartPointer<vtkImageData> Albedo(const dmscene::Bricks& bricks, int size)
 {
-  auto image = vtkSmartPointer<vtkImageData>::New();
-  image->SetDimensions(size, size, 1);
-  image->AllocateScalars(VTK_UNSIGNED_CHAR, 3);
-  auto* c = static_cast<unsigned char*>(image->GetScalarPointer());
-  for (int j = 0; j < size; ++j)
-  {
-    for (int i = 0; i < size; ++i)
+  return dmscene::Map(size, VTK_UNSIGNED_CHAR, 3, [&](double u, double v, double* c) {
+    const double h = bricks.Height(u, v);
+    const double brick[3] = { 0.78, 0.35, 0.24 };
+    const double mortar[3] = { 0.82, 0.82, 0.78 };
+    for (int k = 0; k < 3; ++k)
     {
-      const double h = bricks.Height((i + 0.5) / size, (j + 0.5) / size);
-      const double brick[3] = { 200, 90, 60 };
-      const double mortar[3] = { 210, 210, 200 };
-      for (int k = 0; k < 3; ++k)
-      {
-        c[3 * (j * size + i) + k] = static_cast<unsigned char>(mortar[k] + h * (brick[k] - mortar[k]));
-      }
+      c[k] = mortar[k] + h * (brick[k] - mortar[k]);
     }
-  }
-  return image;
+  });
 }
 }
 
