@@ -14,6 +14,7 @@ set(shader_files
   glsl/vtkDetailMappingNoOffsetFS.glsl
   glsl/vtkDetailMappingParallaxFS.glsl
   glsl/vtkDetailMappingRayMarchFS.glsl
+  glsl/vtkDetailMappingSelfShadowFS.glsl
   glsl/vtkDetailMappingImplFS.glsl)
 
 include("${VTK_DIR}/vtkEncodeString.cmake")

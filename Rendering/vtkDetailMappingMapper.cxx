@@ -5,8 +5,10 @@
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
+#include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
 #include "vtkObjectFactory.h"
+#include "vtkOpenGLCamera.h"
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -29,11 +31,13 @@
 #include "vtkDetailMappingNoOffsetFS.h"
 #include "vtkDetailMappingParallaxFS.h"
 #include "vtkDetailMappingRayMarchFS.h"
+#include "vtkDetailMappingSelfShadowFS.h"
 #include "vtkDetailMappingUniformFlowFS.h"
 
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <regex>
 #include <sstream>
 #include <vector>
 
@@ -300,7 +304,19 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
       dPdu && dPdv && dPdu->GetNumberOfComponents() == 3 && dPdv->GetNumberOfComponents() == 3;
   }
 
-  if (Marches(technique))
+  if (technique != NONE && (this->SelfShadowing || this->DepthCorrection))
+  {
+    state.SelfShadowing = this->SelfShadowing && state.HeightMap;
+    state.DepthCorrection = this->DepthCorrection && state.HeightMap;
+    if (!state.HeightMap)
+    {
+      this->WarnOnce(std::string(this->SelfShadowing ? "SelfShadowing" : "DepthCorrection") +
+        " needs a height map, and " + GetTechniqueAsString(technique) +
+        " renders without one: it is off");
+    }
+  }
+
+  if (Marches(technique) || state.SelfShadowing)
   {
     const int limit = GetMaximumStepsLimit();
     state.MinSteps = std::max(1, std::min(this->MinSteps, limit));
@@ -351,7 +367,7 @@ std::string vtkDetailMappingMapper::ShaderKey() const
   std::ostringstream key;
   key << this->State.Technique << this->State.Tangents << this->State.Derivatives
       << this->State.HeightMap << this->State.NormalChannels << this->NormalMapSpace
-      << this->NormalMapConvention;
+      << this->NormalMapConvention << this->State.SelfShadowing << this->State.DepthCorrection;
   return key.str();
 }
 
@@ -383,6 +399,7 @@ std::string vtkDetailMappingMapper::ShaderDefines(bool overrideTCoord) const
   define(s.Technique == RELIEF, "DM_REFINE_BINARY");
   define(s.Technique == PARALLAX_OCCLUSION, "DM_REFINE_LINEAR");
   define(overrideTCoord, "DM_OVERRIDE_TCOORD");
+  define(s.DepthCorrection, "DM_DEPTH_CORRECTION");
   return defines.str();
 }
 
@@ -574,7 +591,13 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   const char* normal =
     this->State.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
   vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Dec",
-    defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal);
+    defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal +
+      (this->State.SelfShadowing ? vtkDetailMappingSelfShadowFS : ""));
+  if (this->State.SelfShadowing && !this->AddSelfShadowing(fs))
+  {
+    this->WarnOnce("SelfShadowing works with VTK's Phong, Gouraud and flat lighting; this "
+                   "actor's lighting is another: it is drawn without self-shadowing");
+  }
   vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::UniformFlow",
     std::string(vtkDetailMappingUniformFlowFS) +
       (overrideTCoord ? "  tcoordVCVSOutput = dmTCoordVSOutput;\n" : ""));
@@ -588,6 +611,24 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
   injected = true;
+}
+
+//------------------------------------------------------------------------------
+bool vtkDetailMappingMapper::AddSelfShadowing(std::string& fs) const
+{
+  // Each light's diffuse term in VTK 9.1's lighting code: the headlight alone
+  // ("df = max(0.0,normalVCVSOutput.z)"), directional lights ("dot(normalVCVSOutput,
+  // -lightDirectionVC<i>)") and positional ones ("attenuation*dot(normalVCVSOutput,
+  // -vertLightDirectionVC)"). Each is scaled by the light's self-shadowing.
+  const std::regex headlight(R"(df = max\(0\.0, ?normalVCVSOutput\.z\);)");
+  const std::regex light(
+    R"(df = max\(0\.0, ?(attenuation ?\* ?)?dot\(normalVCVSOutput, ?-(\w+)\)\);)");
+  const std::string before = fs;
+  fs = std::regex_replace(
+    fs, headlight, "df = dmSelfShadow(vec3(0.0, 0.0, 1.0)) * max(0.0, normalVCVSOutput.z);");
+  fs = std::regex_replace(
+    fs, light, "df = dmSelfShadow(-$2) * max(0.0, $1dot(normalVCVSOutput, -$2));");
+  return fs != before;
 }
 
 //------------------------------------------------------------------------------
@@ -664,7 +705,16 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
   {
     program->SetUniformi("detailNormalTex", this->NormalTexture.Texture->GetTextureUnit());
   }
-  if (Marches(s.Technique))
+  if (s.DepthCorrection)
+  {
+    vtkMatrix4x4* wcvcKey;
+    vtkMatrix3x3* normalKey;
+    vtkMatrix4x4* vcdc;
+    vtkMatrix4x4* wcdc;
+    static_cast<vtkOpenGLCamera*>(camera)->GetKeyMatrices(ren, wcvcKey, normalKey, vcdc, wcdc);
+    program->SetUniformMatrix("dmVCDCMatrix", vcdc);
+  }
+  if (Marches(s.Technique) || s.SelfShadowing)
   {
     program->SetUniformi("dmMinSteps", s.MinSteps);
     program->SetUniformi("dmMaxSteps", s.MaxSteps);
@@ -703,6 +753,8 @@ void vtkDetailMappingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "MinSteps: " << this->MinSteps << "\n";
   os << indent << "MaxSteps: " << this->MaxSteps << "\n";
   os << indent << "RefinementSteps: " << this->RefinementSteps << "\n";
+  os << indent << "SelfShadowing: " << this->SelfShadowing << "\n";
+  os << indent << "DepthCorrection: " << this->DepthCorrection << "\n";
   os << indent << "TangentsArrayName: "
      << (this->TangentsArrayName ? this->TangentsArrayName : "(none)") << "\n";
   os << indent << "DPduArrayName: " << (this->DPduArrayName ? this->DPduArrayName : "(none)")

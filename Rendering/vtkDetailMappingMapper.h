@@ -172,6 +172,28 @@ public:
   vtkGetMacro(RefinementSteps, int);
   ///@}
 
+  ///@{
+  /**
+   * Soft self-shadowing: each light of VTK's Phong, Gouraud or flat lighting is darkened
+   * where the relief rises between the visible point and the light (a march of MinSteps to
+   * MaxSteps steps). Needs a height map. Default off.
+   */
+  vtkSetMacro(SelfShadowing, bool);
+  vtkGetMacro(SelfShadowing, bool);
+  vtkBooleanMacro(SelfShadowing, bool);
+  ///@}
+
+  ///@{
+  /**
+   * Write gl_FragDepth at the visible point of the relief rather than at the polygon, so
+   * that geometry crossing the relief is hidden where it should be. Needs a height map.
+   * Default off.
+   */
+  vtkSetMacro(DepthCorrection, bool);
+  vtkGetMacro(DepthCorrection, bool);
+  vtkBooleanMacro(DepthCorrection, bool);
+  ///@}
+
   /**
    * The most steps a march may take; larger MaxSteps are clamped to it.
    */
@@ -225,6 +247,8 @@ protected:
   int MinSteps = 8;
   int MaxSteps = 32;
   int RefinementSteps = 6;
+  bool SelfShadowing = false;
+  bool DepthCorrection = false;
   char* TangentsArrayName = nullptr;
   char* DPduArrayName = nullptr;
   char* DPdvArrayName = nullptr;
@@ -241,6 +265,8 @@ private:
     bool Derivatives = false;
     bool HeightMap = false;
     int NormalChannels = 0; // 0: no normal map
+    bool SelfShadowing = false;
+    bool DepthCorrection = false;
     int MinSteps = 1;
     int MaxSteps = 1;
     int RefinementSteps = 0;
@@ -263,6 +289,7 @@ private:
   std::string BufferKey() const;
   std::string ShaderKey() const;
   std::string ShaderDefines(bool overrideTCoord) const;
+  bool AddSelfShadowing(std::string& fs) const;
   bool IsSurface(const vtkOpenGLHelper* helper) const;
 
   RenderState State;

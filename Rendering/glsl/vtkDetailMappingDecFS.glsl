@@ -22,6 +22,9 @@ uniform vec2 dmHeightRange; // the smallest and largest h of the map
 #ifdef DM_NORMAL_MAP
 uniform sampler2D detailNormalTex; // linear, c = 0.5 n + 0.5
 #endif
+#ifdef DM_DEPTH_CORRECTION
+uniform mat4 dmVCDCMatrix;
+#endif
 uniform int dmMinSteps;
 uniform int dmMaxSteps;
 uniform int dmRefinementSteps;
@@ -47,6 +50,12 @@ struct dmFrame
   mat2 LateralToUV;
   vec3 View; // unit vector from the fragment to the eye, in (T, B, N) coordinates
 };
+
+// The visible point of the relief: its frame, texture coordinates and height (0 without a
+// height map), as the technique found them.
+dmFrame dmSurface;
+vec2 dmSurfaceUV;
+float dmSurfaceHeight = 0.0;
 
 #ifdef DM_HEIGHT_MAP
 // The displacement of the surface at uv, in mesh units, along the seen side's normal.

@@ -1,10 +1,17 @@
   // vtkDetailMappingMapper: move the texture coordinates to where the view ray meets the
   // relief and perturb the normal there; VTK's lighting and textures below use both.
-  {
-    dmFrame dmF = dmBuildFrame(normalVCVSOutput, vertexVC.xyz);
-    vec2 dmUV = dmDetailTCoord(dmTCoordVSOutput, dmF);
-    normalVCVSOutput = dmShadingNormal(dmUV, dmF);
+  dmSurface = dmBuildFrame(normalVCVSOutput, vertexVC.xyz);
+  dmSurfaceUV = dmDetailTCoord(dmTCoordVSOutput, dmSurface);
+  normalVCVSOutput = dmShadingNormal(dmSurfaceUV, dmSurface);
 #ifdef DM_OVERRIDE_TCOORD
-    tcoordVCVSOutput = dmUV;
+  tcoordVCVSOutput = dmSurfaceUV;
 #endif
+#ifdef DM_DEPTH_CORRECTION
+  {
+    // The visible point lies dmSurfaceHeight above the polygon, along the view ray.
+    vec3 toEye = dmCameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-vertexVC.xyz);
+    vec3 visible = vertexVC.xyz + toEye * (dmSurfaceHeight / max(dmSurface.View.z, dmMinViewZ));
+    vec4 clip = dmVCDCMatrix * vec4(visible, 1.0);
+    gl_FragDepth = clamp(0.5 * clip.z / clip.w + 0.5, 0.0, 1.0);
   }
+#endif

@@ -3,6 +3,7 @@
 vec2 dmDetailTCoord(vec2 uv, dmFrame f)
 {
   float d = dmDisplacement(uv, f);
+  dmSurfaceHeight = d;
 #ifdef DM_OFFSET_LIMITED
   vec2 lateral = d * f.View.xy;
 #else

@@ -54,5 +54,6 @@ vec2 dmDetailTCoord(vec2 uv, dmFrame f)
 #else
   float hit = ray; // steep parallax: the first layer below the surface
 #endif
+  dmSurfaceHeight = hit;
   return uv + hit * S;
 }

@@ -343,6 +343,49 @@ int TestDetailMappingConsistency(int, char*[])
     check(Difference(one, scene.Render()) < 1e-9, "shared mapper: the second draws the same");
   }
 
+  // Self-shadowing only darkens, and only where a light can be blocked: under a light at 25
+  // degrees, joints beside the bricks go dark; under a light along the normal nothing does.
+  {
+    double darker[2];
+    double brighter[2];
+    const double elevations[2] = { 25.0, 90.0 };
+    for (int e = 0; e < 2; ++e)
+    {
+      Pixels images[2];
+      for (int shadowed = 0; shadowed < 2; ++shadowed)
+      {
+        Scene scene;
+        scene.Renderer->RemoveAllLights();
+        vtkNew<vtkLight> light;
+        light->SetLightTypeToSceneLight();
+        light->SetPositional(false);
+        const double elevation = vtkMath::RadiansFromDegrees(elevations[e]);
+        light->SetPosition(-std::cos(elevation), 0.0, std::sin(elevation));
+        light->SetFocalPoint(0.0, 0.0, 0.0);
+        scene.Renderer->AddLight(light);
+        auto mapper = MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
+        mapper->SetSelfShadowing(shadowed == 1);
+        scene.Add(mapper);
+        images[shadowed] = scene.Render();
+        check(scene.Messages->Warnings.empty(), "self-shadowing: no warning");
+      }
+      long dark = 0;
+      long bright = 0;
+      for (size_t p = 0; p < images[0].size(); ++p)
+      {
+        dark += images[1][p] + 10 < images[0][p];
+        bright += images[1][p] > images[0][p] + 2;
+      }
+      darker[e] = static_cast<double>(dark) / images[0].size();
+      brighter[e] = static_cast<double>(bright) / images[0].size();
+    }
+    std::cout << "self-shadowing: darker " << darker[0] << " at 25 degrees, " << darker[1]
+              << " at 90; brighter " << brighter[0] << ", " << brighter[1] << "\n";
+    check(darker[0] > 0.015, "self-shadowing: shadows under a low light");
+    check(darker[1] < 0.001, "self-shadowing: no shadows under a light along the normal");
+    check(brighter[0] < 0.001 && brighter[1] < 0.001, "self-shadowing: never brightens");
+  }
+
   // Back faces: seen from below, the relief is lit and is not plain shading.
   {
     Pixels images[2];

@@ -183,6 +183,43 @@ int TestDetailMappingFidelity(int argc, char* argv[])
     check(psnr[Occlusion][a] > psnr[Parallax][a], "POM beats Parallax" + at);
     check(psnr[Parallax][a] > psnr[NormalMap][a], "Parallax beats NormalMap" + at);
   }
+  // Depth correction at 45 degrees: the depth buffer of POM against the truth's, over the
+  // pixels both cover, without and with DepthCorrection.
+  {
+    auto depth = [&](vtkPolyData* mesh, int technique) {
+      render(mesh, technique, nullptr);
+      vtkNew<vtkFloatArray> z;
+      window->GetZbufferData(0, 0, Size - 1, Size - 1, z);
+      return std::vector<float>(z->GetPointer(0), z->GetPointer(0) + Size * Size);
+    };
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const double angle = vtkMath::RadiansFromDegrees(45.0);
+    camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+    const std::vector<float> reference = depth(truth, vtkDetailMappingMapper::NONE);
+    double error[2];
+    for (int corrected = 0; corrected < 2; ++corrected)
+    {
+      mapper->SetDepthCorrection(corrected == 1);
+      const std::vector<float> z = depth(plane, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
+      double sum = 0.0;
+      long count = 0;
+      for (size_t p = 0; p < z.size(); ++p)
+      {
+        if (z[p] < 1.0f && reference[p] < 1.0f)
+        {
+          sum += std::abs(z[p] - reference[p]);
+          ++count;
+        }
+      }
+      error[corrected] = sum / std::max(count, 1L);
+    }
+    mapper->DepthCorrectionOff();
+    std::printf("mean depth error of POM at 45 degrees: %.3g, with DepthCorrection %.3g\n",
+      error[0], error[1]);
+    check(error[1] < 0.25 * error[0], "DepthCorrection puts the depth on the relief");
+  }
   check(psnr[Relief][1] > 30.0 && psnr[Occlusion][1] > 30.0, "Relief and POM above 30 dB at 45");
   for (int a = 0; a < 3; ++a)
   {

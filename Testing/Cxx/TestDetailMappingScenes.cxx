@@ -1,18 +1,22 @@
-// vtkDetailMappingMapper inside the rest of VTK, in a 3 x 2 grid:
+// vtkDetailMappingMapper inside the rest of VTK, in a 3 x 3 grid:
 //   a sphere with parallax-occlusion mapping under an actor texture (the brick colours,
 //   which must stay on the displaced bricks);  a sphere with normal mapping and scalar
 //   colouring;  a sphere with bump mapping under two coloured lights;
 //   a plane with POM and PBR interpolation;  a plane with relief mapping under a positional
-//   light and a parallel camera;  a plane with an object-space normal map, seen from below.
+//   light and a parallel camera;  a plane with an object-space normal map, seen from below;
+//   POM under a grazing light without and with self-shadowing;  POM with depth correction
+//   and a box that crosses the relief (its top hides in the joints, not under the bricks).
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDetailMappingMapper.h"
+#include "vtkCubeSource.h"
 #include "vtkElevationFilter.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
@@ -28,8 +32,8 @@ vtkSmartPointer<vtkRenderer> AddView(vtkRenderWindow* window, int index)
 {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
   const int column = index % 3;
-  const int row = 1 - index / 3;
-  renderer->SetViewport(column / 3.0, row / 2.0, (column + 1) / 3.0, (row + 1) / 2.0);
+  const int row = 2 - index / 3;
+  renderer->SetViewport(column / 3.0, row / 3.0, (column + 1) / 3.0, (row + 1) / 3.0);
   renderer->SetBackground(0.1, 0.1, 0.15);
   window->AddRenderer(renderer);
   return renderer;
@@ -88,7 +92,7 @@ int TestDetailMappingScenes(int argc, char* argv[])
   albedo->MipmapOn();
 
   vtkNew<vtkRenderWindow> window;
-  window->SetSize(3 * Tile, 2 * Tile);
+  window->SetSize(3 * Tile, 3 * Tile);
   window->SetMultiSamples(0);
   vtkNew<dmtest::MessageCatcher> messages;
   std::vector<vtkSmartPointer<vtkDetailMappingMapper>> mappers;
@@ -169,6 +173,31 @@ int TestDetailMappingScenes(int argc, char* argv[])
     added.first->SetNormalMapSpaceToObject();
     AddLight(renderer, -1.0, -0.5, -0.3, 1.0, 1.0, 1.0);
     LookAt(renderer, 0.0, -1.3, -0.9);
+  }
+  // POM under a grazing light, without and with self-shadowing.
+  for (int shadowed = 0; shadowed < 2; ++shadowed)
+  {
+    auto renderer = AddView(window, 6 + shadowed);
+    auto added = add(renderer, plane, vtkDetailMappingMapper::PARALLAX_OCCLUSION, HeightScale);
+    added.first->SetSelfShadowing(shadowed == 1);
+    AddLight(renderer, -0.6, 0.8, 0.45, 1.0, 1.0, 1.0);
+    LookAt(renderer, 0.0, -1.3, 0.9);
+  }
+  // POM with depth correction, and a flat box whose top is at half the relief's height.
+  {
+    auto renderer = AddView(window, 8);
+    auto added = add(renderer, plane, vtkDetailMappingMapper::PARALLAX_OCCLUSION, HeightScale);
+    added.first->DepthCorrectionOn();
+    vtkNew<vtkCubeSource> box;
+    box->SetBounds(-0.25, 0.25, -0.25, 0.25, -0.1, 0.5 * HeightScale);
+    vtkNew<vtkPolyDataMapper> boxMapper;
+    boxMapper->SetInputConnection(box->GetOutputPort());
+    vtkNew<vtkActor> boxActor;
+    boxActor->SetMapper(boxMapper);
+    boxActor->GetProperty()->SetColor(0.3, 0.5, 0.9);
+    renderer->AddActor(boxActor);
+    AddLight(renderer, -1.0, -0.5, 0.3, 1.0, 1.0, 1.0);
+    LookAt(renderer, 0.0, -1.3, 0.9);
   }
   window->Render();
 
