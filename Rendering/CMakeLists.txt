@@ -6,6 +6,7 @@ set(classes
 set(shader_files
   glsl/vtkDetailMappingDecVS.glsl
   glsl/vtkDetailMappingImplVS.glsl
+  glsl/vtkDetailMappingDisplaceVS.glsl
   glsl/vtkDetailMappingDecFS.glsl
   glsl/vtkDetailMappingUniformFlowFS.glsl
   glsl/vtkDetailMappingFrameFS.glsl

@@ -12,6 +12,7 @@
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
@@ -23,6 +24,7 @@
 
 #include "vtkDetailMappingDecFS.h"
 #include "vtkDetailMappingDecVS.h"
+#include "vtkDetailMappingDisplaceVS.h"
 #include "vtkDetailMappingFrameFS.h"
 #include "vtkDetailMappingHeightNormalFS.h"
 #include "vtkDetailMappingImplFS.h"
@@ -231,11 +233,12 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
 
   bool height = false;
   bool normal = false;
-  if (technique != NONE)
+  std::string heightProblem = "the mesh has no texture coordinates";
+  const bool displace = this->VertexDisplacement;
+  if (technique != NONE || (displace && tcoords))
   {
     // Either map may serve a fallback, so both are checked (and uploaded when changed).
-    const std::string heightProblem =
-      this->UploadMap(ren, this->HeightMap, true, this->HeightTexture);
+    heightProblem = this->UploadMap(ren, this->HeightMap, true, this->HeightTexture);
     const std::string normalProblem =
       this->UploadMap(ren, this->NormalMap, false, this->NormalTexture);
     height = heightProblem.empty();
@@ -273,9 +276,42 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
     }
   }
 
+  vtkDataArray* dPdu = pd->GetArray(this->DPduArrayName ? this->DPduArrayName : "");
+  vtkDataArray* dPdv = pd->GetArray(this->DPdvArrayName ? this->DPdvArrayName : "");
+  state.Derivatives = (technique != NONE || displace) && dPdu && dPdv &&
+    dPdu->GetNumberOfComponents() == 3 && dPdv->GetNumberOfComponents() == 3;
+  if (displace)
+  {
+    std::string problem;
+    if (technique >= PARALLAX)
+    {
+      problem = name + " displaces the surface already";
+    }
+    else if (!height)
+    {
+      problem = heightProblem;
+    }
+    else if (!pd->GetNormals())
+    {
+      problem = "the mesh has no normals";
+    }
+    else if (!state.Derivatives)
+    {
+      problem = "the mesh has no 3-component dP/du and dP/dv point arrays";
+    }
+    if (problem.empty())
+    {
+      state.VertexDisplacement = true;
+    }
+    else
+    {
+      this->WarnOnce("VertexDisplacement: " + problem + ": it is off");
+    }
+  }
+  state.HeightMap = UsesHeight(technique) || state.VertexDisplacement;
+
   if (technique != NONE)
   {
-    state.HeightMap = UsesHeight(technique);
     state.NormalChannels = technique != BUMP && normal ? this->NormalTexture.Components : 0;
     const bool needsTangents = !(technique == NORMAL_MAP && this->NormalMapSpace != TANGENT_SPACE);
     const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
@@ -298,10 +334,6 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
               "(vtkTangentFrames makes smooth ones)";
       this->WarnOnce(text.str());
     }
-    vtkDataArray* dPdu = pd->GetArray(this->DPduArrayName ? this->DPduArrayName : "");
-    vtkDataArray* dPdv = pd->GetArray(this->DPdvArrayName ? this->DPdvArrayName : "");
-    state.Derivatives =
-      dPdu && dPdv && dPdu->GetNumberOfComponents() == 3 && dPdv->GetNumberOfComponents() == 3;
   }
 
   if (technique != NONE && (this->SelfShadowing || this->DepthCorrection))
@@ -354,7 +386,7 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
 std::string vtkDetailMappingMapper::BufferKey() const
 {
   std::ostringstream key;
-  key << (this->State.Technique != NONE) << this->State.Tangents << this->State.Derivatives
+  key << (this->State.Technique != NONE || this->State.VertexDisplacement) << this->State.Tangents << this->State.Derivatives
       << (this->TangentsArrayName ? this->TangentsArrayName : "") << "|"
       << (this->DPduArrayName ? this->DPduArrayName : "") << "|"
       << (this->DPdvArrayName ? this->DPdvArrayName : "");
@@ -367,7 +399,8 @@ std::string vtkDetailMappingMapper::ShaderKey() const
   std::ostringstream key;
   key << this->State.Technique << this->State.Tangents << this->State.Derivatives
       << this->State.HeightMap << this->State.NormalChannels << this->NormalMapSpace
-      << this->NormalMapConvention << this->State.SelfShadowing << this->State.DepthCorrection;
+      << this->NormalMapConvention << this->State.SelfShadowing << this->State.DepthCorrection
+      << this->State.VertexDisplacement;
   return key.str();
 }
 
@@ -400,6 +433,7 @@ std::string vtkDetailMappingMapper::ShaderDefines(bool overrideTCoord) const
   define(s.Technique == PARALLAX_OCCLUSION, "DM_REFINE_LINEAR");
   define(overrideTCoord, "DM_OVERRIDE_TCOORD");
   define(s.DepthCorrection, "DM_DEPTH_CORRECTION");
+  define(s.VertexDisplacement, "DM_VERTEX_DISPLACEMENT");
   return defines.str();
 }
 
@@ -451,7 +485,7 @@ void vtkDetailMappingMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   // Cached before the superclass builds (and uploads) every VBO; a null array removes one.
   vtkPointData* pd = this->CurrentInput->GetPointData();
-  const bool on = this->State.Technique != NONE;
+  const bool on = this->State.Technique != NONE || this->State.VertexDisplacement;
   this->VBOs->CacheDataArray("dmTCoordMC", on ? pd->GetTCoords() : nullptr, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("tangentMC4",
     on && this->State.Tangents ? pd->GetArray(this->TangentsArrayName) : nullptr, ren, VTK_FLOAT);
@@ -526,7 +560,8 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
 {
   bool& injected = this->Injected[this->CurrentHelper];
   injected = false;
-  const bool wanted = this->State.Technique != NONE && this->IsSurface(this->CurrentHelper);
+  const bool wanted = (this->State.Technique != NONE || this->State.VertexDisplacement) &&
+    this->IsSurface(this->CurrentHelper);
   std::string vs = shaders[vtkShader::Vertex]->GetSource();
   std::string fs = shaders[vtkShader::Fragment]->GetSource();
   if (wanted)
@@ -535,7 +570,7 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
     // shading replaces //VTK::Normal::Impl), and the detail must be in place after VTK's
     // normal and before its lighting.
     vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
-    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl", "//VTK::DetailMapping::Impl\n  //VTK::Normal::Impl", false);
+    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl", "//VTK::Normal::Impl\n  //VTK::DetailMapping::Impl", false);
     vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
     vtkShaderProgram::Substitute(fs, "//VTK::UniformFlow::Impl", "//VTK::UniformFlow::Impl\n  //VTK::DetailMapping::UniformFlow", false);
     vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", "//VTK::DetailMapping::Impl\n  //VTK::Light::Impl", false);
@@ -559,7 +594,12 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
     tagged = tagged && vs.find(tag) != std::string::npos && fs.find(tag) != std::string::npos;
   }
   tagged = tagged && fs.find("//VTK::DetailMapping::UniformFlow") != std::string::npos;
-  if (geometryShader || !lit || !tagged)
+  // VTK's vertex normal and the positions it projects, which vertex displacement replaces.
+  const std::regex projected(R"((MC[VD]CMatrix \* )vertexMC\b)");
+  const bool displaceable = vs.find("normalVCVSOutput = normalMatrix * normalMC;") !=
+      std::string::npos &&
+    std::regex_search(vs, projected);
+  if (geometryShader || !lit || !tagged || (this->State.VertexDisplacement && !displaceable))
   {
     this->WarnOnce(std::string(GetTechniqueAsString(this->State.Technique)) +
       ": this actor's shaders have no lit surface normal to perturb (lighting off, or "
@@ -570,8 +610,9 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   // Parallax moves the texture coordinates VTK's own textures are read at: the varying
   // becomes a variable that is set here. Colour coordinates of scalars interpolated
   // before mapping are left alone.
+  const int technique = this->State.Technique;
   const std::string varying = "in vec2 tcoordVCVSOutput;";
-  const bool overrideTCoord = fs.find(varying) != std::string::npos &&
+  const bool overrideTCoord = technique != NONE && fs.find(varying) != std::string::npos &&
     !(this->InterpolateScalarsBeforeMapping && this->ColorCoordinates);
   if (overrideTCoord)
   {
@@ -581,27 +622,36 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
 
   const std::string defines = this->ShaderDefines(overrideTCoord);
   vtkShaderProgram::Substitute(vs, "//VTK::DetailMapping::Dec", defines + vtkDetailMappingDecVS);
-  vtkShaderProgram::Substitute(vs, "//VTK::DetailMapping::Impl", vtkDetailMappingImplVS);
-
-  const int technique = this->State.Technique;
-  const char* offset = technique == PARALLAX || technique == PARALLAX_OFFSET_LIMITED
-    ? vtkDetailMappingParallaxFS
-    : Marches(technique) ? vtkDetailMappingRayMarchFS
-                         : vtkDetailMappingNoOffsetFS;
-  const char* normal =
-    this->State.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
-  vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Dec",
-    defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal +
-      (this->State.SelfShadowing ? vtkDetailMappingSelfShadowFS : ""));
-  if (this->State.SelfShadowing && !this->AddSelfShadowing(fs))
+  vtkShaderProgram::Substitute(vs, "//VTK::DetailMapping::Impl",
+    std::string(vtkDetailMappingImplVS) +
+      (this->State.VertexDisplacement ? vtkDetailMappingDisplaceVS : ""));
+  if (this->State.VertexDisplacement)
   {
-    this->WarnOnce("SelfShadowing works with VTK's Phong, Gouraud and flat lighting; this "
-                   "actor's lighting is another: it is drawn without self-shadowing");
+    vs = std::regex_replace(vs, projected, "$1dmVertexMC");
   }
-  vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::UniformFlow",
-    std::string(vtkDetailMappingUniformFlowFS) +
-      (overrideTCoord ? "  tcoordVCVSOutput = dmTCoordVSOutput;\n" : ""));
-  vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Impl", vtkDetailMappingImplFS);
+
+  // The fragment stage: nothing to do for vertex displacement alone.
+  if (technique != NONE)
+  {
+    const char* offset = technique == PARALLAX || technique == PARALLAX_OFFSET_LIMITED
+      ? vtkDetailMappingParallaxFS
+      : Marches(technique) ? vtkDetailMappingRayMarchFS
+                           : vtkDetailMappingNoOffsetFS;
+    const char* normal =
+      this->State.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
+    vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Dec",
+      defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal +
+        (this->State.SelfShadowing ? vtkDetailMappingSelfShadowFS : ""));
+    if (this->State.SelfShadowing && !this->AddSelfShadowing(fs))
+    {
+      this->WarnOnce("SelfShadowing works with VTK's Phong, Gouraud and flat lighting; this "
+                     "actor's lighting is another: it is drawn without self-shadowing");
+    }
+    vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::UniformFlow",
+      std::string(vtkDetailMappingUniformFlowFS) +
+        (overrideTCoord ? "  tcoordVCVSOutput = dmTCoordVSOutput;\n" : ""));
+    vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Impl", vtkDetailMappingImplFS);
+  }
 
   this->InjectedHash = std::hash<std::string>()(vs + fs);
   if (this->FailedShaders.count(this->InjectedHash))
@@ -701,6 +751,21 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
       static_cast<float>(this->HeightTexture.Range[1]) };
     program->SetUniform2f("dmHeightRange", range);
   }
+  if (s.VertexDisplacement)
+  {
+    // Vertex positions reach the shader in VTK's shifted and scaled VBO coordinates.
+    program->SetUniformf("dmVertexHeightScale", static_cast<float>(this->HeightScale));
+    float scale[3] = { 1.0f, 1.0f, 1.0f };
+    vtkOpenGLVertexBufferObject* positions = this->VBOs->GetVBO("vertexMC");
+    if (positions && positions->GetCoordShiftAndScaleEnabled())
+    {
+      for (int i = 0; i < 3; ++i)
+      {
+        scale[i] = static_cast<float>(positions->GetScale()[i]);
+      }
+    }
+    program->SetUniform3f("dmVBOScale", scale);
+  }
   if (s.NormalChannels)
   {
     program->SetUniformi("detailNormalTex", this->NormalTexture.Texture->GetTextureUnit());
@@ -755,6 +820,7 @@ void vtkDetailMappingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RefinementSteps: " << this->RefinementSteps << "\n";
   os << indent << "SelfShadowing: " << this->SelfShadowing << "\n";
   os << indent << "DepthCorrection: " << this->DepthCorrection << "\n";
+  os << indent << "VertexDisplacement: " << this->VertexDisplacement << "\n";
   os << indent << "TangentsArrayName: "
      << (this->TangentsArrayName ? this->TangentsArrayName : "(none)") << "\n";
   os << indent << "DPduArrayName: " << (this->DPduArrayName ? this->DPduArrayName : "(none)")

@@ -185,6 +185,20 @@ public:
 
   ///@{
   /**
+   * The seed's displacement in the vertex shader: each vertex moves by
+   * HeightScale * (h - MidLevel) along its normal (a vertex texture fetch of the height
+   * map), and its normal becomes the displaced surface's, from finite differences of the
+   * height and the dP/du, dP/dv point arrays. Works alone (Technique NONE) or under BUMP or
+   * NORMAL_MAP for the detail finer than the mesh; the parallax techniques would displace
+   * twice and turn it off. Needs normals, dP/du, dP/dv and a height map. Default off.
+   */
+  vtkSetMacro(VertexDisplacement, bool);
+  vtkGetMacro(VertexDisplacement, bool);
+  vtkBooleanMacro(VertexDisplacement, bool);
+  ///@}
+
+  ///@{
+  /**
    * Write gl_FragDepth at the visible point of the relief rather than at the polygon, so
    * that geometry crossing the relief is hidden where it should be. Needs a height map.
    * Default off.
@@ -249,6 +263,7 @@ protected:
   int RefinementSteps = 6;
   bool SelfShadowing = false;
   bool DepthCorrection = false;
+  bool VertexDisplacement = false;
   char* TangentsArrayName = nullptr;
   char* DPduArrayName = nullptr;
   char* DPdvArrayName = nullptr;
@@ -267,6 +282,7 @@ private:
     int NormalChannels = 0; // 0: no normal map
     bool SelfShadowing = false;
     bool DepthCorrection = false;
+    bool VertexDisplacement = false;
     int MinSteps = 1;
     int MaxSteps = 1;
     int RefinementSteps = 0;

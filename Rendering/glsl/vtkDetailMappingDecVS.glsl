@@ -8,6 +8,15 @@ uniform mat3 dmMCVCVectorMatrix;
 in vec4 tangentMC4;
 out vec4 dmTangentVCVSOutput;
 #endif
+#ifdef DM_VERTEX_DISPLACEMENT
+// The seed's displacement in the vertex shader: vertex texture fetch of the height map.
+uniform sampler2D heightTex;
+uniform vec2 dmHeightTexelSize;
+uniform float dmVertexHeightScale; // HeightScale, in the mesh's units
+uniform float dmMidLevel;
+uniform vec3 dmVBOScale; // VTK's VBO coordinate scale
+vec4 dmVertexMC;
+#endif
 #ifdef DM_DERIVATIVES
 in vec3 dPduMC;
 in vec3 dPdvMC;

@@ -213,6 +213,27 @@ int TestDetailMappingFallbacks(int, char*[])
       m->SetMaxSteps(1000000);
     },
     Technique::STEEP_PARALLAX, { "MaxSteps 1000000", "clamped" });
+  run("VertexDisplacement under Bump", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToBump();
+      m->VertexDisplacementOn();
+    },
+    Technique::BUMP, {});
+  run("VertexDisplacement under a parallax technique", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToRelief();
+      m->VertexDisplacementOn();
+    },
+    Technique::RELIEF, { "VertexDisplacement", "Relief displaces the surface already", "off" });
+  run("VertexDisplacement without dP/du", without("dPdu", false),
+    [](vtkDetailMappingMapper* m) { m->VertexDisplacementOn(); }, Technique::NONE,
+    { "VertexDisplacement", "dP/du", "off" });
+  run("SelfShadowing without a height map", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToNormalMap();
+      m->SelfShadowingOn();
+    },
+    Technique::NORMAL_MAP, { "SelfShadowing needs a height map", "NormalMap" });
 
   // An unlit actor has no normal to perturb: warned, drawn in its colour.
   {

@@ -220,6 +220,28 @@ int TestDetailMappingFidelity(int argc, char* argv[])
       error[0], error[1]);
     check(error[1] < 0.25 * error[0], "DepthCorrection puts the depth on the relief");
   }
+  // Vertex displacement of a mesh as fine as the truth's gives the truth, up to the
+  // bilinear sampling of the map (the truth's heights and normals are analytic).
+  {
+    auto dense = dmscene::Plane(256);
+    mapper->VertexDisplacementOn();
+    for (int a = 0; a < 3; ++a)
+    {
+      vtkCamera* camera = renderer->GetActiveCamera();
+      const double angle = vtkMath::RadiansFromDegrees(angles[a]);
+      camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
+      camera->SetViewUp(0.0, angles[a] == 0.0 ? 1.0 : 0.0, angles[a] == 0.0 ? 0.0 : 1.0);
+      renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+      const Pixels reference = render(truth, vtkDetailMappingMapper::NONE, nullptr);
+      const double displaced = PSNR(reference,
+        render(dense, vtkDetailMappingMapper::NONE, nullptr,
+          std::to_string(static_cast<int>(angles[a])) + "-VertexDisplacement"));
+      std::printf("VertexDisplacement on 256 x 256 quads at %d degrees: %.2f dB\n",
+        static_cast<int>(angles[a]), displaced);
+      check(displaced > 28.0, "VertexDisplacement matches the displaced mesh");
+    }
+    mapper->VertexDisplacementOff();
+  }
   check(psnr[Relief][1] > 30.0 && psnr[Occlusion][1] > 30.0, "Relief and POM above 30 dB at 45");
   for (int a = 0; a < 3; ++a)
   {

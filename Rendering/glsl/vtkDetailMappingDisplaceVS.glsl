@@ -1,0 +1,17 @@
+  // vtkDetailMappingMapper: move the vertex by d = HeightScale (h - MidLevel) along its
+  // normal. The displaced normal is the normalized cross product of the base tangents
+  // dP/du and dP/dv, each plus the finite-difference derivative of d times the normal.
+  {
+    vec3 n = normalize(normalMC);
+    vec2 du = vec2(dmHeightTexelSize.x, 0.0);
+    vec2 dv = vec2(0.0, dmHeightTexelSize.y);
+    float d = dmVertexHeightScale * (textureLod(heightTex, dmTCoordMC, 0.0).r - dmMidLevel);
+    vec2 gradient = dmVertexHeightScale *
+      vec2(textureLod(heightTex, dmTCoordMC + du, 0.0).r - textureLod(heightTex, dmTCoordMC - du, 0.0).r,
+        textureLod(heightTex, dmTCoordMC + dv, 0.0).r - textureLod(heightTex, dmTCoordMC - dv, 0.0).r) /
+      (2.0 * dmHeightTexelSize);
+    vec3 displaced = cross(dPduMC + gradient.x * n, dPdvMC + gradient.y * n);
+    displaced *= dot(displaced, n) < 0.0 ? -1.0 : 1.0;
+    dmVertexMC = vertexMC + vec4(dmVBOScale * (d * n), 0.0);
+    normalVCVSOutput = normalMatrix * normalize(displaced);
+  }
