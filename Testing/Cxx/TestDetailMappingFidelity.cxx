@@ -115,6 +115,17 @@ int TestDetailMappingFidelity(int argc, char* argv[])
     return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Size * Size);
   };
 
+  // The camera 1.5 from the plane's centre, `degrees` from its normal.
+  auto view = [&](double degrees) {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    const double angle = vtkMath::RadiansFromDegrees(degrees);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
+    camera->SetViewUp(0.0, degrees == 0.0 ? 1.0 : 0.0, degrees == 0.0 ? 0.0 : 1.0);
+    camera->SetViewAngle(30.0);
+    renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+  };
+
   const int techniques[] = { vtkDetailMappingMapper::NONE, vtkDetailMappingMapper::BUMP,
     vtkDetailMappingMapper::NORMAL_MAP, vtkDetailMappingMapper::PARALLAX,
     vtkDetailMappingMapper::PARALLAX_OFFSET_LIMITED, vtkDetailMappingMapper::STEEP_PARALLAX,
@@ -126,13 +137,7 @@ int TestDetailMappingFidelity(int argc, char* argv[])
   const double angles[3] = { 0.0, 45.0, 70.0 };
   for (int a = 0; a < 3; ++a)
   {
-    vtkCamera* camera = renderer->GetActiveCamera();
-    const double angle = vtkMath::RadiansFromDegrees(angles[a]);
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
-    camera->SetViewUp(0.0, angles[a] == 0.0 ? 1.0 : 0.0, angles[a] == 0.0 ? 0.0 : 1.0);
-    camera->SetViewAngle(30.0);
-    renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+    view(angles[a]);
     const std::string degrees = std::to_string(static_cast<int>(angles[a]));
     const Pixels reference =
       render(truth, vtkDetailMappingMapper::NONE, nullptr, degrees + "-Displacement");
@@ -192,11 +197,7 @@ int TestDetailMappingFidelity(int argc, char* argv[])
       window->GetZbufferData(0, 0, Size - 1, Size - 1, z);
       return std::vector<float>(z->GetPointer(0), z->GetPointer(0) + Size * Size);
     };
-    vtkCamera* camera = renderer->GetActiveCamera();
-    const double angle = vtkMath::RadiansFromDegrees(45.0);
-    camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
-    camera->SetViewUp(0.0, 0.0, 1.0);
-    renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+    view(45.0);
     const std::vector<float> reference = depth(truth, vtkDetailMappingMapper::NONE);
     double error[2];
     for (int corrected = 0; corrected < 2; ++corrected)
@@ -227,11 +228,7 @@ int TestDetailMappingFidelity(int argc, char* argv[])
     mapper->VertexDisplacementOn();
     for (int a = 0; a < 3; ++a)
     {
-      vtkCamera* camera = renderer->GetActiveCamera();
-      const double angle = vtkMath::RadiansFromDegrees(angles[a]);
-      camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
-      camera->SetViewUp(0.0, angles[a] == 0.0 ? 1.0 : 0.0, angles[a] == 0.0 ? 0.0 : 1.0);
-      renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+      view(angles[a]);
       const Pixels reference = render(truth, vtkDetailMappingMapper::NONE, nullptr);
       const double displaced = PSNR(reference,
         render(dense, vtkDetailMappingMapper::NONE, nullptr,
