@@ -12,3 +12,7 @@ function (detailmapping_add_benchmark name)
   add_custom_target(run-${name} COMMAND ${name} USES_TERMINAL)
   add_dependencies(bench run-${name})
 endfunction ()
+
+detailmapping_add_benchmark(BenchmarkDetailMapping LIBRARIES
+  DetailMapping::Rendering VTK::FiltersSources VTK::RenderingOpenGL2)
+target_include_directories(BenchmarkDetailMapping PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")

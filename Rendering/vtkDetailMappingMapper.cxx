@@ -45,8 +45,7 @@
 
 vtkStandardNewMacro(vtkDetailMappingMapper);
 
-namespace
-{
+namespace {
 const char* const TechniqueNames[] = { "None", "Bump", "NormalMap", "Parallax",
   "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion" };
 const char* const SpaceNames[] = { "Tangent", "Object", "World" };
@@ -99,7 +98,7 @@ vtkDetailMappingMapper::~vtkDetailMappingMapper()
 const char* vtkDetailMappingMapper::GetTechniqueAsString(int technique)
 {
   return technique >= NONE && technique < NUMBER_OF_TECHNIQUES ? TechniqueNames[technique]
-                                                                : "Unknown";
+                                                               : "Unknown";
 }
 
 //------------------------------------------------------------------------------
@@ -260,8 +259,8 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
     if (!problem.empty())
     {
       const int fallback = technique != NORMAL_MAP && normal ? NORMAL_MAP
-        : technique == NORMAL_MAP && relief                 ? BUMP
-                                                            : NONE;
+        : technique == NORMAL_MAP && relief                  ? BUMP
+                                                             : NONE;
       this->WarnOnce(name + ": " + problem + ": rendering with " + GetTechniqueAsString(fallback));
       technique = fallback;
     }
@@ -386,8 +385,8 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
 std::string vtkDetailMappingMapper::BufferKey() const
 {
   std::ostringstream key;
-  key << (this->State.Technique != NONE || this->State.VertexDisplacement) << this->State.Tangents << this->State.Derivatives
-      << (this->TangentsArrayName ? this->TangentsArrayName : "") << "|"
+  key << (this->State.Technique != NONE || this->State.VertexDisplacement) << this->State.Tangents
+      << this->State.Derivatives << (this->TangentsArrayName ? this->TangentsArrayName : "") << "|"
       << (this->DPduArrayName ? this->DPduArrayName : "") << "|"
       << (this->DPdvArrayName ? this->DPdvArrayName : "");
   return key.str();
@@ -499,8 +498,7 @@ void vtkDetailMappingMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 }
 
 //------------------------------------------------------------------------------
-void vtkDetailMappingMapper::UpdateShaders(
-  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+void vtkDetailMappingMapper::UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   this->CurrentHelper = &cellBO;
   this->Superclass::UpdateShaders(cellBO, ren, act);
@@ -569,11 +567,16 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
     // Our own tags go into the templates first: VTK consumes some of its tags (flat
     // shading replaces //VTK::Normal::Impl), and the detail must be in place after VTK's
     // normal and before its lighting.
-    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
-    vtkShaderProgram::Substitute(vs, "//VTK::Normal::Impl", "//VTK::Normal::Impl\n  //VTK::DetailMapping::Impl", false);
-    vtkShaderProgram::Substitute(fs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
-    vtkShaderProgram::Substitute(fs, "//VTK::UniformFlow::Impl", "//VTK::UniformFlow::Impl\n  //VTK::DetailMapping::UniformFlow", false);
-    vtkShaderProgram::Substitute(fs, "//VTK::Light::Impl", "//VTK::DetailMapping::Impl\n  //VTK::Light::Impl", false);
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
+    vtkShaderProgram::Substitute(
+      vs, "//VTK::Normal::Impl", "//VTK::Normal::Impl\n  //VTK::DetailMapping::Impl", false);
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
+    vtkShaderProgram::Substitute(fs, "//VTK::UniformFlow::Impl",
+      "//VTK::UniformFlow::Impl\n  //VTK::DetailMapping::UniformFlow", false);
+    vtkShaderProgram::Substitute(
+      fs, "//VTK::Light::Impl", "//VTK::DetailMapping::Impl\n  //VTK::Light::Impl", false);
     shaders[vtkShader::Vertex]->SetSource(vs);
     shaders[vtkShader::Fragment]->SetSource(fs);
   }
@@ -596,8 +599,8 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   tagged = tagged && fs.find("//VTK::DetailMapping::UniformFlow") != std::string::npos;
   // VTK's vertex normal and the positions it projects, which vertex displacement replaces.
   const std::regex projected(R"((MC[VD]CMatrix \* )vertexMC\b)");
-  const bool displaceable = vs.find("normalVCVSOutput = normalMatrix * normalMC;") !=
-      std::string::npos &&
+  const bool displaceable =
+    vs.find("normalVCVSOutput = normalMatrix * normalMC;") != std::string::npos &&
     std::regex_search(vs, projected);
   if (geometryShader || !lit || !tagged || (this->State.VertexDisplacement && !displaceable))
   {
@@ -821,8 +824,9 @@ void vtkDetailMappingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SelfShadowing: " << this->SelfShadowing << "\n";
   os << indent << "DepthCorrection: " << this->DepthCorrection << "\n";
   os << indent << "VertexDisplacement: " << this->VertexDisplacement << "\n";
-  os << indent << "TangentsArrayName: "
-     << (this->TangentsArrayName ? this->TangentsArrayName : "(none)") << "\n";
+  os << indent
+     << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "(none)")
+     << "\n";
   os << indent << "DPduArrayName: " << (this->DPduArrayName ? this->DPduArrayName : "(none)")
      << "\n";
   os << indent << "DPdvArrayName: " << (this->DPdvArrayName ? this->DPdvArrayName : "(none)")

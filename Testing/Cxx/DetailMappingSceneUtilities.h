@@ -19,8 +19,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace dmscene
-{
+namespace dmscene {
 // Bricks of 1/2 x 1/4 in texture space, every other row shifted by half a brick, with
 // mortar joints and smooth (C1) bevels: h = 1 on a brick's face, 0 in the joints.
 struct Bricks
@@ -56,7 +55,7 @@ struct Bricks
 
 // A size x size map whose texel (i, j), centred at (u, v) = ((i + 0.5) / size,
 // (j + 0.5) / size), holds texel(u, v, values): floats, or bytes 0..255 from values 0..1.
-template <typename Texel>
+template<typename Texel>
 vtkSmartPointer<vtkImageData> Map(int size, int type, int components, const Texel& texel)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -82,8 +81,8 @@ vtkSmartPointer<vtkImageData> Map(int size, int type, int components, const Texe
 // A size x size float height map of the bricks.
 inline vtkSmartPointer<vtkImageData> HeightMap(const Bricks& bricks, int size)
 {
-  return Map(size, VTK_FLOAT, 1,
-    [&](double u, double v, double* h) { h[0] = bricks.Height(u, v); });
+  return Map(
+    size, VTK_FLOAT, 1, [&](double u, double v, double* h) { h[0] = bricks.Height(u, v); });
 }
 
 // The tangent-space normal map (8-bit, c = 0.5 n + 0.5, OpenGL green) of the surface

@@ -22,8 +22,7 @@
 
 #include <vector>
 
-namespace
-{
+namespace {
 constexpr int Size = 96;
 constexpr double HeightScale = 0.05;
 
@@ -322,8 +321,8 @@ int TestDetailMappingConsistency(int, char*[])
 
     actor->GetProperty()->SetColor(0.3, 0.7, 0.9);
     const Pixels blue = scene.Render();
-    check(Difference(flat, blue) > 3.0 && mapper->GetRenderedTechnique() ==
-        vtkDetailMappingMapper::PARALLAX_OCCLUSION,
+    check(Difference(flat, blue) > 3.0 &&
+        mapper->GetRenderedTechnique() == vtkDetailMappingMapper::PARALLAX_OCCLUSION,
       "run time: a property change is followed");
     mapper->SetTechniqueToNone();
     mapper->SetHeightScale(HeightScale);
@@ -363,7 +362,8 @@ int TestDetailMappingConsistency(int, char*[])
         light->SetPosition(-std::cos(elevation), 0.0, std::sin(elevation));
         light->SetFocalPoint(0.0, 0.0, 0.0);
         scene.Renderer->AddLight(light);
-        auto mapper = MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
+        auto mapper =
+          MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
         mapper->SetSelfShadowing(shadowed == 1);
         scene.Add(mapper);
         images[shadowed] = scene.Render();
@@ -411,4 +411,3 @@ int TestDetailMappingConsistency(int, char*[])
   }
   return check.Result();
 }
-

@@ -18,8 +18,7 @@
 
 #include <functional>
 
-namespace
-{
+namespace {
 using Technique = vtkDetailMappingMapper::TechniqueType;
 
 struct Scene
@@ -92,7 +91,8 @@ int TestDetailMappingFallbacks(int, char*[])
     }
     else
     {
-      check(scene.Messages->Warnings.size() == 1, what + ": one warning over two renders, got " +
+      check(scene.Messages->Warnings.size() == 1,
+        what + ": one warning over two renders, got " +
           std::to_string(scene.Messages->Warnings.size()));
       check(scene.Messages->WarningMentions(words), what + ": the warning says what is wrong");
     }

@@ -24,8 +24,7 @@
 #include <cstdio>
 #include <vector>
 
-namespace
-{
+namespace {
 constexpr int Size = 160;
 constexpr double HeightScale = 0.06;
 constexpr double Background = 0.0;
@@ -40,8 +39,8 @@ double PSNR(const Pixels& truth, const Pixels& image)
   long count = 0;
   for (size_t p = 0; p < truth.size(); p += 3)
   {
-    const bool object = truth[p] + truth[p + 1] + truth[p + 2] > 0 &&
-      image[p] + image[p + 1] + image[p + 2] > 0;
+    const bool object =
+      truth[p] + truth[p + 1] + truth[p + 2] > 0 && image[p] + image[p + 1] + image[p + 2] > 0;
     if (object)
     {
       for (int c = 0; c < 3; ++c)

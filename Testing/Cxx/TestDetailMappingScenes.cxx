@@ -23,8 +23,7 @@
 #include "vtkRenderer.h"
 #include "vtkTexture.h"
 
-namespace
-{
+namespace {
 constexpr int Tile = 130;
 constexpr double HeightScale = 0.05;
 
@@ -131,7 +130,8 @@ int TestDetailMappingScenes(int argc, char* argv[])
     elevation->SetLowPoint(0.0, 0.0, -0.5);
     elevation->SetHighPoint(0.0, 0.0, 0.5);
     elevation->Update();
-    auto added = add(renderer, elevation->GetPolyDataOutput(), vtkDetailMappingMapper::NORMAL_MAP, 0.03);
+    auto added =
+      add(renderer, elevation->GetPolyDataOutput(), vtkDetailMappingMapper::NORMAL_MAP, 0.03);
     added.first->SetNormalMap(normal);
     added.first->ScalarVisibilityOn();
     AddLight(renderer, -1.0, -0.6, 0.4, 1.0, 1.0, 1.0);

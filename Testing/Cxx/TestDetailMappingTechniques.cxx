@@ -20,8 +20,7 @@
 
 #include <cmath>
 
-namespace
-{
+namespace {
 constexpr int Tile = 130;
 constexpr double HeightScale = 0.06;
 

@@ -1,0 +1,178 @@
+// Frame times of vtkDetailMappingMapper at 1024 x 768, offscreen, on the brick plane seen at
+// 45 degrees: every technique against plain shading and against VTK's own PBR normal
+// mapping (normalTex); then the lecture's claim, a low-poly mesh with parallax-occlusion
+// mapping against dense meshes with true displacement: frame time and PSNR against a
+// 1024 x 1024-quad reference, and the dense mesh that matches POM's fidelity.
+#include "DetailMappingSceneUtilities.h"
+
+#include "vtkActor.h"
+#include "vtkCamera.h"
+#include "vtkDetailMappingMapper.h"
+#include "vtkLight.h"
+#include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
+#include "vtkProperty.h"
+#include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
+#include "vtkTexture.h"
+#include "vtkUnsignedCharArray.h"
+
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <vector>
+
+namespace {
+constexpr int Width = 1024;
+constexpr int Height = 768;
+constexpr double HeightScale = 0.06;
+constexpr int Frames = 10;
+
+using Pixels = std::vector<unsigned char>;
+
+struct Bench
+{
+  vtkNew<vtkRenderWindow> Window;
+  vtkNew<vtkRenderer> Renderer;
+  vtkNew<vtkActor> Actor;
+
+  Bench()
+  {
+    this->Window->SetSize(Width, Height);
+    this->Window->SetOffScreenRendering(1);
+    this->Window->SetMultiSamples(0);
+    this->Window->AddRenderer(this->Renderer);
+    this->Renderer->AddActor(this->Actor);
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToSceneLight();
+    light->SetPositional(false);
+    light->SetPosition(-0.8, -0.4, 0.45);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    this->Renderer->AddLight(light);
+    vtkCamera* camera = this->Renderer->GetActiveCamera();
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    const double angle = 0.25 * vtkMath::Pi();
+    camera->SetPosition(0.0, -1.1 * std::sin(angle), 1.1 * std::cos(angle));
+    camera->SetViewUp(0.0, 0.0, 1.0);
+    camera->SetViewAngle(30.0);
+    this->Renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+    this->Actor->GetProperty()->SetColor(0.85, 0.6, 0.45);
+  }
+
+  // Milliseconds per frame, after one frame that builds shaders and buffers.
+  double Time(vtkMapper* mapper)
+  {
+    this->Actor->SetMapper(mapper);
+    this->Window->Render();
+    this->Window->WaitForCompletion();
+    const auto start = std::chrono::steady_clock::now();
+    for (int i = 0; i < Frames; ++i)
+    {
+      this->Window->Render();
+    }
+    this->Window->WaitForCompletion();
+    const std::chrono::duration<double, std::milli> elapsed =
+      std::chrono::steady_clock::now() - start;
+    return elapsed.count() / Frames;
+  }
+
+  Pixels Grab()
+  {
+    vtkNew<vtkUnsignedCharArray> pixels;
+    this->Window->GetPixelData(0, 0, Width - 1, Height - 1, 1, pixels);
+    return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Width * Height);
+  }
+};
+
+double PSNR(const Pixels& truth, const Pixels& image)
+{
+  double sum = 0.0;
+  long count = 0;
+  for (size_t p = 0; p < truth.size(); p += 3)
+  {
+    if (truth[p] + truth[p + 1] + truth[p + 2] > 0 && image[p] + image[p + 1] + image[p + 2] > 0)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double d = static_cast<double>(truth[p + c]) - image[p + c];
+        sum += d * d;
+      }
+      ++count;
+    }
+  }
+  return 10.0 * std::log10(255.0 * 255.0 / std::max(sum / (3.0 * std::max(count, 1L)), 1e-10));
+}
+}
+
+int main()
+{
+  dmscene::Bricks bricks;
+  auto height = dmscene::HeightMap(bricks, 512);
+  auto normal = dmscene::NormalMap(bricks, 512, HeightScale, 1.0, 1.0);
+  auto plane = dmscene::Plane(16); // 512 triangles
+  Bench bench;
+
+  std::printf("%d x %d, %d frames each\n", Width, Height, Frames);
+  std::printf("%-24s %10s %10s\n", "technique", "ms/frame", "x None");
+  vtkNew<vtkDetailMappingMapper> mapper;
+  mapper->SetInputData(plane);
+  mapper->SetHeightMap(height);
+  mapper->SetHeightScale(HeightScale);
+  double none = 0.0;
+  for (int t = vtkDetailMappingMapper::NONE; t <= vtkDetailMappingMapper::PARALLAX_OCCLUSION; ++t)
+  {
+    mapper->SetTechnique(t);
+    mapper->SetNormalMap(t == vtkDetailMappingMapper::NORMAL_MAP ? normal.Get() : nullptr);
+    const double ms = bench.Time(mapper);
+    none = t == vtkDetailMappingMapper::NONE ? ms : none;
+    std::printf(
+      "%-24s %10.2f %10.2f\n", vtkDetailMappingMapper::GetTechniqueAsString(t), ms, ms / none);
+  }
+
+  // VTK's own normal mapping: PBR with the normal map as normalTex, 3-component tangents.
+  {
+    auto withTangents = vtkSmartPointer<vtkPolyData>::New();
+    withTangents->DeepCopy(plane);
+    auto tangents = dmscene::AddPointArray(withTangents, "VTKTangents", 3);
+    tangents->Fill(0.0);
+    tangents->FillComponent(0, 1.0);
+    withTangents->GetPointData()->SetTangents(tangents);
+    vtkNew<vtkPolyDataMapper> pbr;
+    pbr->SetInputData(withTangents);
+    vtkNew<vtkTexture> normalTexture;
+    normalTexture->SetInputData(normal);
+    normalTexture->InterpolateOn();
+    normalTexture->MipmapOn();
+    bench.Actor->GetProperty()->SetInterpolationToPBR();
+    bench.Actor->GetProperty()->SetNormalTexture(normalTexture);
+    const double ms = bench.Time(pbr);
+    std::printf("%-24s %10.2f %10.2f\n", "VTK PBR normalTex", ms, ms / none);
+    bench.Actor->GetProperty()->RemoveAllTextures();
+    bench.Actor->GetProperty()->SetInterpolationToPhong();
+  }
+
+  // Low poly with POM against true displacement.
+  vtkNew<vtkDetailMappingMapper> plain;
+  auto reference = dmscene::Plane(1024, &bricks, HeightScale);
+  plain->SetInputData(reference);
+  bench.Time(plain);
+  const Pixels truth = bench.Grab();
+  mapper->SetTechniqueToParallaxOcclusion();
+  mapper->SetNormalMap(nullptr);
+  const double pomMs = bench.Time(mapper);
+  const double pomPSNR = PSNR(truth, bench.Grab());
+  std::printf("\n%-34s %10s %10s %8s\n", "mesh", "triangles", "ms/frame", "PSNR dB");
+  std::printf("%-34s %10lld %10.2f %8.2f\n", "16 x 16 quads, ParallaxOcclusion",
+    static_cast<long long>(plane->GetNumberOfCells() * 2), pomMs, pomPSNR);
+  for (int resolution : { 32, 64, 128, 256, 512 })
+  {
+    auto dense = dmscene::Plane(resolution, &bricks, HeightScale);
+    plain->SetInputData(dense);
+    const double ms = bench.Time(plain);
+    const double psnr = PSNR(truth, bench.Grab());
+    std::printf("%4d x %-4d quads, true displacement %10lld %10.2f %8.2f%s\n", resolution,
+      resolution, static_cast<long long>(2 * resolution * resolution), ms, psnr,
+      psnr >= pomPSNR ? "  (matches POM)" : "");
+  }
+  return 0;
+}
