@@ -8,6 +8,8 @@
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkActor.h"
+#include "vtkAssemblyNode.h"
+#include "vtkAssemblyPath.h"
 #include "vtkCamera.h"
 #include "vtkCellArray.h"
 #include "vtkDetailMappingMapper.h"
@@ -20,6 +22,7 @@
 #include "vtkTransformPolyDataFilter.h"
 #include "vtkUnsignedCharArray.h"
 
+#include <functional>
 #include <vector>
 
 namespace {
@@ -384,6 +387,87 @@ int TestDetailMappingConsistency(int, char*[])
     check(darker[0] > 0.015, "self-shadowing: shadows under a low light");
     check(darker[1] < 0.001, "self-shadowing: no shadows under a light along the normal");
     check(brighter[0] < 0.001 && brighter[1] < 0.001, "self-shadowing: never brightens");
+  }
+
+  // The same normals, encoded five ways: tangent space (OpenGL green), tangent space with
+  // DirectX green, two channels (z reconstructed), object space and world space (the same
+  // as tangent space for this plane and an identity actor); and the same heights as float
+  // and as 16-bit integers.
+  {
+    auto transcode = [&](int components, bool flipGreen) {
+      vtkDataArray* source = normal->GetPointData()->GetScalars();
+      return dmscene::Map(128, VTK_UNSIGNED_CHAR, components, [&](double u, double v, double* c) {
+        const vtkIdType texel =
+          static_cast<vtkIdType>(v * 128) * 128 + static_cast<vtkIdType>(u * 128);
+        for (int k = 0; k < components; ++k)
+        {
+          c[k] = source->GetComponent(texel, k) / 255.0;
+        }
+        c[1] = flipGreen ? 1.0 - c[1] : c[1];
+      });
+    };
+    auto render = [&](vtkImageData* map, vtkImageData* heights, int technique,
+                    const std::function<void(vtkDetailMappingMapper*)>& configure) {
+      Scene scene;
+      auto mapper = MakeMapper(plane, heights, map, technique);
+      configure(mapper);
+      scene.Add(mapper);
+      Pixels image = scene.Render();
+      check(scene.Messages->Warnings.empty() && mapper->GetRenderedTechnique() == technique,
+        "maps: rendered without fallback");
+      return image;
+    };
+    auto nothing = [](vtkDetailMappingMapper*) {};
+    const Pixels reference = render(normal, nullptr, vtkDetailMappingMapper::NORMAL_MAP, nothing);
+    const double directX = Difference(reference,
+      render(transcode(3, true), nullptr, vtkDetailMappingMapper::NORMAL_MAP,
+        [](vtkDetailMappingMapper* m) { m->SetNormalMapConventionToDirectX(); }));
+    const double directXAsOpenGL = Difference(
+      reference, render(transcode(3, true), nullptr, vtkDetailMappingMapper::NORMAL_MAP, nothing));
+    const double twoChannels = Difference(
+      reference, render(transcode(2, false), nullptr, vtkDetailMappingMapper::NORMAL_MAP, nothing));
+    const double objectSpace = Difference(reference,
+      render(normal, nullptr, vtkDetailMappingMapper::NORMAL_MAP,
+        [](vtkDetailMappingMapper* m) { m->SetNormalMapSpaceToObject(); }));
+    const double worldSpace = Difference(reference,
+      render(normal, nullptr, vtkDetailMappingMapper::NORMAL_MAP,
+        [](vtkDetailMappingMapper* m) { m->SetNormalMapSpaceToWorld(); }));
+    std::cout << "normal maps against tangent space: DirectX " << directX << " (read as OpenGL "
+              << directXAsOpenGL << "), 2 channels " << twoChannels << ", object space "
+              << objectSpace << ", world space " << worldSpace << "\n";
+    check(directX < 0.5 && directXAsOpenGL > 2.0, "maps: the DirectX convention flips green");
+    check(twoChannels < 1.0, "maps: a 2-channel map reconstructs z");
+    check(objectSpace < 0.5 && worldSpace < 0.5, "maps: object and world space");
+
+    auto ushortHeights = vtkSmartPointer<vtkImageData>::New();
+    ushortHeights->SetDimensions(128, 128, 1);
+    ushortHeights->AllocateScalars(VTK_UNSIGNED_SHORT, 1);
+    vtkDataArray* heights = height->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < heights->GetNumberOfTuples(); ++i)
+    {
+      ushortHeights->GetPointData()->GetScalars()->SetComponent(
+        i, 0, std::round(65535.0 * heights->GetComponent(i, 0)));
+    }
+    const double sixteenBits =
+      Difference(render(nullptr, height, vtkDetailMappingMapper::RELIEF, nothing),
+        render(nullptr, ushortHeights, vtkDetailMappingMapper::RELIEF, nothing));
+    std::cout << "16-bit against float heights: " << sixteenBits << "\n";
+    check(sixteenBits < 0.2, "maps: a 16-bit height map keeps its precision");
+  }
+
+  // Hardware picking renders through the detail shaders too, and finds the actor.
+  {
+    Scene scene;
+    auto actor =
+      scene.Add(MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION));
+    const Pixels before = scene.Render();
+    vtkAssemblyPath* path = scene.Renderer->PickProp(Size / 2, Size / 2);
+    check(
+      path && path->GetFirstNode()->GetViewProp() == actor.Get(), "picking: the actor is found");
+    check(!scene.Renderer->PickProp(1, Size - 2), "picking: nothing in the background");
+    check(Difference(before, scene.Render()) < 1e-9 && scene.Messages->Warnings.empty() &&
+        scene.Messages->Errors.empty(),
+      "picking: rendering is unchanged after picking");
   }
 
   // Back faces: seen from below, the relief is lit and is not plain shading.
