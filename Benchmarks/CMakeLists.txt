@@ -15,3 +15,7 @@ endfunction ()
 
 detailmapping_add_benchmark(BenchNormalMapBaker
   LIBRARIES DetailMapping::Filters VTK::FiltersSources VTK::FiltersCore VTK::CommonSystem)
+
+detailmapping_add_benchmark(BenchmarkDetailMapping LIBRARIES
+  DetailMapping::Rendering VTK::FiltersSources VTK::RenderingOpenGL2)
+target_include_directories(BenchmarkDetailMapping PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")

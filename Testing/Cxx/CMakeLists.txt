@@ -9,9 +9,14 @@ set(detailmapping_unit_tests
   TestNormalMapToHeightMap
   TestSeamPreservingDecimation
   TestTangentFrames
-  TestTangentFramesBadInput)
+  TestTangentFramesBadInput
+  TestDetailMappingFallbacks
+  TestDetailMappingConsistency
+  TestDetailMappingFidelity)
 set(detailmapping_image_tests
-  TestHeightMapToNormalMap)
+  TestHeightMapToNormalMap
+  TestDetailMappingTechniques
+  TestDetailMappingScenes)
 # Tests against reference implementations run on node (Testing/node, see scripts/setup.sh):
 #   <driver> <Name> -D <data> -T <temp> -NODE <node> -JS <Testing/node>
 set(detailmapping_node_tests
@@ -25,8 +30,7 @@ create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
   EXTRA_INCLUDE vtkTestDriver.h)
 add_executable(DetailMappingCxxTests ${driver_sources})
 target_link_libraries(DetailMappingCxxTests PRIVATE
-  DetailMapping::Core
-  DetailMapping::Filters
+  DetailMapping::Core DetailMapping::Filters DetailMapping::Rendering
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)

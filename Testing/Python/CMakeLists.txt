@@ -4,7 +4,8 @@
 # DETAILMAP names the detailmap tool for the tests that run it.
 set(detailmapping_python_unit_tests
   TestDetailmapTool
-  TestPythonImport)
+  TestPythonImport
+  TestDetailMappingMapper)
 set(detailmapping_python_image_tests)
 
 foreach (test IN LISTS detailmapping_python_unit_tests detailmapping_python_image_tests)

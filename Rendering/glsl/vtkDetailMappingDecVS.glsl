@@ -1,0 +1,25 @@
+// vtkDetailMappingMapper, vertex stage declarations: the mesh's own texture coordinates,
+// its MikkTSpace tangents and, when the mesh has them, the unnormalized dP/du and dP/dv.
+in vec2 dmTCoordMC;
+out vec2 dmTCoordVSOutput;
+// model to view for vectors that transform like positions (no VBO shift and scale)
+uniform mat3 dmMCVCVectorMatrix;
+#ifdef DM_TANGENTS
+in vec4 tangentMC4;
+out vec4 dmTangentVCVSOutput;
+#endif
+#ifdef DM_VERTEX_DISPLACEMENT
+// The seed's displacement in the vertex shader: vertex texture fetch of the height map.
+uniform sampler2D heightTex;
+uniform vec2 dmHeightTexelSize;
+uniform float dmVertexHeightScale; // HeightScale, in the mesh's units
+uniform float dmMidLevel;
+uniform vec3 dmVBOScale; // VTK's VBO coordinate scale
+vec4 dmVertexMC;
+#endif
+#ifdef DM_DERIVATIVES
+in vec3 dPduMC;
+in vec3 dPdvMC;
+out vec3 dmDPduVCVSOutput;
+out vec3 dmDPdvVCVSOutput;
+#endif
