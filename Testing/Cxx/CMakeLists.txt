@@ -5,6 +5,7 @@ set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
   TestOIIOImageBadInput
+  TestBakeRoundTrip
   TestNormalMapBaker
   TestNormalMapToHeightMap
   TestSeamPreservingDecimation
