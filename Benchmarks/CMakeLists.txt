@@ -12,3 +12,13 @@ function (detailmapping_add_benchmark name)
   add_custom_target(run-${name} COMMAND ${name} USES_TERMINAL)
   add_dependencies(bench run-${name})
 endfunction ()
+
+# vtkTangentFrames against vtkPolyDataTangents and the MikkTSpace reference on node.
+find_program(DETAILMAPPING_NODE node)
+detailmapping_add_benchmark(BenchTangentFrames
+  LIBRARIES DetailMapping::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersCore)
+target_include_directories(BenchTangentFrames PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_compile_definitions(BenchTangentFrames PRIVATE
+  "DETAILMAPPING_NODE=\"${DETAILMAPPING_NODE}\""
+  "DETAILMAPPING_NODE_SCRIPTS=\"${PROJECT_SOURCE_DIR}/Testing/node\""
+  "DETAILMAPPING_BENCH_TEMP=\"${CMAKE_BINARY_DIR}\"")

@@ -25,6 +25,7 @@
 #include <cstdlib>
 #include <cstring>
 #include <limits>
+#include <memory>
 #include <string>
 #include <type_traits>
 #include <vector>
@@ -220,6 +221,7 @@ struct Slot
   Index Group;  // -1 while unassigned
   glm::vec3 Os; // triangle tangent and bitangent projected onto the vertex's tangent plane
   glm::vec3 Ot;
+  glm::vec3 NextEdge; // edge (corner, next) projected onto the tangent plane, normalized
   float Angle;  // corner angle in the tangent plane
   glm::vec4 Frame;
 };
@@ -325,8 +327,10 @@ public:
 private:
   std::vector<Index> Canonical;      // point -> welded representative point
   std::vector<std::uint8_t> Flags;   // per triangle
+  std::unique_ptr<glm::vec3[]> Os;   // per triangle: unit tangent direction (sign folded in)
+  std::unique_ptr<glm::vec3[]> Ot;   // per triangle: unit bitangent direction
   std::vector<Index> FanOffsets;     // per representative point, into FanCorners
-  std::vector<Index> FanCorners;     // corner ids (3 * triangle + corner), by triangle
+  std::unique_ptr<Index[]> FanCorners; // corner ids (3 * triangle + corner), by triangle
   bool AnyGroupWithAny = false;
   std::vector<std::uint8_t> HasAny;  // per vertex: its fan has a GroupWithAny triangle
   std::vector<Index> Assigned;       // per fan slot: group, for the HasAny fans
@@ -336,8 +340,9 @@ private:
   Index VertexOf(vtkIdType corner) const { return this->Canonical[this->PointOf(corner)]; }
 
   // Welds points with identical position, normal and texture coordinate (as floats, so
-  // -0 and +0 are the same and NaN is like nothing), with a concurrent hash table. The
-  // representative of each class is its smallest point id.
+  // -0 and +0 are the same and NaN is like nothing), with a concurrent hash table whose
+  // slots hold a point id and 32 bits of its hash. Which point of a class represents it
+  // does not change any frame.
   void Weld()
   {
     const vtkIdType n = this->NumberOfPoints;
@@ -348,95 +353,93 @@ private:
       size *= 2;
     }
     const size_t mask = size - 1;
-    std::vector<std::atomic<Index>> table(size);
+    constexpr std::uint64_t Empty = ~std::uint64_t(0);
+    std::vector<std::atomic<std::uint64_t>> table(size);
     vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
-        table[i].store(-1, std::memory_order_relaxed);
+        table[i].store(Empty, std::memory_order_relaxed);
       }
     });
 
     auto key = [this](vtkIdType i, float k[8]) {
-      const glm::vec3 p = this->Points->Vec3(i);
-      const glm::vec3 nn = this->Normals->Vec3(i);
-      const glm::vec2 t = this->TCoords->Vec2(i);
-      k[0] = p.x;
-      k[1] = p.y;
-      k[2] = p.z;
-      k[3] = nn.x;
-      k[4] = nn.y;
-      k[5] = nn.z;
-      k[6] = t.x;
-      k[7] = t.y;
+      std::memcpy(k, this->Points->Pointer(i), 3 * sizeof(float));
+      std::memcpy(k + 3, this->Normals->Pointer(i), 3 * sizeof(float));
+      std::memcpy(k + 6, this->TCoords->Pointer(i), 2 * sizeof(float));
     };
+    // The hash of point i's key (with -0 made +0), and whether the key is finite / has Inf.
+    auto hash = [&key](vtkIdType i, float k[8], bool& finite, bool& infinite) {
+      key(i, k);
+      finite = true;
+      infinite = false;
+      std::uint64_t h = 1469598103934665603ull;
+      for (int c = 0; c < 8; ++c)
+      {
+        finite = finite && !std::isnan(k[c]);
+        infinite = infinite || std::isinf(k[c]);
+        k[c] += 0.0f;
+        std::uint32_t bits;
+        std::memcpy(&bits, &k[c], sizeof bits);
+        h = (h ^ bits) * 1099511628211ull;
+      }
+      return h ^ (h >> 31);
+    };
+    constexpr vtkIdType Ahead = 8; // hash ahead and prefetch the slot: the table is large
     vtkSMPThreadLocal<vtkIdType> nonFinite(0);
     vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       vtkIdType& bad = nonFinite.Local();
       for (vtkIdType i = begin; i < end; ++i)
       {
-        float k[8];
-        key(i, k);
-        bool finite = true;
-        bool infinite = false;
-        std::uint64_t h = 1469598103934665603ull;
-        for (float& value : k)
+#if defined(__GNUC__)
+        if (i + Ahead < end)
         {
-          finite = finite && !std::isnan(value);
-          infinite = infinite || std::isinf(value);
-          value += 0.0f; // -0 becomes +0
-          std::uint32_t bits;
-          std::memcpy(&bits, &value, sizeof bits);
-          h = (h ^ bits) * 1099511628211ull;
+          float ahead[8];
+          bool f, inf;
+          __builtin_prefetch(&table[hash(i + Ahead, ahead, f, inf) & mask]);
         }
+#endif
+        float k[8];
+        bool finite, infinite;
+        const std::uint64_t h = hash(i, k, finite, infinite);
         bad += !finite || infinite;
+        this->Canonical[i] = static_cast<Index>(i);
         if (!finite)
         {
-          this->Canonical[i] = -1; // its own class
-          continue;
+          continue; // its own class
         }
-        size_t s = static_cast<size_t>(h ^ (h >> 29)) & mask;
-        const Index self = static_cast<Index>(i);
-        while (true)
+        const std::uint64_t tag = h >> 32;
+        const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
+        for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
         {
-          Index current = table[s].load(std::memory_order_acquire);
-          if (current == -1)
+          std::uint64_t current = table[slot].load(std::memory_order_acquire);
+          if (current == Empty && table[slot].compare_exchange_strong(current, mine))
           {
-            if (table[s].compare_exchange_strong(current, self))
-            {
-              break;
-            }
-            // Another point took the slot: look at it again.
-          }
-          float other[8];
-          key(current, other);
-          bool same = true;
-          for (int c = 0; c < 8; ++c)
-          {
-            same = same && other[c] == k[c];
-          }
-          if (same)
-          {
-            while (self < current && !table[s].compare_exchange_weak(current, self))
-            {
-            }
             break;
           }
-          s = (s + 1) & mask;
+          // The slot is taken (perhaps just now): is it this point's class?
+          if ((current >> 32) == tag)
+          {
+            const Index other = static_cast<Index>(current & 0xffffffffu);
+            float o[8];
+            key(other, o);
+            bool same = true;
+            for (int c = 0; c < 8; ++c)
+            {
+              same = same && o[c] == k[c];
+            }
+            if (same)
+            {
+              this->Canonical[i] = other;
+              break;
+            }
+          }
         }
-        this->Canonical[i] = static_cast<Index>(s); // the slot, for now
       }
     });
     for (vtkIdType bad : nonFinite)
     {
       this->NonFinitePoints += bad;
     }
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        const Index s = this->Canonical[i];
-        this->Canonical[i] = s < 0 ? static_cast<Index>(i) : table[s].load(std::memory_order_relaxed);
-      }
-    });
   }
 
   TriangleTangent Tangent(vtkIdType t) const
@@ -450,6 +453,8 @@ private:
   void ClassifyTriangles()
   {
     this->Flags.resize(this->NumberOfTriangles);
+    this->Os.reset(new glm::vec3[this->NumberOfTriangles]);
+    this->Ot.reset(new glm::vec3[this->NumberOfTriangles]);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
@@ -467,7 +472,10 @@ private:
           ++bad;
           continue;
         }
-        this->Flags[t] = this->Tangent(t).Flags;
+        const TriangleTangent tangent = this->Tangent(t);
+        this->Flags[t] = tangent.Flags;
+        this->Os[t] = tangent.Os;
+        this->Ot[t] = tangent.Ot;
         good += !(this->Flags[t] & GroupWithAny);
       }
     });
@@ -496,7 +504,7 @@ private:
     {
       this->FanOffsets[v + 1] += this->FanOffsets[v];
     }
-    this->FanCorners.resize(corners);
+    this->FanCorners.reset(new Index[corners]);
     for (vtkIdType c = 0; c < corners; ++c)
     {
       this->FanCorners[this->FanOffsets[this->VertexOf(c)]++] = static_cast<Index>(c);
@@ -536,6 +544,39 @@ private:
   // it the other way.
   static void BuildAdjacency(Scratch& s)
   {
+    const Index count = static_cast<Index>(s.Slots.size());
+    if (count <= 32)
+    {
+      // Edges around different vertices pair independently, so visiting the triangles in
+      // order and pairing each free edge with the first later free opposite one is the same.
+      for (Index a = 0; a < count; ++a)
+      {
+        Slot& sa = s.Slots[a];
+        if (sa.Flags & Degenerate)
+        {
+          continue;
+        }
+        for (Index b = a + 1; b < count && (sa.Left < 0 || sa.Right < 0); ++b)
+        {
+          Slot& sb = s.Slots[b];
+          if (sb.Flags & Degenerate)
+          {
+            continue;
+          }
+          if (sa.Left < 0 && sb.Right < 0 && sb.Prev == sa.Next)
+          {
+            sa.Left = b;
+            sb.Right = a;
+          }
+          if (sa.Right < 0 && sb.Left < 0 && sb.Next == sa.Prev)
+          {
+            sa.Right = b;
+            sb.Left = a;
+          }
+        }
+      }
+      return;
+    }
     s.Edges.clear();
     for (Index k = 0; k < static_cast<Index>(s.Slots.size()); ++k)
     {
@@ -634,7 +675,7 @@ private:
         }
       }
     }
-    this->Assigned.assign(this->FanCorners.size(), -1);
+    this->Assigned.assign(3 * this->NumberOfTriangles, -1);
     std::vector<std::uint8_t> touched(this->NumberOfTriangles, 0);
     Scratch& s = this->Scratches.Local();
     Index groups = 0;
@@ -655,8 +696,8 @@ private:
         {
           continue;
         }
-        const Index* begin = this->FanCorners.data() + this->FanOffsets[v];
-        const Index* end = this->FanCorners.data() + this->FanOffsets[v + 1];
+        const Index* begin = this->FanCorners.get() + this->FanOffsets[v];
+        const Index* end = this->FanCorners.get() + this->FanOffsets[v + 1];
         const Index local = static_cast<Index>(std::lower_bound(begin, end, 3 * t + i) - begin);
         Index* groupsOfFan = this->Assigned.data() + this->FanOffsets[v];
         if (groupsOfFan[local] >= 0)
@@ -719,19 +760,33 @@ private:
     for (Slot& slot : s.Slots)
     {
       slot.Frame = glm::vec4(1, 0, 0, -1); // the reference's frame for corners no group reaches
+      if (!(slot.Flags & Degenerate))
+      {
+        const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
+        const glm::vec3 next = this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3));
+        slot.NextEdge = ProjectNormalized(next - center, n);
+      }
+    }
+    for (Slot& slot : s.Slots)
+    {
       if (slot.Flags & (Degenerate | GroupWithAny))
       {
         continue;
       }
-      const TriangleTangent tangent = this->Tangent(slot.Triangle);
-      slot.Os = ProjectNormalized(tangent.Os, n);
-      slot.Ot = ProjectNormalized(tangent.Ot, n);
-      const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
-      const glm::vec3 prev = this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3));
-      const glm::vec3 next = this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3));
-      const glm::vec3 v1 = ProjectNormalized(prev - center, n);
-      const glm::vec3 v2 = ProjectNormalized(next - center, n);
-      slot.Angle = std::acos(std::clamp(Dot(v1, v2), -1.0f, 1.0f));
+      slot.Os = ProjectNormalized(this->Os[slot.Triangle], n);
+      slot.Ot = ProjectNormalized(this->Ot[slot.Triangle], n);
+      // The previous edge is the next edge of the triangle across it, when there is one.
+      glm::vec3 previousEdge;
+      if (slot.Right >= 0)
+      {
+        previousEdge = s.Slots[slot.Right].NextEdge;
+      }
+      else
+      {
+        const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
+        previousEdge = ProjectNormalized(this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3)) - center, n);
+      }
+      slot.Angle = std::acos(std::clamp(Dot(previousEdge, slot.NextEdge), -1.0f, 1.0f));
     }
 
     // Group members are gathered by a scan per group: fans hold a handful of groups.
