@@ -5,17 +5,12 @@
 //   BenchTangentFrames [triangles]
 #include "MikkTSpaceReference.h"
 
-#include "vtkCellArray.h"
-#include "vtkFloatArray.h"
 #include "vtkNew.h"
-#include "vtkPointData.h"
-#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataTangents.h"
 #include "vtkSMPTools.h"
 #include "vtkTangentFrames.h"
 #include "vtkTimerLog.h"
-#include "vtkTypeInt64Array.h"
 
 #include <sys/resource.h>
 
@@ -24,67 +19,21 @@
 #include <cstdio>
 #include <cstdlib>
 #include <string>
+#include <utility>
 
 namespace
 {
-// A wavy n x m grid of quads, two triangles each, with float points, normals and UVs.
+// A wavy grid of about `triangles` triangles with float points, normals and UVs.
 vtkSmartPointer<vtkPolyData> Mesh(vtkIdType triangles)
 {
-  const vtkIdType n = static_cast<vtkIdType>(std::ceil(std::sqrt(triangles / 2.0)));
-  const vtkIdType m = (triangles + 2 * n - 1) / (2 * n);
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
-  points->SetNumberOfPoints((n + 1) * (m + 1));
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  normals->SetNumberOfTuples((n + 1) * (m + 1));
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("UV");
-  tcoords->SetNumberOfComponents(2);
-  tcoords->SetNumberOfTuples((n + 1) * (m + 1));
-  for (vtkIdType j = 0; j <= m; ++j)
-  {
-    for (vtkIdType i = 0; i <= n; ++i)
-    {
-      const double x = double(i) / n, y = double(j) / m;
-      const double a = 0.05, k = 12;
-      const vtkIdType p = j * (n + 1) + i;
-      points->SetPoint(p, x, y, a * std::sin(k * x) * std::cos(k * y));
-      double normal[3] = { -a * k * std::cos(k * x) * std::cos(k * y), a * k * std::sin(k * x) * std::sin(k * y), 1 };
-      const double length = std::sqrt(normal[0] * normal[0] + normal[1] * normal[1] + 1);
-      normals->SetTuple3(p, normal[0] / length, normal[1] / length, 1 / length);
-      tcoords->SetTuple2(p, 4 * x + 0.3 * y * y, 4 * y);
-    }
-  }
-  vtkNew<vtkTypeInt64Array> offsets;
-  vtkNew<vtkTypeInt64Array> connectivity;
-  offsets->SetNumberOfValues(2 * n * m + 1);
-  connectivity->SetNumberOfValues(6 * n * m);
-  for (vtkIdType t = 0; t <= 2 * n * m; ++t)
-  {
-    offsets->SetValue(t, 3 * t);
-  }
-  for (vtkIdType j = 0; j < m; ++j)
-  {
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      const vtkIdType a = j * (n + 1) + i, q = 6 * (j * n + i);
-      const vtkIdType ids[6] = { a, a + 1, a + n + 2, a, a + n + 2, a + n + 1 };
-      for (int c = 0; c < 6; ++c)
-      {
-        connectivity->SetValue(q + c, ids[c]);
-      }
-    }
-  }
-  vtkNew<vtkCellArray> polys;
-  polys->SetData(offsets, connectivity);
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  mesh->GetPointData()->SetNormals(normals);
-  mesh->GetPointData()->SetTCoords(tcoords);
-  return mesh;
+  const int n = static_cast<int>(std::ceil(std::sqrt(triangles / 2.0)));
+  const int m = static_cast<int>((triangles + 2 * n - 1) / (2 * n));
+  return dmtest::Grid(
+    n, m, [](double x, double y) { return 0.05 * std::sin(12 * x) * std::cos(12 * y); },
+    [](double x, double y, double t[2]) {
+      t[0] = 4 * x + 0.3 * y * y;
+      t[1] = 4 * y;
+    });
 }
 
 double PeakMiB()
@@ -130,28 +79,23 @@ int main(int argc, char* argv[])
       static_cast<long long>(frames->GetOutput()->GetNumberOfPoints()), PeakMiB() - before, before);
   }
 
-  vtkSMPTools::Initialize(2);
-  const double ours2 = Best(5, [&] {
-    vtkNew<vtkTangentFrames> frames;
-    frames->SetInputData(mesh);
-    frames->Update();
-  });
-  const double vtk2 = Best(5, [&] {
-    vtkNew<vtkPolyDataTangents> tangents;
-    tangents->SetInputData(mesh);
-    tangents->Update();
-  });
-  vtkSMPTools::Initialize(1);
-  const double ours1 = Best(3, [&] {
-    vtkNew<vtkTangentFrames> frames;
-    frames->SetInputData(mesh);
-    frames->Update();
-  });
-  const double vtk1 = Best(3, [&] {
-    vtkNew<vtkPolyDataTangents> tangents;
-    tangents->SetInputData(mesh);
-    tangents->Update();
-  });
+  // The best times of vtkTangentFrames and vtkPolyDataTangents on `threads` threads.
+  auto time = [&mesh](int threads, int runs) {
+    vtkSMPTools::Initialize(threads);
+    const double ours = Best(runs, [&] {
+      vtkNew<vtkTangentFrames> frames;
+      frames->SetInputData(mesh);
+      frames->Update();
+    });
+    const double theirs = Best(runs, [&] {
+      vtkNew<vtkPolyDataTangents> tangents;
+      tangents->SetInputData(mesh);
+      tangents->Update();
+    });
+    return std::make_pair(ours, theirs);
+  };
+  const auto [ours2, vtk2] = time(2, 5);
+  const auto [ours1, vtk1] = time(1, 3);
 
   const std::string base = std::string(DETAILMAPPING_BENCH_TEMP) + "/BenchTangentFrames";
   dmtest::WriteUnindexed(dmtest::Unindex(mesh), base + ".in");

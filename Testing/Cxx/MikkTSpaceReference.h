@@ -4,6 +4,8 @@
 #ifndef MikkTSpaceReference_h
 #define MikkTSpaceReference_h
 
+#include "DetailMappingTestMeshes.h"
+
 #include "vtkCellArray.h"
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -87,12 +89,7 @@ inline vtkSmartPointer<vtkPolyData> ToPolyData(const UnindexedTriangles& u)
     const vtkIdType ids[3] = { 3 * t, 3 * t + 1, 3 * t + 2 };
     polys->InsertNextCell(3, ids);
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  mesh->GetPointData()->SetNormals(normals);
-  mesh->GetPointData()->SetTCoords(tcoords);
-  return mesh;
+  return SurfaceMesh(points, polys, normals, tcoords);
 }
 
 inline bool WriteUnindexed(const UnindexedTriangles& u, const std::string& path)
@@ -172,10 +169,7 @@ inline vtkSmartPointer<vtkPolyData> ReadBunny(const std::string& path)
     const vtkIdType ids[3] = { cells[3 * t], cells[3 * t + 1], cells[3 * t + 2] };
     polys->InsertNextCell(3, ids);
   }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  return mesh;
+  return SurfaceMesh(points, polys, nullptr, nullptr);
 }
 }
 

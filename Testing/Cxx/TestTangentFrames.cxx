@@ -2,6 +2,7 @@
 // array names and the active TANGENTS attribute, handedness and its flip, dP/du and dP/dv,
 // vertex splitting along a mirror line (with every point array copied), verts and lines
 // before the polygons, polygon and strip triangulation, and computed normals.
+#include "DetailMappingTestMeshes.h"
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -23,49 +24,17 @@
 
 namespace
 {
-// A flat (nx+1) x (ny+1) grid over [0,1]^2 at z = 0 with normals +z, texture coordinates
-// uv(x, y), quads split into two triangles, and a point array "PointId".
+// A flat grid at z = 0 (normals +z) with texture coordinates uv(x, y) and a point array
+// "PointId".
 vtkSmartPointer<vtkPolyData> Plane(int nx, int ny, const std::function<void(double, double, double[2])>& uv)
 {
-  vtkNew<vtkPoints> points;
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("UV");
-  tcoords->SetNumberOfComponents(2);
+  auto mesh = dmtest::Grid(nx, ny, [](double, double) { return 0.0; }, uv);
   vtkNew<vtkIntArray> ids;
   ids->SetName("PointId");
-  for (int j = 0; j <= ny; ++j)
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
   {
-    for (int i = 0; i <= nx; ++i)
-    {
-      const double x = double(i) / nx;
-      const double y = double(j) / ny;
-      ids->InsertNextValue(static_cast<int>(points->InsertNextPoint(x, y, 0)));
-      normals->InsertNextTuple3(0, 0, 1);
-      double t[2];
-      uv(x, y, t);
-      tcoords->InsertNextTuple(t);
-    }
+    ids->InsertNextValue(static_cast<int>(i));
   }
-  vtkNew<vtkCellArray> polys;
-  for (int j = 0; j < ny; ++j)
-  {
-    for (int i = 0; i < nx; ++i)
-    {
-      const vtkIdType a = j * (nx + 1) + i;
-      const vtkIdType t1[3] = { a, a + 1, a + nx + 2 };
-      const vtkIdType t2[3] = { a, a + nx + 2, a + nx + 1 };
-      polys->InsertNextCell(3, t1);
-      polys->InsertNextCell(3, t2);
-    }
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  mesh->GetPointData()->SetNormals(normals);
-  mesh->GetPointData()->SetTCoords(tcoords);
   mesh->GetPointData()->AddArray(ids);
   return mesh;
 }

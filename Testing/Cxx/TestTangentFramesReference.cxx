@@ -13,6 +13,7 @@
 // all such corners must lie at one vertex.
 //
 //   -NODE <node executable> -JS <Testing/node> -T <temporary folder>
+#include "DetailMappingTestMeshes.h"
 #include "DetailMappingTestUtilities.h"
 #include "MikkTSpaceReference.h"
 
@@ -38,66 +39,6 @@
 
 namespace
 {
-struct GridPoint
-{
-  double Position[3];
-  double Normal[3];
-  double UV[2];
-};
-
-// A (nx+1) x (ny+1) grid over [0,1]^2 with height z(x, y), analytic normals, and the given
-// texture mapping; two triangles per cell.
-vtkSmartPointer<vtkPolyData> Grid(int nx, int ny, const std::function<double(double, double)>& height,
-  const std::function<void(double, double, double[2])>& uv)
-{
-  vtkNew<vtkPoints> points;
-  points->SetDataTypeToFloat();
-  vtkNew<vtkFloatArray> normals;
-  normals->SetName("Normals");
-  normals->SetNumberOfComponents(3);
-  vtkNew<vtkFloatArray> tcoords;
-  tcoords->SetName("UV");
-  tcoords->SetNumberOfComponents(2);
-  const double h = 1e-5;
-  for (int j = 0; j <= ny; ++j)
-  {
-    for (int i = 0; i <= nx; ++i)
-    {
-      const double x = double(i) / nx;
-      const double y = double(j) / ny;
-      points->InsertNextPoint(x, y, height(x, y));
-      double n[3] = { -(height(x + h, y) - height(x - h, y)) / (2 * h),
-        -(height(x, y + h) - height(x, y - h)) / (2 * h), 1 };
-      vtkMath::Normalize(n);
-      normals->InsertNextTuple(n);
-      double t[2];
-      uv(x, y, t);
-      tcoords->InsertNextTuple(t);
-    }
-  }
-  vtkNew<vtkCellArray> polys;
-  for (int j = 0; j < ny; ++j)
-  {
-    for (int i = 0; i < nx; ++i)
-    {
-      const vtkIdType a = j * (nx + 1) + i;
-      const vtkIdType b = a + 1;
-      const vtkIdType c = a + nx + 1;
-      const vtkIdType d = c + 1;
-      const vtkIdType t1[3] = { a, b, d };
-      const vtkIdType t2[3] = { a, d, c };
-      polys->InsertNextCell(3, t1);
-      polys->InsertNextCell(3, t2);
-    }
-  }
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->SetPoints(points);
-  mesh->SetPolys(polys);
-  mesh->GetPointData()->SetNormals(normals);
-  mesh->GetPointData()->SetTCoords(tcoords);
-  return mesh;
-}
-
 double Wave(double x, double y)
 {
   return 0.15 * std::sin(3 * x + 1) * std::cos(2 * y);
@@ -116,7 +57,7 @@ vtkSmartPointer<vtkPolyData> Sphere()
 // handedness, on a wavy surface.
 vtkSmartPointer<vtkPolyData> Mirrored()
 {
-  return Grid(16, 12, Wave, [](double x, double y, double t[2]) {
+  return dmtest::Grid(16, 12, Wave, [](double x, double y, double t[2]) {
     t[0] = 2 * std::fabs(x - 0.5);
     t[1] = std::fabs(y - 0.3) + 0.1 * x;
   });
@@ -125,7 +66,7 @@ vtkSmartPointer<vtkPolyData> Mirrored()
 // Every kind of trouble MikkTSpace handles specially, on one wavy grid.
 vtkSmartPointer<vtkPolyData> Degenerate()
 {
-  auto mesh = Grid(10, 10, Wave, [](double x, double y, double t[2]) {
+  auto mesh = dmtest::Grid(10, 10, Wave, [](double x, double y, double t[2]) {
     t[0] = x + 0.2 * y * y;
     t[1] = y - 0.1 * x;
   });
