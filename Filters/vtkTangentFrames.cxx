@@ -491,29 +491,48 @@ private:
     this->AnyGroupWithAny = this->TexturedTriangles + degenerateTriangles < this->NumberOfTriangles;
   }
 
-  // The corners at each welded vertex, in triangle order (counting sort).
+  // The corners at each welded vertex, in triangle order: a counting sort, in which each
+  // thread counts and places the corners of one contiguous chunk.
   void BuildFans()
   {
     const vtkIdType corners = 3 * this->NumberOfTriangles;
-    this->FanOffsets.assign(this->NumberOfPoints + 1, 0);
-    for (vtkIdType c = 0; c < corners; ++c)
+    const vtkIdType n = this->NumberOfPoints;
+    const vtkIdType chunks = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
+    const vtkIdType chunkSize = (corners + chunks - 1) / chunks;
+    std::vector<std::vector<Index>> cursors(chunks);
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        cursors[k].assign(n, 0);
+        for (vtkIdType c = k * chunkSize; c < std::min(corners, (k + 1) * chunkSize); ++c)
+        {
+          ++cursors[k][this->VertexOf(c)];
+        }
+      }
+    });
+    this->FanOffsets.resize(n + 1);
+    Index sum = 0;
+    for (vtkIdType v = 0; v < n; ++v)
     {
-      ++this->FanOffsets[this->VertexOf(c) + 1];
+      this->FanOffsets[v] = sum;
+      for (vtkIdType k = 0; k < chunks; ++k)
+      {
+        const Index count = cursors[k][v];
+        cursors[k][v] = sum;
+        sum += count;
+      }
     }
-    for (vtkIdType v = 0; v < this->NumberOfPoints; ++v)
-    {
-      this->FanOffsets[v + 1] += this->FanOffsets[v];
-    }
+    this->FanOffsets[n] = sum;
     this->FanCorners.reset(new Index[corners]);
-    for (vtkIdType c = 0; c < corners; ++c)
-    {
-      this->FanCorners[this->FanOffsets[this->VertexOf(c)]++] = static_cast<Index>(c);
-    }
-    for (vtkIdType v = this->NumberOfPoints; v > 0; --v)
-    {
-      this->FanOffsets[v] = this->FanOffsets[v - 1];
-    }
-    this->FanOffsets[0] = 0;
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        for (vtkIdType c = k * chunkSize; c < std::min(corners, (k + 1) * chunkSize); ++c)
+        {
+          this->FanCorners[cursors[k][this->VertexOf(c)]++] = static_cast<Index>(c);
+        }
+      }
+    });
   }
 
   // Loads the fan of welded vertex v; `groups` (optional) gives the slots' groups.

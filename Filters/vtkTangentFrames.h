@@ -32,6 +32,13 @@
  * frames match the normal maps made for that convention, or when writing glTF TANGENT
  * attributes from VTK texture coordinates.
  *
+ * One flaw of the reference is not reproduced: when it pairs triangles across edges it
+ * sorts the edges by their first vertex and then each run by the second vertex, except the
+ * last run, so a few edges at the one vertex its weld numbers last can stay unpaired there,
+ * splitting that vertex's corners into more groups. Which vertex that is depends on the
+ * reference's internal numbering; here every edge is paired, which is what the reference
+ * gives at that vertex when the triangles come in another order.
+ *
  * Missing point normals are computed (smooth, with vtkPolyDataNormals) with a warning.
  * Corners the reference leaves without a frame (a triangle whose texture area is zero and
  * that no group reaches, or a degenerate triangle at a vertex no other triangle uses) get

@@ -155,6 +155,36 @@ vtkSmartPointer<vtkPolyData> Degenerate()
   return mesh;
 }
 
+// A cone of 40 wedges around one apex (a vertex with more corners than the filter pairs
+// by its small-fan path), with u mirrored about x = 0: two groups meet at the apex.
+vtkSmartPointer<vtkPolyData> Cone()
+{
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  vtkNew<vtkFloatArray> normals;
+  normals->SetNumberOfComponents(3);
+  vtkNew<vtkFloatArray> tcoords;
+  tcoords->SetNumberOfComponents(2);
+  vtkNew<vtkCellArray> polys;
+  const int wedges = 40;
+  points->InsertNextPoint(0, 0, 0.5);
+  normals->InsertNextTuple3(0, 0, 1);
+  tcoords->InsertNextTuple2(0, 0.5);
+  for (int i = 0; i < wedges; ++i)
+  {
+    const double a = 2 * vtkMath::Pi() * (i + 0.25) / wedges;
+    const double x = std::cos(a), y = std::sin(a);
+    points->InsertNextPoint(x, y, 0);
+    double n[3] = { x, y, 2 };
+    vtkMath::Normalize(n);
+    normals->InsertNextTuple(n);
+    tcoords->InsertNextTuple2(std::fabs(x), 0.5 + 0.5 * y);
+    const vtkIdType ids[3] = { 0, 1 + i, 1 + (i + 1) % wedges };
+    polys->InsertNextCell(3, ids);
+  }
+  return dmtest::SurfaceMesh(points, polys, normals, tcoords);
+}
+
 vtkSmartPointer<vtkPolyData> Bunny(const std::string& path, bool preventSeam)
 {
   auto bunny = dmtest::ReadBunny(path);
@@ -323,6 +353,7 @@ int TestTangentFramesReference(int argc, char* argv[])
     { "sphere", Sphere() },
     { "mirrored", Mirrored() },
     { "degenerate", Degenerate() },
+    { "cone", Cone() },
     { "bunny-seam", Bunny(bunnyFile, false) },
     { "bunny-mirrored", Bunny(bunnyFile, true) },
   };
