@@ -13,6 +13,7 @@
 #include "vtkTimerLog.h"
 
 #include <sys/resource.h>
+#include <time.h>
 
 #include <algorithm>
 #include <cmath>
@@ -43,18 +44,34 @@ double PeakMiB()
   return usage.ru_maxrss / 1024.0;
 }
 
-// The best of `runs` timings of `f`, in seconds.
-template <typename F>
-double Best(int runs, F f)
+double CpuSeconds()
 {
-  double best = 1e30;
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// The best of `runs` timings of `f`: wall-clock seconds, and the CPU seconds of all the
+// process's threads (which a machine shared with other work inflates less).
+struct Timing
+{
+  double Wall = 1e30;
+  double Cpu = 1e30;
+};
+
+template <typename F>
+Timing Best(int runs, F f)
+{
+  Timing best;
   for (int r = 0; r < runs; ++r)
   {
     vtkNew<vtkTimerLog> timer;
+    const double cpu = CpuSeconds();
     timer->StartTimer();
     f();
     timer->StopTimer();
-    best = std::min(best, timer->GetElapsedTime());
+    best.Wall = std::min(best.Wall, timer->GetElapsedTime());
+    best.Cpu = std::min(best.Cpu, CpuSeconds() - cpu);
   }
   return best;
 }
@@ -82,12 +99,12 @@ int main(int argc, char* argv[])
   // The best times of vtkTangentFrames and vtkPolyDataTangents on `threads` threads.
   auto time = [&mesh](int threads, int runs) {
     vtkSMPTools::Initialize(threads);
-    const double ours = Best(runs, [&] {
+    const Timing ours = Best(runs, [&] {
       vtkNew<vtkTangentFrames> frames;
       frames->SetInputData(mesh);
       frames->Update();
     });
-    const double theirs = Best(runs, [&] {
+    const Timing theirs = Best(runs, [&] {
       vtkNew<vtkPolyDataTangents> tangents;
       tangents->SetInputData(mesh);
       tangents->Update();
@@ -109,25 +126,28 @@ int main(int argc, char* argv[])
   std::remove((base + ".in").c_str());
   std::remove((base + ".out").c_str());
 
-  std::printf("backend %s\n", vtkSMPTools::GetBackend());
-  std::printf("vtkTangentFrames     2 threads %8.1f ms   1 thread %8.1f ms   (scaling %.2fx)\n", 1e3 * ours2,
-    1e3 * ours1, ours1 / ours2);
-  std::printf("vtkPolyDataTangents  2 threads %8.1f ms   1 thread %8.1f ms\n", 1e3 * vtk2, 1e3 * vtk1);
+  std::printf("backend %s; times are the best of several runs, wall clock (CPU time of all threads)\n",
+    vtkSMPTools::GetBackend());
+  std::printf("vtkTangentFrames     2 threads %7.1f ms (%7.1f)   1 thread %7.1f ms (%7.1f)   scaling %.2fx\n",
+    1e3 * ours2.Wall, 1e3 * ours2.Cpu, 1e3 * ours1.Wall, 1e3 * ours1.Cpu, ours1.Wall / ours2.Wall);
+  std::printf("vtkPolyDataTangents  2 threads %7.1f ms (%7.1f)   1 thread %7.1f ms (%7.1f)\n", 1e3 * vtk2.Wall,
+    1e3 * vtk2.Cpu, 1e3 * vtk1.Wall, 1e3 * vtk1.Cpu);
   if (inside.empty())
   {
     std::printf("reference: node or Testing/node/node_modules missing (run scripts/setup.sh)\n");
   }
   else
   {
-    std::printf("reference (WebAssembly): generateTangents %.1f ms, whole node run %.1f ms\n", 1e3 * reference,
-      1e3 * spawn);
+    std::printf("reference (WebAssembly, 1 thread): generateTangents %.1f ms, whole node run %.1f ms\n",
+      1e3 * reference, 1e3 * spawn);
   }
-  std::printf("ratio vtkTangentFrames / vtkPolyDataTangents: %.2f (2 threads), %.2f (1 thread); goal <= 2\n",
-    ours2 / vtk2, ours1 / vtk1);
+  std::printf("ratio vtkTangentFrames / vtkPolyDataTangents: wall %.2f (2 threads), %.2f (1 thread); "
+              "CPU %.2f (1 thread); goal <= 2\n",
+    ours2.Wall / vtk2.Wall, ours1.Wall / vtk1.Wall, ours1.Cpu / vtk1.Cpu);
   if (!inside.empty())
   {
-    std::printf("speed-up over the reference: %.1fx (generateTangents), %.1fx (node run); goal >= 20\n",
-      reference / ours2, spawn / ours2);
+    std::printf("speed-up over the reference (2 threads): %.1fx (generateTangents), %.1fx (node run); goal >= 20\n",
+      reference / ours2.Wall, spawn / ours2.Wall);
   }
   return EXIT_SUCCESS;
 }

@@ -268,8 +268,10 @@ struct Scratch
   std::vector<std::vector<Index>> SubGroups;
   std::vector<glm::vec3> SubFrames;
   std::vector<PointClass> Classes;
-  std::vector<Index> FanPoints;
   std::vector<Index> GroupIds;
+  std::vector<Index> GroupStart;
+  std::vector<Index> ByGroup;
+  std::vector<Index> ByPoint;
   std::vector<ExtraPoint> Extras;
   std::vector<SplitCorner> Splits;
 };
@@ -808,17 +810,35 @@ private:
       slot.Angle = std::acos(std::clamp(Dot(previousEdge, slot.NextEdge), -1.0f, 1.0f));
     }
 
-    // Group members are gathered by a scan per group: fans hold a handful of groups.
+    // The members of each group, in fan order (a counting sort by group).
+    s.GroupStart.assign(groups + 1, 0);
+    for (const Slot& slot : s.Slots)
+    {
+      if (slot.Group >= 0)
+      {
+        ++s.GroupStart[slot.Group + 1];
+      }
+    }
     for (Index g = 0; g < groups; ++g)
     {
-      s.Members.clear();
-      for (Index k = 0; k < count; ++k)
+      s.GroupStart[g + 1] += s.GroupStart[g];
+    }
+    s.ByGroup.resize(s.GroupStart[groups]);
+    for (Index k = 0; k < count; ++k)
+    {
+      if (s.Slots[k].Group >= 0)
       {
-        if (s.Slots[k].Group == g && !(s.Slots[k].Flags & Degenerate))
-        {
-          s.Members.push_back(k);
-        }
+        s.ByGroup[s.GroupStart[s.Slots[k].Group]++] = k;
       }
+    }
+    for (Index g = groups; g > 0; --g)
+    {
+      s.GroupStart[g] = s.GroupStart[g - 1];
+    }
+    s.GroupStart[0] = 0;
+    for (Index g = 0; g < groups; ++g)
+    {
+      s.Members.assign(s.ByGroup.begin() + s.GroupStart[g], s.ByGroup.begin() + s.GroupStart[g + 1]);
       if (s.Members.empty())
       {
         continue;
@@ -928,23 +948,27 @@ private:
   // Splits the fan's corners by point and by frame, and writes the points' outputs.
   void WriteFan(Scratch& s) const
   {
-    s.FanPoints.clear();
-    for (const Slot& slot : s.Slots)
+    // The fan's slots by point (welded points share a fan), in fan order within a point.
+    const Index count = static_cast<Index>(s.Slots.size());
+    s.ByPoint.resize(count);
+    for (Index k = 0; k < count; ++k)
     {
-      if (std::find(s.FanPoints.begin(), s.FanPoints.end(), slot.Point) == s.FanPoints.end())
-      {
-        s.FanPoints.push_back(slot.Point);
-      }
+      s.ByPoint[k] = k;
     }
-    for (Index p : s.FanPoints)
+    std::sort(s.ByPoint.begin(), s.ByPoint.end(), [&s](Index a, Index b) {
+      return s.Slots[a].Point < s.Slots[b].Point || (s.Slots[a].Point == s.Slots[b].Point && a < b);
+    });
+    for (Index first = 0, last = 0; first < count; first = last)
     {
-      s.Classes.clear();
-      for (const Slot& slot : s.Slots)
+      const Index p = s.Slots[s.ByPoint[first]].Point;
+      while (last < count && s.Slots[s.ByPoint[last]].Point == p)
       {
-        if (slot.Point != p)
-        {
-          continue;
-        }
+        ++last;
+      }
+      s.Classes.clear();
+      for (Index r = first; r < last; ++r)
+      {
+        const Slot& slot = s.Slots[s.ByPoint[r]];
         Index c = 0;
         while (c < static_cast<Index>(s.Classes.size()) && !SameFrame(s.Classes[c].Frame, slot.Frame))
         {
