@@ -929,8 +929,8 @@ private:
     return true;
   }
 
-  // The angle-weighted average tangent of `members` (the reference skips a NaN weight only
-  // by producing NaN; here a non-finite contribution is left out).
+  // The angle-weighted average tangent of `members`. A non-finite contribution (from NaN or
+  // Inf in the input, where the reference would give NaN) is left out.
   static glm::vec3 Average(const Scratch& s, const std::vector<Index>& members)
   {
     glm::vec3 os(0.0f);
@@ -1053,8 +1053,8 @@ private:
   }
 };
 
-// The triangles of the input's polys and strips, with their cell data, and how many
-// cells (verts and lines) come before them.
+// The input's polys and strips as triangles, and the output's cell data: the verts' and
+// lines', then the triangles'.
 struct Surface
 {
   vtkSmartPointer<vtkCellArray> Triangles;
