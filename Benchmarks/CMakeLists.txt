@@ -19,3 +19,13 @@ detailmapping_add_benchmark(BenchNormalMapBaker
 detailmapping_add_benchmark(BenchmarkDetailMapping LIBRARIES
   DetailMapping::Rendering VTK::FiltersSources VTK::RenderingOpenGL2)
 target_include_directories(BenchmarkDetailMapping PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+
+# vtkTangentFrames against vtkPolyDataTangents and the MikkTSpace reference on node.
+find_program(DETAILMAPPING_NODE node)
+detailmapping_add_benchmark(BenchTangentFrames
+  LIBRARIES DetailMapping::Filters VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersCore)
+target_include_directories(BenchTangentFrames PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
+target_compile_definitions(BenchTangentFrames PRIVATE
+  "DETAILMAPPING_NODE=\"${DETAILMAPPING_NODE}\""
+  "DETAILMAPPING_NODE_SCRIPTS=\"${PROJECT_SOURCE_DIR}/Testing/node\""
+  "DETAILMAPPING_BENCH_TEMP=\"${CMAKE_BINARY_DIR}\"")

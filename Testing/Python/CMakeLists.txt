@@ -5,7 +5,8 @@
 set(detailmapping_python_unit_tests
   TestDetailmapTool
   TestPythonImport
-  TestDetailMappingMapper)
+  TestDetailMappingMapper
+  TestTangentFramesPython)
 set(detailmapping_python_image_tests)
 
 foreach (test IN LISTS detailmapping_python_unit_tests detailmapping_python_image_tests)

@@ -1,0 +1,153 @@
+// Times vtkTangentFrames (2 threads and 1), vtkPolyDataTangents and the MikkTSpace
+// reference (npm `mikktspace` on node) on a 1-million-triangle mesh with UVs, and prints
+// the ratios and vtkTangentFrames' peak memory.
+//
+//   BenchTangentFrames [triangles]
+#include "MikkTSpaceReference.h"
+
+#include "vtkNew.h"
+#include "vtkPolyData.h"
+#include "vtkPolyDataTangents.h"
+#include "vtkSMPTools.h"
+#include "vtkTangentFrames.h"
+#include "vtkTimerLog.h"
+
+#include <sys/resource.h>
+#include <time.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <utility>
+
+namespace
+{
+// A wavy grid of about `triangles` triangles with float points, normals and UVs.
+vtkSmartPointer<vtkPolyData> Mesh(vtkIdType triangles)
+{
+  const int n = static_cast<int>(std::ceil(std::sqrt(triangles / 2.0)));
+  const int m = static_cast<int>((triangles + 2 * n - 1) / (2 * n));
+  return dmtest::Grid(
+    n, m, [](double x, double y) { return 0.05 * std::sin(12 * x) * std::cos(12 * y); },
+    [](double x, double y, double t[2]) {
+      t[0] = 4 * x + 0.3 * y * y;
+      t[1] = 4 * y;
+    });
+}
+
+double PeakMiB()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+
+double CpuSeconds()
+{
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// The best of `runs` timings of `f`: wall-clock seconds, and the CPU seconds of all the
+// process's threads (which a machine shared with other work inflates less).
+struct Timing
+{
+  double Wall = 1e30;
+  double Cpu = 1e30;
+};
+
+template <typename F>
+Timing Best(int runs, F f)
+{
+  Timing best;
+  for (int r = 0; r < runs; ++r)
+  {
+    vtkNew<vtkTimerLog> timer;
+    const double cpu = CpuSeconds();
+    timer->StartTimer();
+    f();
+    timer->StopTimer();
+    best.Wall = std::min(best.Wall, timer->GetElapsedTime());
+    best.Cpu = std::min(best.Cpu, CpuSeconds() - cpu);
+  }
+  return best;
+}
+}
+
+int main(int argc, char* argv[])
+{
+  const vtkIdType triangles = argc > 1 ? std::atoll(argv[1]) : 1000000;
+  auto mesh = Mesh(triangles);
+  std::printf("mesh: %lld triangles, %lld points, %.1f MiB\n",
+    static_cast<long long>(mesh->GetNumberOfPolys()), static_cast<long long>(mesh->GetNumberOfPoints()),
+    mesh->GetActualMemorySize() / 1024.0);
+
+  // Peak memory first, before any other filter has run.
+  const double before = PeakMiB();
+  {
+    vtkNew<vtkTangentFrames> frames;
+    frames->SetInputData(mesh);
+    frames->Update();
+    std::printf("vtkTangentFrames: %lld output points; peak memory %.1f MiB above the %.1f MiB before "
+                "it ran (output included)\n",
+      static_cast<long long>(frames->GetOutput()->GetNumberOfPoints()), PeakMiB() - before, before);
+  }
+
+  // The best times of vtkTangentFrames and vtkPolyDataTangents on `threads` threads.
+  auto time = [&mesh](int threads, int runs) {
+    vtkSMPTools::Initialize(threads);
+    const Timing ours = Best(runs, [&] {
+      vtkNew<vtkTangentFrames> frames;
+      frames->SetInputData(mesh);
+      frames->Update();
+    });
+    const Timing theirs = Best(runs, [&] {
+      vtkNew<vtkPolyDataTangents> tangents;
+      tangents->SetInputData(mesh);
+      tangents->Update();
+    });
+    return std::make_pair(ours, theirs);
+  };
+  const auto [ours2, vtk2] = time(2, 5);
+  const auto [ours1, vtk1] = time(1, 3);
+
+  const std::string base = std::string(DETAILMAPPING_BENCH_TEMP) + "/BenchTangentFrames";
+  dmtest::WriteUnindexed(dmtest::Unindex(mesh), base + ".in");
+  vtkNew<vtkTimerLog> timer;
+  timer->StartTimer();
+  const std::string inside = dmtest::RunNode(
+    DETAILMAPPING_NODE, std::string(DETAILMAPPING_NODE_SCRIPTS) + "/mikktspace-reference.js", { base + ".in", base + ".out" });
+  timer->StopTimer();
+  const double spawn = timer->GetElapsedTime();
+  const double reference = inside.empty() ? 0 : std::atof(inside.c_str()) / 1000;
+  std::remove((base + ".in").c_str());
+  std::remove((base + ".out").c_str());
+
+  std::printf("backend %s; times are the best of several runs, wall clock (CPU time of all threads)\n",
+    vtkSMPTools::GetBackend());
+  std::printf("vtkTangentFrames     2 threads %7.1f ms (%7.1f)   1 thread %7.1f ms (%7.1f)   scaling %.2fx\n",
+    1e3 * ours2.Wall, 1e3 * ours2.Cpu, 1e3 * ours1.Wall, 1e3 * ours1.Cpu, ours1.Wall / ours2.Wall);
+  std::printf("vtkPolyDataTangents  2 threads %7.1f ms (%7.1f)   1 thread %7.1f ms (%7.1f)\n", 1e3 * vtk2.Wall,
+    1e3 * vtk2.Cpu, 1e3 * vtk1.Wall, 1e3 * vtk1.Cpu);
+  if (inside.empty())
+  {
+    std::printf("reference: node or Testing/node/node_modules missing (run scripts/setup.sh)\n");
+  }
+  else
+  {
+    std::printf("reference (WebAssembly, 1 thread): generateTangents %.1f ms, whole node run %.1f ms\n",
+      1e3 * reference, 1e3 * spawn);
+  }
+  std::printf("ratio vtkTangentFrames / vtkPolyDataTangents: wall %.2f (2 threads), %.2f (1 thread); "
+              "CPU %.2f (1 thread); goal <= 2\n",
+    ours2.Wall / vtk2.Wall, ours1.Wall / vtk1.Wall, ours1.Cpu / vtk1.Cpu);
+  if (!inside.empty())
+  {
+    std::printf("speed-up over the reference (2 threads): %.1fx (generateTangents), %.1fx (node run); goal >= 20\n",
+      reference / ours2.Wall, spawn / ours2.Wall);
+  }
+  return EXIT_SUCCESS;
+}
