@@ -49,4 +49,12 @@ if (DETAILMAPPING_TESTING_DIR)
   set_tests_properties(Example.Python.TexturedPlane PROPERTIES
     LABELS "image;example;python"
     ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+
+  add_test(NAME Example.Python.TangentFramesGlyphs
+    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestTangentFramesGlyphs.py"
+      -D "${data}" -B "${baselines}" -T "${temp}")
+  set_tests_properties(Example.Python.TangentFramesGlyphs PROPERTIES
+    LABELS "image;example;python;node"
+    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
 endif ()
