@@ -11,6 +11,8 @@ packages=(
   libopenimageio-dev openimageio-tools # texture I/O; oiiotool writes independent test images
   libopencv-core-dev                   # OpenImageIO's CMake config names /usr/include/opencv4
   libglm-dev                           # CPU-side vector math
+  libembree-dev                        # the baker's ray casts
+  libmeshoptimizer-dev                 # simplification that keeps UV seams
   libegl-dev libegl-mesa0 libgl1-mesa-dri xvfb xauth  # headless OpenGL (Mesa llvmpipe)
 )
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
