@@ -121,12 +121,13 @@ inline vtkRenderWindow* SharedWindow()
   return window;
 }
 
-// A unit square in the xy plane centred at the origin, UVs 0..1 along x and y, with normals,
-// MikkTSpace tangents (1, 0, 0, 1) and dP/du = (1, 0, 0), dP/dv = (0, 1, 0).
-// With `displacement` > 0 the points are moved by displacement * h along z, with the
-// displaced surface's analytic normals and no tangents: the ground truth.
-inline vtkSmartPointer<vtkPolyData> Plane(
-  int resolution, const Bricks* bricks = nullptr, double displacement = 0.0)
+// A unit square in the xy plane centred at the origin, UVs 0..repeatU along x and 0..1
+// along y, with normals, MikkTSpace tangents (1, 0, 0, 1) and dP/du = (1 / repeatU, 0, 0),
+// dP/dv = (0, 1, 0). With `displacement` > 0 the points are moved by
+// displacement * (h - midLevel) along z, with the displaced surface's analytic normals and
+// no tangents: the ground truth.
+inline vtkSmartPointer<vtkPolyData> Plane(int resolution, const Bricks* bricks = nullptr,
+  double displacement = 0.0, double midLevel = 0.0, double repeatU = 1.0)
 {
   vtkNew<vtkPlaneSource> source;
   source->SetOrigin(-0.5, -0.5, 0.0);
@@ -143,16 +144,18 @@ inline vtkSmartPointer<vtkPolyData> Plane(
   vtkDataArray* tcoords = plane->GetPointData()->GetTCoords();
   for (vtkIdType i = 0; i < n; ++i)
   {
+    const double u = repeatU * tcoords->GetComponent(i, 0);
+    const double v = tcoords->GetComponent(i, 1);
+    tcoords->SetTuple2(i, u, v);
     if (bricks && displacement != 0.0)
     {
-      const double* uv = tcoords->GetTuple2(i);
       double g[2];
-      const double h = bricks->Height(uv[0], uv[1], g);
+      const double h = bricks->Height(u, v, g);
       double p[3];
       plane->GetPoint(i, p);
-      p[2] += displacement * h;
+      p[2] += displacement * (h - midLevel);
       plane->GetPoints()->SetPoint(i, p);
-      double normal[3] = { -displacement * g[0], -displacement * g[1], 1.0 };
+      double normal[3] = { -displacement * repeatU * g[0], -displacement * g[1], 1.0 };
       vtkMath::Normalize(normal);
       normals->SetTuple(i, normal);
     }
@@ -172,7 +175,7 @@ inline vtkSmartPointer<vtkPolyData> Plane(
   for (vtkIdType i = 0; i < n; ++i)
   {
     tangents->SetTuple4(i, 1.0, 0.0, 0.0, 1.0);
-    dPdu->SetTuple3(i, 1.0, 0.0, 0.0);
+    dPdu->SetTuple3(i, 1.0 / repeatU, 0.0, 0.0);
     dPdv->SetTuple3(i, 0.0, 1.0, 0.0);
   }
   return plane;

@@ -4,7 +4,9 @@
 // degrees from the normal. The lecture's ordering must hold at the oblique views: Relief
 // and POM closer to the truth than Parallax, which is closer than NormalMap; Relief and POM
 // stay above a floor at 45 degrees; Bump and a normal map made from the same heights give
-// nearly the same image. Each image is also written to the -T folder for inspection.
+// nearly the same image. Also: DepthCorrection puts the depth buffer on the relief, vertex
+// displacement of a dense mesh gives the truth, and POM follows the truth whatever the
+// MidLevel and the UV density. Each image is written to the -T folder for inspection.
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -237,6 +239,48 @@ int TestDetailMappingFidelity(int argc, char* argv[])
       check(displaced > 28.0, "VertexDisplacement matches the displaced mesh");
     }
     mapper->VertexDisplacementOff();
+  }
+  // The same inputs describe the same surface whatever the MidLevel and the UV density:
+  // POM at 45 degrees against the truth with MidLevel 0.5 and with the texture twice as
+  // dense along x, with the dP/du, dP/dv arrays and with screen-space derivatives.
+  {
+    view(45.0);
+    const struct
+    {
+      const char* What;
+      double MidLevel;
+      double RepeatU;
+      bool Derivatives;
+      bool Wrong; // a control: dP/du that lies about the UV density must fail
+    } cases[] = { { "MidLevel 0.5", 0.5, 1.0, true, false },
+      { "UVs twice as dense along x", 0.0, 2.0, true, false },
+      { "UVs twice as dense, screen-space derivatives", 0.0, 2.0, false, false },
+      { "UVs twice as dense, dP/du left at (1, 0, 0)", 0.0, 2.0, true, true } };
+    for (const auto& c : cases)
+    {
+      auto flat = dmscene::Plane(1, nullptr, 0.0, 0.0, c.RepeatU);
+      if (!c.Derivatives)
+      {
+        flat->GetPointData()->RemoveArray("dPdu");
+        flat->GetPointData()->RemoveArray("dPdv");
+      }
+      if (c.Wrong)
+      {
+        flat->GetPointData()->GetArray("dPdu")->FillComponent(0, 1.0);
+      }
+      mapper->SetMidLevel(c.MidLevel);
+      const Pixels reference =
+        render(dmscene::Plane(256, &bricks, HeightScale, c.MidLevel, c.RepeatU),
+          vtkDetailMappingMapper::NONE, nullptr);
+      const double pom =
+        PSNR(reference, render(flat, vtkDetailMappingMapper::PARALLAX_OCCLUSION, nullptr));
+      const double normalMapped =
+        PSNR(reference, render(flat, vtkDetailMappingMapper::BUMP, nullptr));
+      std::printf("%s: POM %.2f dB, Bump %.2f dB\n", c.What, pom, normalMapped);
+      check((pom > 28.0 && pom > normalMapped + 5.0) != c.Wrong,
+        std::string(c.Wrong ? "POM misses the truth: " : "POM follows the truth: ") + c.What);
+    }
+    mapper->SetMidLevel(0.0);
   }
   check(psnr[Relief][1] > 30.0 && psnr[Occlusion][1] > 30.0, "Relief and POM above 30 dB at 45");
   for (int a = 0; a < 3; ++a)
