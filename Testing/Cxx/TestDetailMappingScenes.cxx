@@ -2,7 +2,7 @@
 //   a sphere with parallax-occlusion mapping under an actor texture (the brick colours,
 //   which must stay on the displaced bricks);  a sphere with normal mapping and scalar
 //   colouring;  a sphere with bump mapping under two coloured lights;
-//   a plane with POM and PBR interpolation;  a plane with relief mapping under a positional
+//   a plane with POM and PBR interpolation, the brick colours as albedoTex;  a plane with relief mapping under a positional
 //   light and a parallel camera;  a plane with an object-space normal map, seen from below;
 //   POM under a grazing light without and with self-shadowing;  POM with depth correction
 //   and a box that crosses the relief (its top hides in the joints, not under the bricks).
@@ -145,11 +145,19 @@ int TestDetailMappingScenes(int argc, char* argv[])
     AddLight(renderer, 1.0, -0.5, 0.3, 0.4, 0.6, 1.0);
     LookAt(renderer, 0.0, -2.2, 0.5);
   }
-  // Plane, POM, PBR.
+  // Plane, POM, PBR with the brick colours as its base colour texture (albedoTex).
   {
     auto renderer = AddView(window, 3);
     auto added = add(renderer, plane, vtkDetailMappingMapper::PARALLAX_OCCLUSION, HeightScale);
     added.second->GetProperty()->SetInterpolationToPBR();
+    added.second->GetProperty()->SetColor(1.0, 1.0, 1.0);
+    vtkNew<vtkTexture> baseColor;
+    baseColor->SetInputData(albedo->GetInput());
+    baseColor->InterpolateOn();
+    baseColor->RepeatOn();
+    baseColor->MipmapOn();
+    baseColor->UseSRGBColorSpaceOn(); // VTK 9.1 reads albedoTex only when it is sRGB
+    added.second->GetProperty()->SetBaseColorTexture(baseColor);
     added.second->GetProperty()->SetMetallic(0.0);
     added.second->GetProperty()->SetRoughness(0.45);
     AddLight(renderer, -1.0, -0.5, 0.3, 1.0, 1.0, 1.0);
