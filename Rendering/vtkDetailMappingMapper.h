@@ -4,8 +4,9 @@
  *          parallax, steep-parallax, relief and parallax-occlusion mapping
  *
  * vtkDetailMappingMapper is a vtkOpenGLPolyDataMapper that injects detail mapping into
- * VTK's own shaders, so VTK's lighting, scalar colouring, actor textures, picking and render
- * passes keep working. The techniques:
+ * VTK's own shaders, so VTK's Phong and PBR lighting, scalar colouring, actor and albedo
+ * textures (read where the parallax techniques move the surface) and picking keep working.
+ * The techniques:
  *
  * - NONE: VTK's plain shading.
  * - BUMP: Blinn 1978, the normal from four finite-difference height lookups,
@@ -24,7 +25,9 @@
  * map's finite differences. The surface they imitate is the one vtkWarpByHeightMap builds:
  * d = HeightScale * (h - MidLevel) along the normal, in the mesh's units. Marches turn
  * heights into texture-space steps through the unnormalized dP/du and dP/dv point arrays
- * ("dPdu", "dPdv") where the mesh has them, else through screen-space derivatives.
+ * ("dPdu", "dPdv") where the mesh has them, else through screen-space derivatives. The
+ * actor's scale applies to the heights as to the mesh (its mean scale where it is not
+ * uniform).
  *
  * Inputs the techniques need: texture coordinates; 4-component MikkTSpace tangents (a point
  * array, "Tangents" by default: xyz unit tangent, w = +-1, bitangent = w cross(N, T)) for
