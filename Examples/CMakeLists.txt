@@ -10,20 +10,22 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(DetailMapping REQUIRED)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore FiltersSources InteractionStyle RenderingCore RenderingOpenGL2 TestingRendering
+  CommonCore FiltersSources InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2
+  TestingRendering
   OPTIONAL_COMPONENTS mpi)
 
 set(DETAILMAPPING_TESTING_DIR "" CACHE PATH "The project's Testing/ folder (data and baselines)")
 
 # C++ examples.
-set(cxx_examples TexturedPlane)
+set(cxx_examples TexturedPlane TechniqueGallery)
 foreach (example IN LISTS cxx_examples)
   add_executable(${example} Cxx/${example}.cxx)
   target_link_libraries(${example} PRIVATE
-    DetailMapping::Core
-    VTK::FiltersSources VTK::InteractionStyle VTK::RenderingCore VTK::RenderingOpenGL2
-    VTK::TestingRendering)
-  vtk_module_autoinit(TARGETS ${example} MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
+    DetailMapping::Core DetailMapping::Filters DetailMapping::Rendering
+    VTK::FiltersSources VTK::InteractionStyle VTK::RenderingCore VTK::RenderingFreeType
+    VTK::RenderingOpenGL2 VTK::TestingRendering)
+  vtk_module_autoinit(TARGETS ${example}
+    MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 endforeach ()
 
 find_program(DETAILMAPPING_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
@@ -40,6 +42,11 @@ if (DETAILMAPPING_TESTING_DIR)
     COMMAND TexturedPlane "${data}/bricks-albedo.png"
       -V "${baselines}/TexturedPlane.png" -T "${temp}")
   set_tests_properties(Example.Cxx.TexturedPlane PROPERTIES LABELS "image;example")
+
+  add_test(NAME Example.Cxx.TechniqueGallery
+    COMMAND TechniqueGallery "${data}" --tile 100
+      -V "${baselines}/TechniqueGallery.png" -T "${temp}")
+  set_tests_properties(Example.Cxx.TechniqueGallery PROPERTIES LABELS "image;example")
 
   # The Python example renders the same scene, against the same baseline.
   add_test(NAME Example.Python.TexturedPlane
