@@ -4,8 +4,14 @@
 set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
-  TestOIIOImageBadInput)
-set(detailmapping_image_tests)
+  TestOIIOImageBadInput
+  TestHeightFieldSampler
+  TestWarpByHeightMapPlane
+  TestWarpByHeightMapSphere
+  TestWarpByHeightMapParity
+  TestWarpByHeightMapBadInput)
+set(detailmapping_image_tests
+  TestWarpByHeightMapImage)
 
 set(test_sources)
 foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests)
@@ -16,7 +22,9 @@ create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
 add_executable(DetailMappingCxxTests ${driver_sources})
 target_link_libraries(DetailMappingCxxTests PRIVATE
   DetailMapping::Core
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources
+  DetailMapping::Filters
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
+  VTK::FiltersSources VTK::FiltersTexture
   VTK::IOImage VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)
 vtk_module_autoinit(TARGETS DetailMappingCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

@@ -3,10 +3,16 @@
 #define DetailMappingTestUtilities_h
 
 #include "vtkCommand.h"
+#include "vtkDataArray.h"
+#include "vtkImageData.h"
 #include "vtkObject.h"
+#include "vtkPointData.h"
 #include "vtkSmartPointer.h"
 
+#include <glm/glm.hpp>
+
 #include <cstdlib>
+#include <functional>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -81,6 +87,32 @@ inline std::string Argument(int argc, char* argv[], const std::string& flag)
     }
   }
   return std::string();
+}
+
+// A W x H single-component image of `type` whose texel (i, j) holds value(i, j).
+inline vtkSmartPointer<vtkImageData> MakeImage(
+  int w, int h, int type, const std::function<double(int, int)>& value)
+{
+  auto image = vtkSmartPointer<vtkImageData>::New();
+  image->SetDimensions(w, h, 1);
+  image->AllocateScalars(type, 1);
+  vtkDataArray* scalars = image->GetPointData()->GetScalars();
+  for (int j = 0; j < h; ++j)
+  {
+    for (int i = 0; i < w; ++i)
+    {
+      scalars->SetComponent(static_cast<vtkIdType>(j) * w + i, 0, value(i, j));
+    }
+  }
+  return image;
+}
+
+// Tuple i of a 3-component array.
+inline glm::dvec3 Tuple3(vtkDataArray* array, vtkIdType i)
+{
+  double t[3];
+  array->GetTuple(i, t);
+  return glm::dvec3(t[0], t[1], t[2]);
 }
 
 // Records failed checks; a test returns Result() (EXIT_SUCCESS when none failed).
