@@ -12,3 +12,7 @@ function (detailmapping_add_benchmark name)
   add_custom_target(run-${name} COMMAND ${name} USES_TERMINAL)
   add_dependencies(bench run-${name})
 endfunction ()
+
+detailmapping_add_benchmark(BenchWarpByHeightMap
+  LIBRARIES DetailMapping::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral
+    VTK::FiltersSources)

@@ -25,8 +25,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <string>
-#include <vector>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 vtkStandardNewMacro(vtkWarpByHeightMap);
 
@@ -90,17 +95,49 @@ vtkDataArray* ValidPointArray(vtkDataArray* array, int components, vtkIdType num
     : nullptr;
 }
 
+// Memory for `count` values of T, to be released with free(). Large blocks are aligned to
+// 2 MiB and, on Linux, marked for transparent huge pages: filling fresh memory costs one
+// page fault per page, and in a virtual machine a 4 KiB fault can cost more than the
+// work done on the page (about 17 us a fault where this was measured).
+template <typename T>
+T* AllocateLarge(size_t count)
+{
+  const size_t bytes = std::max<size_t>(count * sizeof(T), 1);
+  const size_t huge = size_t(2) << 20;
+  if (bytes >= huge)
+  {
+    if (void* block = std::aligned_alloc(huge, (bytes + huge - 1) / huge * huge))
+    {
+#ifdef __linux__
+      madvise(block, bytes, MADV_HUGEPAGE);
+#endif
+      return static_cast<T*>(block);
+    }
+  }
+  return static_cast<T*>(std::malloc(bytes));
+}
+
+struct FreeDeleter
+{
+  void operator()(void* block) const { std::free(block); }
+};
+
+using Derivatives = std::unique_ptr<glm::dvec4[], FreeDeleter>;
+
 // The area-weighted average, over the triangles (of polygons and strips) around each
 // point, of the triangles' derivatives d/du and d/dv of (P, h); h is 0 without heights.
 // Points without a triangle of non-degenerate UVs get zeros.
 void AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
-  const TupleReader& tcoords, const TupleReader& heights, double midLevel,
-  std::vector<glm::dvec4>& du, std::vector<glm::dvec4>& dv)
+  const TupleReader& tcoords, const TupleReader& heights, double midLevel, Derivatives& du,
+  Derivatives& dv)
 {
   const vtkIdType n = input->GetNumberOfPoints();
-  du.assign(n, glm::dvec4(0.0));
-  dv.assign(n, glm::dvec4(0.0));
-  std::vector<double> weights(n, 0.0);
+  du.reset(AllocateLarge<glm::dvec4>(n));
+  dv.reset(AllocateLarge<glm::dvec4>(n));
+  std::unique_ptr<double[], FreeDeleter> weights(AllocateLarge<double>(n));
+  std::fill_n(du.get(), n, glm::dvec4(0.0));
+  std::fill_n(dv.get(), n, glm::dvec4(0.0));
+  std::fill_n(weights.get(), n, 0.0);
   auto vertex = [&](vtkIdType id) {
     double h = 0.0;
     if (heights)
@@ -196,9 +233,10 @@ struct WarpWork
   std::atomic<vtkIdType> NonFiniteHeights{ 0 };
 
   // (h, h_u, h_v) of a point.
+  template <bool Texture>
   glm::dvec3 Height(vtkIdType id, vtkIdType& badCoordinates, vtkIdType& badHeights) const
   {
-    if (this->Texture)
+    if constexpr (Texture)
     {
       const double u = this->TCoords.Get(id, 0);
       const double v = this->TCoords.Get(id, 1);
@@ -224,6 +262,13 @@ struct WarpWork
   }
 
   // The displaced normal (and frame) of a point with input normal N and heights hd.
+  // With n = N / |N|, the displaced tangents are a = P + s h_u n and b = Q + s h_v n, where
+  // P and Q are dP/du and dP/dv made tangent to n, and the normal is a x b normalized. That
+  // is computed here scaled by |N|^4, with P' = |N|^2 P and Q' = |N|^2 Q:
+  //   |N|^4 (a x b) = P' x Q' + |N| s (h_v P' x N - h_u Q' x N),
+  // which needs one square root before the final normalization and no division. Where
+  // the tangents are (nearly) parallel or zero in the tangent plane,
+  // |P' x Q'| <= 1e-12 |P'| |Q'|, the normal is n.
   void Frame(vtkIdType id, const glm::dvec3& N, const glm::dvec3& hd) const
   {
     const double nn = glm::dot(N, N);
@@ -232,18 +277,25 @@ struct WarpWork
     double handedness = 1.0;
     if (nn > 0.0 && std::isfinite(nn))
     {
-      const glm::dvec3 n = N / std::sqrt(nn);
+      const double length = std::sqrt(nn);
       const glm::dvec3 pu = this->DPdu ? this->DPdu.Vec3(id) : glm::dvec3(this->DU[id]);
       const glm::dvec3 pv = this->DPdv ? this->DPdv.Vec3(id) : glm::dvec3(this->DV[id]);
-      a = pu - glm::dot(pu, n) * n + (this->Scale * hd.y) * n;
-      b = pv - glm::dot(pv, n) * n + (this->Scale * hd.z) * n;
-      const glm::dvec3 c = glm::cross(a, b);
-      const double cl = glm::length(c);
-      normal = n;
-      if (cl > 1e-12 * glm::length(a) * glm::length(b) && std::isfinite(cl))
+      const glm::dvec3 p = nn * pu - glm::dot(pu, N) * N;
+      const glm::dvec3 q = nn * pv - glm::dot(pv, N) * N;
+      const glm::dvec3 pq = glm::cross(p, q); // along N
+      const glm::dvec3 c = pq +
+        (length * this->Scale) * (hd.z * glm::cross(p, N) - hd.y * glm::cross(q, N));
+      const double cc = glm::dot(c, c);
+      normal = N * (1.0 / length);
+      if (glm::dot(pq, pq) > 1e-24 * glm::dot(p, p) * glm::dot(q, q) && std::isfinite(cc))
       {
-        handedness = glm::dot(c, n) < 0.0 ? -1.0 : 1.0;
-        normal = (handedness / cl) * c;
+        handedness = glm::dot(pq, N) < 0.0 ? -1.0 : 1.0;
+        normal = (handedness / std::sqrt(cc)) * c;
+      }
+      if (this->Frames)
+      {
+        a = p * (1.0 / nn) + (this->Scale * hd.y / length) * N;
+        b = q * (1.0 / nn) + (this->Scale * hd.z / length) * N;
       }
     }
     float* on = this->OutNormals + 3 * id;
@@ -269,15 +321,31 @@ struct WarpWork
     ot[3] = static_cast<float>(handedness);
   }
 
+  // The points begin .. end - 1, with a loop for each height source and normal mode.
   template <typename PointT>
   void Run(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
+  {
+    if (this->Texture)
+    {
+      this->Recompute ? this->Loop<true, true>(in, out, begin, end)
+                      : this->Loop<true, false>(in, out, begin, end);
+    }
+    else
+    {
+      this->Recompute ? this->Loop<false, true>(in, out, begin, end)
+                      : this->Loop<false, false>(in, out, begin, end);
+    }
+  }
+
+  template <bool Texture, bool Recompute, typename PointT>
+  void Loop(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
   {
     vtkIdType badCoordinates = 0;
     vtkIdType badHeights = 0;
     for (vtkIdType id = begin; id < end; ++id)
     {
       const glm::dvec3 N = this->Normals.Vec3(id);
-      const glm::dvec3 hd = this->Height(id, badCoordinates, badHeights);
+      const glm::dvec3 hd = this->Height<Texture>(id, badCoordinates, badHeights);
       const double d = this->Scale * (hd.x - this->Mid);
       for (int k = 0; k < 3; ++k)
       {
@@ -287,7 +355,7 @@ struct WarpWork
       {
         this->OutHeight[id] = static_cast<float>(hd.x);
       }
-      if (this->Recompute)
+      if constexpr (Recompute)
       {
         this->Frame(id, N, hd);
       }
@@ -297,13 +365,22 @@ struct WarpWork
   }
 };
 
-vtkSmartPointer<vtkFloatArray> NewPointArray(const char* name, int components, vtkIdType n)
+// A new float or double array of n tuples whose memory comes from AllocateLarge().
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> NewLargeArray(const char* name, int components, vtkIdType n)
 {
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(n);
+  const vtkIdType values = n * components;
+  array->SetArray(AllocateLarge<typename ArrayT::ValueType>(values), values, 0,
+    ArrayT::VTK_DATA_ARRAY_FREE);
   return array;
+}
+
+vtkSmartPointer<vtkFloatArray> NewPointArray(const char* name, int components, vtkIdType n)
+{
+  return NewLargeArray<vtkFloatArray>(name, components, n);
 }
 
 // Forwards the errors of a helper object to the filter that uses it, without the
@@ -467,7 +544,7 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     inPoints->SetDataTypeToDouble();
     inPoints->DeepCopy(input->GetPoints());
   }
-  std::vector<glm::dvec4> du, dv;
+  Derivatives du, dv;
   if (recompute)
   {
     vtkDataArray* dPdu = ValidPointArray(inPD->GetArray("dPdu"), 3, numPts);
@@ -481,8 +558,8 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     {
       AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
         TupleReader(scalars), this->MidLevel, du, dv);
-      work.DU = du.data();
-      work.DV = dv.data();
+      work.DU = du.get();
+      work.DV = dv.get();
     }
   }
 
@@ -493,8 +570,14 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   work.Recompute = recompute;
   work.Frames = recompute && this->OutputTangentFrames;
   vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataType(inPoints->GetDataType());
-  outPoints->SetNumberOfPoints(numPts);
+  if (inPoints->GetDataType() == VTK_FLOAT)
+  {
+    outPoints->SetData(NewLargeArray<vtkFloatArray>("Points", 3, numPts));
+  }
+  else
+  {
+    outPoints->SetData(NewLargeArray<vtkDoubleArray>("Points", 3, numPts));
+  }
   vtkSmartPointer<vtkFloatArray> outNormals, tangents, outDPdu, outDPdv, heights;
   if (recompute)
   {

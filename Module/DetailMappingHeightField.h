@@ -51,6 +51,10 @@ struct HeightField
   // A texel index in [0, n) for any integer index i.
   int WrapIndex(int i, int n) const
   {
+    if (i >= 0 && i < n)
+    {
+      return i;
+    }
     switch (this->WrapMode)
     {
       case Wrap::Clamp:
@@ -71,6 +75,17 @@ struct HeightField
     }
   }
 
+  // The texel indices first .. first + count - 1, wrapped.
+  template <int Count>
+  void WrapIndices(int first, int n, int (&indices)[Count]) const
+  {
+    const bool inside = first >= 0 && first + Count <= n;
+    for (int k = 0; k < Count; ++k)
+    {
+      indices[k] = inside ? first + k : this->WrapIndex(first + k, n);
+    }
+  }
+
   // (h, h_u, h_v) at texture coordinates (u, v), which must be finite.
   glm::dvec3 SampleWithDerivatives(double u, double v) const
   {
@@ -78,65 +93,62 @@ struct HeightField
     const double y = this->ReduceCoordinate(v) * this->Height - 0.5;
     if (this->Mode == Interpolation::Nearest)
     {
-      const int i = static_cast<int>(std::floor(x + 0.5));
-      const int j = static_cast<int>(std::floor(y + 0.5));
-      const int c[3] = { this->WrapIndex(i - 1, this->Width), this->WrapIndex(i, this->Width),
-        this->WrapIndex(i + 1, this->Width) };
-      const int r[3] = { this->WrapIndex(j - 1, this->Height), this->WrapIndex(j, this->Height),
-        this->WrapIndex(j + 1, this->Height) };
+      int c[3], r[3];
+      this->WrapIndices(Floor(x + 0.5) - 1, this->Width, c);
+      this->WrapIndices(Floor(y + 0.5) - 1, this->Height, r);
       return glm::dvec3(this->Texel(c[1], r[1]),
         0.5 * this->Width * (this->Texel(c[2], r[1]) - this->Texel(c[0], r[1])),
         0.5 * this->Height * (this->Texel(c[1], r[2]) - this->Texel(c[1], r[0])));
     }
 
     // The 4 x 4 texels around (x, y): columns i0 - 1 .. i0 + 2, rows j0 - 1 .. j0 + 2.
-    const double fx0 = std::floor(x);
-    const double fy0 = std::floor(y);
-    const double tx = x - fx0;
-    const double ty = y - fy0;
-    const int i0 = static_cast<int>(fx0);
-    const int j0 = static_cast<int>(fy0);
-    int c[4];
-    int r[4];
-    for (int k = 0; k < 4; ++k)
-    {
-      c[k] = this->WrapIndex(i0 - 1 + k, this->Width);
-      r[k] = this->WrapIndex(j0 - 1 + k, this->Height);
-    }
-    double t[4][4]; // t[row][column]
+    const int i0 = Floor(x);
+    const int j0 = Floor(y);
+    const double tx = x - i0;
+    const double ty = y - j0;
+    int c[4], r[4];
+    this->WrapIndices(i0 - 1, this->Width, c);
+    this->WrapIndices(j0 - 1, this->Height, r);
+    const float* rows[4];
     for (int b = 0; b < 4; ++b)
     {
-      const float* row = this->Texels + static_cast<size_t>(r[b]) * this->Width;
-      for (int a = 0; a < 4; ++a)
-      {
-        t[b][a] = row[c[a]];
-      }
+      rows[b] = this->Texels + static_cast<size_t>(r[b]) * this->Width;
     }
 
+    if (this->Mode == Interpolation::Linear)
+    {
+      // Value: bilinear in the inner 2 x 2. Derivatives: the bilinear blend of the central
+      // differences d/dx at columns 1 and 2 (rows 1 and 2) and d/dy at rows 1 and 2.
+      const double sx = 1.0 - tx, sy = 1.0 - ty;
+      double value[4]; // each row interpolated at x
+      for (int b = 0; b < 4; ++b)
+      {
+        value[b] = sx * rows[b][c[1]] + tx * rows[b][c[2]];
+      }
+      double slope[2]; // d/dx of rows 1 and 2, times 2
+      for (int b = 1; b < 3; ++b)
+      {
+        const float* row = rows[b];
+        slope[b - 1] = sx * (row[c[2]] - row[c[0]]) + tx * (row[c[3]] - row[c[1]]);
+      }
+      return glm::dvec3(sy * value[1] + ty * value[2],
+        0.5 * this->Width * (sy * slope[0] + ty * slope[1]),
+        0.5 * this->Height * (sy * (value[2] - value[0]) + ty * (value[3] - value[1])));
+    }
+
+    // Cubic: Catmull-Rom weights on the 4 x 4 texels.
     double wx[4], wy[4], dx[4], dy[4];
-    if (this->Mode == Interpolation::Cubic)
-    {
-      CatmullRom(tx, wx, dx);
-      CatmullRom(ty, wy, dy);
-    }
-    else
-    {
-      // Value: bilinear in the inner 2 x 2. Derivatives: bilinear blend of central
-      // differences, d/dx at column k = (t[k+1] - t[k-1]) / 2, which puts these weights on
-      // the four columns.
-      wx[0] = 0.0, wx[1] = 1.0 - tx, wx[2] = tx, wx[3] = 0.0;
-      wy[0] = 0.0, wy[1] = 1.0 - ty, wy[2] = ty, wy[3] = 0.0;
-      dx[0] = -0.5 * (1.0 - tx), dx[1] = -0.5 * tx, dx[2] = 0.5 * (1.0 - tx), dx[3] = 0.5 * tx;
-      dy[0] = -0.5 * (1.0 - ty), dy[1] = -0.5 * ty, dy[2] = 0.5 * (1.0 - ty), dy[3] = 0.5 * ty;
-    }
+    CatmullRom(tx, wx, dx);
+    CatmullRom(ty, wy, dy);
     double h = 0.0, hx = 0.0, hy = 0.0;
     for (int b = 0; b < 4; ++b)
     {
       double rowValue = 0.0, rowDx = 0.0;
       for (int a = 0; a < 4; ++a)
       {
-        rowValue += wx[a] * t[b][a];
-        rowDx += dx[a] * t[b][a];
+        const double t = rows[b][c[a]];
+        rowValue += wx[a] * t;
+        rowDx += dx[a] * t;
       }
       h += wy[b] * rowValue;
       hx += wy[b] * rowDx;
@@ -167,10 +179,21 @@ struct HeightField
   }
 
 private:
+  // floor(x) for |x| < 2^31, without a call into libm.
+  static int Floor(double x)
+  {
+    const int i = static_cast<int>(x);
+    return i - (x < i ? 1 : 0);
+  }
+
   // A coordinate brought into a small range with the same samples, so that texel indices
   // stay far from integer overflow for coordinates far outside [0, 1].
   double ReduceCoordinate(double s) const
   {
+    if (s >= 0.0 && s <= 1.0)
+    {
+      return s;
+    }
     switch (this->WrapMode)
     {
       case Wrap::Clamp:
