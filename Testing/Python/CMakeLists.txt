@@ -2,7 +2,8 @@
 #   unit tests:  python3 <test>.py
 #   image tests: python3 <test>.py -D <data> -B <baselines> -T <temp>   (vtkmodules.test.Testing)
 set(detailmapping_python_unit_tests
-  TestPythonImport)
+  TestPythonImport
+  TestWarpByHeightMap)
 set(detailmapping_python_image_tests)
 
 foreach (test IN LISTS detailmapping_python_unit_tests detailmapping_python_image_tests)
