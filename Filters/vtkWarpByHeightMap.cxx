@@ -95,25 +95,25 @@ vtkDataArray* ValidPointArray(vtkDataArray* array, int components, vtkIdType num
     : nullptr;
 }
 
-// Memory for `count` values of T, to be released with free(). Large blocks are aligned to
-// 2 MiB and, on Linux, marked for transparent huge pages: filling fresh memory costs one
+// Memory for `count` values of T, to be released with free(). On Linux, large blocks are
+// aligned to 2 MiB and marked for transparent huge pages: filling fresh memory costs one
 // page fault per page, and in a virtual machine a 4 KiB fault can cost more than the
 // work done on the page (about 17 us a fault where this was measured).
 template <typename T>
 T* AllocateLarge(size_t count)
 {
   const size_t bytes = std::max<size_t>(count * sizeof(T), 1);
+#ifdef __linux__
   const size_t huge = size_t(2) << 20;
   if (bytes >= huge)
   {
     if (void* block = std::aligned_alloc(huge, (bytes + huge - 1) / huge * huge))
     {
-#ifdef __linux__
       madvise(block, bytes, MADV_HUGEPAGE);
-#endif
       return static_cast<T*>(block);
     }
   }
+#endif
   return static_cast<T*>(std::malloc(bytes));
 }
 
@@ -126,8 +126,8 @@ using Derivatives = std::unique_ptr<glm::dvec4[], FreeDeleter>;
 
 // The area-weighted average, over the triangles (of polygons and strips) around each
 // point, of the triangles' derivatives d/du and d/dv of (P, h); h is 0 without heights.
-// Points without a triangle of non-degenerate UVs get zeros.
-void AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
+// Points without a triangle of non-degenerate UVs get zeros. False when out of memory.
+bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
   const TupleReader& tcoords, const TupleReader& heights, double midLevel, Derivatives& du,
   Derivatives& dv)
 {
@@ -135,6 +135,10 @@ void AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
   du.reset(AllocateLarge<glm::dvec4>(n));
   dv.reset(AllocateLarge<glm::dvec4>(n));
   std::unique_ptr<double[], FreeDeleter> weights(AllocateLarge<double>(n));
+  if (!du || !dv || !weights)
+  {
+    return false;
+  }
   std::fill_n(du.get(), n, glm::dvec4(0.0));
   std::fill_n(dv.get(), n, glm::dvec4(0.0));
   std::fill_n(weights.get(), n, 0.0);
@@ -155,8 +159,7 @@ void AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
     {
       return;
     }
-    const double area =
-      0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
+    const double area = 0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
     if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
     {
       return;
@@ -197,6 +200,7 @@ void AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
       dv[id] /= weights[id];
     }
   }
+  return true;
 }
 
 // Some unit vector perpendicular to the unit vector n ((1, 0, 0) when n is zero).
@@ -212,9 +216,9 @@ glm::dvec3 AnyPerpendicular(const glm::dvec3& n)
 struct WarpWork
 {
   TupleReader Normals;
-  TupleReader TCoords;   // texture mode
-  TupleReader Scalars;   // point-scalar mode
-  TupleReader DPdu;      // the input's dPdu/dPdv, if any
+  TupleReader TCoords; // texture mode
+  TupleReader Scalars; // point-scalar mode
+  TupleReader DPdu;    // the input's dPdu/dPdv, if any
   TupleReader DPdv;
   const glm::dvec4* DU = nullptr; // or else the triangles' averages (w: h_u, h_v)
   const glm::dvec4* DV = nullptr;
@@ -283,8 +287,8 @@ struct WarpWork
       const glm::dvec3 p = nn * pu - glm::dot(pu, N) * N;
       const glm::dvec3 q = nn * pv - glm::dot(pv, N) * N;
       const glm::dvec3 pq = glm::cross(p, q); // along N
-      const glm::dvec3 c = pq +
-        (length * this->Scale) * (hd.z * glm::cross(p, N) - hd.y * glm::cross(q, N));
+      const glm::dvec3 c =
+        pq + (length * this->Scale) * (hd.z * glm::cross(p, N) - hd.y * glm::cross(q, N));
       const double cc = glm::dot(c, c);
       normal = N * (1.0 / length);
       if (glm::dot(pq, pq) > 1e-24 * glm::dot(p, p) * glm::dot(q, q) && std::isfinite(cc))
@@ -365,22 +369,22 @@ struct WarpWork
   }
 };
 
-// A new float or double array of n tuples whose memory comes from AllocateLarge().
+// A new float or double array of n tuples whose memory comes from AllocateLarge(), or
+// null when there is not enough memory.
 template <typename ArrayT>
 vtkSmartPointer<ArrayT> NewLargeArray(const char* name, int components, vtkIdType n)
 {
+  const vtkIdType values = n * components;
+  auto* memory = AllocateLarge<typename ArrayT::ValueType>(values);
+  if (!memory)
+  {
+    return nullptr;
+  }
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  const vtkIdType values = n * components;
-  array->SetArray(AllocateLarge<typename ArrayT::ValueType>(values), values, 0,
-    ArrayT::VTK_DATA_ARRAY_FREE);
+  array->SetArray(memory, values, 0, ArrayT::VTK_DATA_ARRAY_FREE);
   return array;
-}
-
-vtkSmartPointer<vtkFloatArray> NewPointArray(const char* name, int components, vtkIdType n)
-{
-  return NewLargeArray<vtkFloatArray>(name, components, n);
 }
 
 // Forwards the errors of a helper object to the filter that uses it, without the
@@ -556,8 +560,12 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     }
     if (!(dPdu && dPdv) || !texture)
     {
-      AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
-        TupleReader(scalars), this->MidLevel, du, dv);
+      if (!AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
+            TupleReader(scalars), this->MidLevel, du, dv))
+      {
+        vtkErrorMacro("Out of memory for the tangents of " << numPts << " points.");
+        return 0;
+      }
       work.DU = du.get();
       work.DV = dv.get();
     }
@@ -569,35 +577,44 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   work.Scalars = TupleReader(scalars);
   work.Recompute = recompute;
   work.Frames = recompute && this->OutputTangentFrames;
-  vtkNew<vtkPoints> outPoints;
+  vtkSmartPointer<vtkDataArray> outPointData;
   if (inPoints->GetDataType() == VTK_FLOAT)
   {
-    outPoints->SetData(NewLargeArray<vtkFloatArray>("Points", 3, numPts));
+    outPointData = NewLargeArray<vtkFloatArray>("Points", 3, numPts);
   }
   else
   {
-    outPoints->SetData(NewLargeArray<vtkDoubleArray>("Points", 3, numPts));
+    outPointData = NewLargeArray<vtkDoubleArray>("Points", 3, numPts);
   }
   vtkSmartPointer<vtkFloatArray> outNormals, tangents, outDPdu, outDPdv, heights;
   if (recompute)
   {
-    outNormals = NewPointArray(normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
-    work.OutNormals = outNormals->GetPointer(0);
+    outNormals =
+      NewLargeArray<vtkFloatArray>(normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
   }
   if (work.Frames)
   {
-    tangents = NewPointArray("Tangents", 4, numPts);
-    outDPdu = NewPointArray("dPdu", 3, numPts);
-    outDPdv = NewPointArray("dPdv", 3, numPts);
-    work.OutTangents = tangents->GetPointer(0);
-    work.OutDPdu = outDPdu->GetPointer(0);
-    work.OutDPdv = outDPdv->GetPointer(0);
+    tangents = NewLargeArray<vtkFloatArray>("Tangents", 4, numPts);
+    outDPdu = NewLargeArray<vtkFloatArray>("dPdu", 3, numPts);
+    outDPdv = NewLargeArray<vtkFloatArray>("dPdv", 3, numPts);
   }
   if (this->OutputHeight)
   {
-    heights = NewPointArray("Height", 1, numPts);
-    work.OutHeight = heights->GetPointer(0);
+    heights = NewLargeArray<vtkFloatArray>("Height", 1, numPts);
   }
+  if (!outPointData || (recompute && !outNormals) ||
+    (work.Frames && !(tangents && outDPdu && outDPdv)) || (this->OutputHeight && !heights))
+  {
+    vtkErrorMacro("Out of memory for the output of " << numPts << " points.");
+    return 0;
+  }
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetData(outPointData);
+  work.OutNormals = outNormals ? outNormals->GetPointer(0) : nullptr;
+  work.OutTangents = tangents ? tangents->GetPointer(0) : nullptr;
+  work.OutDPdu = outDPdu ? outDPdu->GetPointer(0) : nullptr;
+  work.OutDPdv = outDPdv ? outDPdv->GetPointer(0) : nullptr;
+  work.OutHeight = heights ? heights->GetPointer(0) : nullptr;
 
   // The work, in blocks between which progress is reported and abort is checked.
   const vtkIdType block = std::max<vtkIdType>(numPts / 10 + 1, 65536);
@@ -605,9 +622,8 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   {
     const vtkIdType end = std::min(numPts, begin + block);
     auto run = [&](auto* in, auto* out) {
-      vtkSMPTools::For(begin, end, [&](vtkIdType first, vtkIdType last) {
-        work.Run(in, out, first, last);
-      });
+      vtkSMPTools::For(
+        begin, end, [&](vtkIdType first, vtkIdType last) { work.Run(in, out, first, last); });
     };
     if (inPoints->GetDataType() == VTK_FLOAT)
     {
@@ -633,8 +649,9 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (work.NonFiniteHeights > 0)
   {
-    vtkWarningMacro(<< work.NonFiniteHeights << " point(s) have non-finite heights: they are "
-                                                "treated as MidLevel ("
+    vtkWarningMacro(<< work.NonFiniteHeights
+                    << " point(s) have non-finite heights: they are "
+                       "treated as MidLevel ("
                     << this->MidLevel << ").");
   }
 
@@ -646,7 +663,8 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   outPD->SetNormals(recompute ? outNormals.GetPointer() : normals.GetPointer());
   if (work.Frames)
   {
-    for (vtkFloatArray* array : { tangents.GetPointer(), outDPdu.GetPointer(), outDPdv.GetPointer() })
+    for (vtkFloatArray* array :
+      { tangents.GetPointer(), outDPdu.GetPointer(), outDPdv.GetPointer() })
     {
       outPD->RemoveArray(array->GetName());
       outPD->AddArray(array);

@@ -26,8 +26,8 @@ bool vtkHeightFieldSampler::SetImage(vtkImageData* image)
   image->GetDimensions(dims);
   if (dims[0] < 1 || dims[1] < 1 || dims[2] < 1)
   {
-    vtkErrorMacro("The height map is empty (" << dims[0] << " x " << dims[1] << " x " << dims[2]
-                                              << ").");
+    vtkErrorMacro(
+      "The height map is empty (" << dims[0] << " x " << dims[1] << " x " << dims[2] << ").");
     return false;
   }
   if (dims[2] != 1)
@@ -52,8 +52,8 @@ bool vtkHeightFieldSampler::SetImage(vtkImageData* image)
   const vtkIdType count = static_cast<vtkIdType>(dims[0]) * dims[1];
   if (scalars->GetNumberOfTuples() < count)
   {
-    vtkErrorMacro("The height map's scalars have " << scalars->GetNumberOfTuples()
-                                                   << " tuples for " << count << " points.");
+    vtkErrorMacro("The height map's scalars have " << scalars->GetNumberOfTuples() << " tuples for "
+                                                   << count << " points.");
     return false;
   }
   double scale = 1.0;
@@ -141,6 +141,6 @@ void vtkHeightFieldSampler::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Wrap: " << wraps[this->Wrap] << "\n";
   os << indent << "Component: " << this->Component << "\n";
   os << indent << "NaNReplacement: " << this->NaNReplacement << "\n";
-  os << indent << "Map: " << this->Width << " x " << this->Height << ", "
-     << this->NumberOfNaNTexels << " NaN texel(s)\n";
+  os << indent << "Map: " << this->Width << " x " << this->Height << ", " << this->NumberOfNaNTexels
+     << " NaN texel(s)\n";
 }

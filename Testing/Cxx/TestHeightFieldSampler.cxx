@@ -49,12 +49,12 @@ int TestHeightFieldSampler(int, char*[])
     // Nearest: the texel containing (u, v); derivatives are central differences there:
     // h_u = 4 (t[i+1] - t[i-1]) / 2, h_v = 3 (t[j+1] - t[j-1]) / 2.
     { N, R, 0.3, 0.5, 20, 4 * (30 - 10) / 2.0, 3 * (5 - 1) / 2.0 },
-    { N, R, -0.1, 0.1, 9, nan, nan },  // column -1 wraps to 3
-    { N, K, -0.1, 0.1, 0, nan, nan },  // clamps to column 0
-    { N, M, -0.1, 0.1, 0, nan, nan },  // mirrors to column 0
-    { N, R, 1.3, 0.1, 1, nan, nan },   // column 5 -> 1
-    { N, K, 1.3, 0.1, 9, nan, nan },   // column 5 -> 3
-    { N, M, 1.3, 0.1, 4, nan, nan },   // column 5 -> 8 - 1 - 5 = 2
+    { N, R, -0.1, 0.1, 9, nan, nan }, // column -1 wraps to 3
+    { N, K, -0.1, 0.1, 0, nan, nan }, // clamps to column 0
+    { N, M, -0.1, 0.1, 0, nan, nan }, // mirrors to column 0
+    { N, R, 1.3, 0.1, 1, nan, nan },  // column 5 -> 1
+    { N, K, 1.3, 0.1, 9, nan, nan },  // column 5 -> 3
+    { N, M, 1.3, 0.1, 4, nan, nan },  // column 5 -> 8 - 1 - 5 = 2
     // Linear at a texel centre: the texel, and central differences.
     { L, R, 1.5 / 4, 1.5 / 3, 20, 40, 6 },
     // Linear halfway between texels (1,0), (2,0), (1,1), (2,1): the mean, 13.75. h_u is the
@@ -87,7 +87,8 @@ int TestHeightFieldSampler(int, char*[])
   };
 
   vtkNew<vtkHeightFieldSampler> sampler;
-  check(sampler->SetImage(dmtest::MakeImage(4, 3, VTK_FLOAT, [](int i, int j) { return Map[j][i]; })),
+  check(
+    sampler->SetImage(dmtest::MakeImage(4, 3, VTK_FLOAT, [](int i, int j) { return Map[j][i]; })),
     "the 4 x 3 float map loads");
   check(sampler->GetWidth() == 4 && sampler->GetHeight() == 3, "the map is 4 x 3");
   for (const Expect& e : expectations)
@@ -100,7 +101,8 @@ int TestHeightFieldSampler(int, char*[])
     const double tolerance = 1e-12;
     std::ostringstream got;
     got << " (got " << r[0] << ", " << r[1] << ", " << r[2] << ")";
-    check(std::abs(r[0] - e.H) <= tolerance, Describe(e) + ": h = " + std::to_string(e.H) + got.str());
+    check(
+      std::abs(r[0] - e.H) <= tolerance, Describe(e) + ": h = " + std::to_string(e.H) + got.str());
     check(std::isnan(e.Hu) || std::abs(r[1] - e.Hu) <= tolerance,
       Describe(e) + ": h_u = " + std::to_string(e.Hu) + got.str());
     check(std::isnan(e.Hv) || std::abs(r[2] - e.Hv) <= tolerance,
@@ -138,10 +140,12 @@ int TestHeightFieldSampler(int, char*[])
 
   // Integer maps are normalized; the component is chosen; NaN texels are replaced.
   {
-    check(sampler->SetImage(dmtest::MakeImage(2, 2, VTK_UNSIGNED_CHAR, [](int, int) { return 51; })) &&
+    check(
+      sampler->SetImage(dmtest::MakeImage(2, 2, VTK_UNSIGNED_CHAR, [](int, int) { return 51; })) &&
         std::abs(sampler->Sample(0.5, 0.5) - 0.2) < 1e-7,
       "unsigned char 51 reads 51/255");
-    check(sampler->SetImage(dmtest::MakeImage(2, 2, VTK_UNSIGNED_SHORT, [](int, int) { return 65535; })) &&
+    check(sampler->SetImage(
+            dmtest::MakeImage(2, 2, VTK_UNSIGNED_SHORT, [](int, int) { return 65535; })) &&
         std::abs(sampler->Sample(0.1, 0.9) - 1.0) < 1e-7,
       "unsigned short 65535 reads 1");
     vtkNew<vtkImageData> rgb;
@@ -154,11 +158,13 @@ int TestHeightFieldSampler(int, char*[])
     }
     sampler->SetComponent(2);
     sampler->SetInterpolationToNearest();
-    check(sampler->SetImage(rgb) && sampler->Sample(0.25, 0.5) == 20 && sampler->Sample(0.75, 0.5) == 21,
+    check(sampler->SetImage(rgb) && sampler->Sample(0.25, 0.5) == 20 &&
+        sampler->Sample(0.75, 0.5) == 21,
       "component 2 is read");
     sampler->SetComponent(0);
     sampler->SetNaNReplacement(0.5);
-    check(sampler->SetImage(dmtest::MakeImage(2, 1, VTK_FLOAT, [&](int i, int) { return i ? nan : 3.0; })) &&
+    check(sampler->SetImage(
+            dmtest::MakeImage(2, 1, VTK_FLOAT, [&](int i, int) { return i ? nan : 3.0; })) &&
         sampler->GetNumberOfNaNTexels() == 1 && sampler->Sample(0.75, 0.5) == 0.5 &&
         sampler->Sample(0.25, 0.5) == 3.0,
       "a NaN texel reads NaNReplacement and is counted");

@@ -54,8 +54,8 @@ bool AllFinite(vtkPolyData* mesh)
   {
     for (vtkIdType v = 0; array && v < array->GetNumberOfValues(); ++v)
     {
-      if (!std::isfinite(array->GetComponent(v / array->GetNumberOfComponents(),
-            v % array->GetNumberOfComponents())))
+      if (!std::isfinite(array->GetComponent(
+            v / array->GetNumberOfComponents(), v % array->GetNumberOfComponents())))
       {
         return false;
       }
@@ -159,7 +159,8 @@ int TestWarpByHeightMapBadInput(int, char*[])
     Run run(MakePlane(), map);
     run.Warp->SetMidLevel(0.3);
     vtkPolyData* out = run.Update();
-    check(run.Catcher->Errors.empty() && run.Catcher->WarningMentions({ "128 NaN texel", "MidLevel" }),
+    check(
+      run.Catcher->Errors.empty() && run.Catcher->WarningMentions({ "128 NaN texel", "MidLevel" }),
       "NaN heights: a warning that counts them");
     bool flat = true;
     for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)
@@ -231,8 +232,9 @@ int TestWarpByHeightMapBadInput(int, char*[])
     mesh->GetPointData()->SetScalars(heights);
     run.Catcher->Clear();
     out = run.Update();
-    check(run.Catcher->Errors.empty() && run.Catcher->WarningMentions({ "1 point(s)", "non-finite heights" }) &&
-        AllFinite(out) && out->GetPoint(3)[2] == 0.0 && out->GetPoint(4)[2] == 0.5f,
+    check(run.Catcher->Errors.empty() &&
+        run.Catcher->WarningMentions({ "1 point(s)", "non-finite heights" }) && AllFinite(out) &&
+        out->GetPoint(3)[2] == 0.0 && out->GetPoint(4)[2] == 0.5f,
       "NaN point scalars: a warning, treated as MidLevel");
   }
   return check.Result();

@@ -72,7 +72,8 @@ int TestWarpByHeightMapParity(int, char*[])
         double a[3], b[3];
         points->GetPoint(i, a);
         expected->GetPoint(i, b);
-        worst = std::max({ worst, std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2]) });
+        worst =
+          std::max({ worst, std::abs(a[0] - b[0]), std::abs(a[1] - b[1]), std::abs(a[2] - b[2]) });
       }
       check(worst == 0.0, "positions identical to vtkWarpScalar's");
     }

@@ -104,10 +104,8 @@ void CatmullRomConstants(double& lebesgue, double& b)
 
 double AngleDegrees(const glm::dvec3& a, const glm::dvec3& b)
 {
-  return vtkMath::DegreesFromRadians(
-    std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
+  return vtkMath::DegreesFromRadians(std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b)));
 }
-
 
 // Mean angle between the point normals of `mesh` and the analytic normals.
 double MeanNormalError(vtkPolyData* mesh, vtkDataArray* tcoords, double s)
@@ -170,8 +168,7 @@ int TestWarpByHeightMapPlane(int, char*[])
   double lebesgue, crConstant;
   CatmullRomConstants(lebesgue, crConstant);
   const double texelRounding = std::ldexp(1.0, -24) * (0.5 + 0.45);
-  const double linearBound =
-    d * d / 8 * (MaxDerivativeU(2) + MaxDerivativeV(2)) + texelRounding;
+  const double linearBound = d * d / 8 * (MaxDerivativeU(2) + MaxDerivativeV(2)) + texelRounding;
   const double cubicBound =
     crConstant * d * d * d * (MaxDerivativeU(3) + lebesgue * MaxDerivativeV(3)) +
     lebesgue * lebesgue * texelRounding;
@@ -207,8 +204,8 @@ int TestWarpByHeightMapPlane(int, char*[])
       maxLateral = std::max(maxLateral, std::max(std::abs(q.x - p.x), std::abs(q.y - p.y)));
     }
     const double bound = s * ((cubic ? cubicBound : linearBound) + arithmetic);
-    std::printf("%s: max |z - s (h - m)| = %.3g, bound %.3g\n", cubic ? "Cubic" : "Linear",
-      maxError, bound);
+    std::printf(
+      "%s: max |z - s (h - m)| = %.3g, bound %.3g\n", cubic ? "Cubic" : "Linear", maxError, bound);
     check(maxError <= bound, "positions within the interpolation error bound");
     check(maxLateral == 0.0, "points move along the normal only");
 
@@ -246,9 +243,8 @@ int TestWarpByHeightMapPlane(int, char*[])
         const glm::dvec3 a = dmtest::Tuple3(dPdu, i), b = dmtest::Tuple3(dPdv, i);
         handed = handed && tangents->GetComponent(i, 3) == 1.0;
         worstFrame = std::max({ worstFrame, std::abs(glm::length(t) - 1.0),
-          std::abs(glm::dot(t, normal)), std::abs(a.x - 1.0), std::abs(a.y),
-          std::abs(b.x), std::abs(b.y - 1.0),
-          glm::length(glm::cross(glm::normalize(glm::cross(a, b)), normal)) });
+          std::abs(glm::dot(t, normal)), std::abs(a.x - 1.0), std::abs(a.y), std::abs(b.x),
+          std::abs(b.y - 1.0), glm::length(glm::cross(glm::normalize(glm::cross(a, b)), normal)) });
         const glm::dvec3 q = dmtest::Tuple3(out->GetPoints()->GetData(), i);
         worstHeight = std::max(worstHeight, std::abs(s * (height->GetComponent(i, 0) - m) - q.z));
       }
@@ -283,8 +279,9 @@ int TestWarpByHeightMapPlane(int, char*[])
     double worst = 0.0;
     for (vtkIdType i = 0; i < n; ++i)
     {
-      worst = std::max(worst, glm::length(dmtest::Tuple3(warp2->GetOutput()->GetPointData()->GetNormals(), i) -
-                                dmtest::Tuple3(pd->GetNormals(), i)));
+      worst = std::max(worst,
+        glm::length(dmtest::Tuple3(warp2->GetOutput()->GetPointData()->GetNormals(), i) -
+          dmtest::Tuple3(pd->GetNormals(), i)));
     }
     check(worst < 1e-6, "input dPdu/dPdv give the normals derived from the triangles");
     check(warp2->GetOutput()->GetPointData()->GetArray("dPdu") &&

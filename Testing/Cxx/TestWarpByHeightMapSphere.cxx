@@ -42,16 +42,16 @@ int TestWarpByHeightMapSphere(int, char*[])
     vtkPolyData* input = uv->GetPolyDataOutput();
     const vtkIdType n = input->GetNumberOfPoints();
     // Rounding: positions stored in float (or double), normals stored in float.
-    const double eps = precision == vtkAlgorithm::SINGLE_PRECISION ? std::ldexp(1.0, -24)
-                                                                     : std::ldexp(1.0, -52);
+    const double eps =
+      precision == vtkAlgorithm::SINGLE_PRECISION ? std::ldexp(1.0, -24) : std::ldexp(1.0, -52);
     const double radialTolerance = 4 * eps * (radius + d) + 2 * std::ldexp(1.0, -24) * d;
     const double normalTolerance = 4 * std::ldexp(1.0, -24);
 
-    for (const int mode :
-      { vtkHeightFieldSampler::NEAREST, vtkHeightFieldSampler::LINEAR, vtkHeightFieldSampler::CUBIC })
+    for (const int mode : { vtkHeightFieldSampler::NEAREST, vtkHeightFieldSampler::LINEAR,
+           vtkHeightFieldSampler::CUBIC })
     {
-      for (const int wrap :
-        { vtkHeightFieldSampler::REPEAT, vtkHeightFieldSampler::CLAMP, vtkHeightFieldSampler::MIRROR })
+      for (const int wrap : { vtkHeightFieldSampler::REPEAT, vtkHeightFieldSampler::CLAMP,
+             vtkHeightFieldSampler::MIRROR })
       {
         vtkNew<vtkWarpByHeightMap> warp;
         vtkNew<dmtest::MessageCatcher> catcher;
