@@ -127,6 +127,9 @@ using Derivatives = std::unique_ptr<glm::dvec4[], FreeDeleter>;
 // The area-weighted average, over the triangles (of polygons and strips) around each
 // point, of the triangles' derivatives d/du and d/dv of (P, h); h is 0 without heights.
 // Points without a triangle of non-degenerate UVs get zeros. False when out of memory.
+// The points are split into one contiguous range per thread; each thread reads every
+// cell but works only on the triangles that touch its range, and adds only to its points,
+// so no two threads write the same point.
 bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
   const TupleReader& tcoords, const TupleReader& heights, double midLevel, Derivatives& du,
   Derivatives& dv)
@@ -139,9 +142,6 @@ bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
   {
     return false;
   }
-  std::fill_n(du.get(), n, glm::dvec4(0.0));
-  std::fill_n(dv.get(), n, glm::dvec4(0.0));
-  std::fill_n(weights.get(), n, 0.0);
   auto vertex = [&](vtkIdType id) {
     double h = 0.0;
     if (heights)
@@ -151,55 +151,72 @@ bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
     }
     return glm::dvec4(points.Vec3(id), h);
   };
-  auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
-    const glm::dvec4 p0 = vertex(a), p1 = vertex(b), p2 = vertex(c);
-    glm::dvec4 dPdu, dPdv;
-    if (!detailmapping::TriangleDerivatives(
-          p0, p1, p2, tcoords.Vec2(a), tcoords.Vec2(b), tcoords.Vec2(c), dPdu, dPdv))
+  const vtkIdType pieces = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  vtkSMPTools::For(0, pieces, 1, [&](vtkIdType firstPiece, vtkIdType lastPiece) {
+    for (vtkIdType piece = firstPiece; piece < lastPiece; ++piece)
     {
-      return;
+      const vtkIdType lo = n * piece / pieces, hi = n * (piece + 1) / pieces;
+      auto mine = [lo, hi](vtkIdType id) { return id >= lo && id < hi; };
+      std::fill(du.get() + lo, du.get() + hi, glm::dvec4(0.0));
+      std::fill(dv.get() + lo, dv.get() + hi, glm::dvec4(0.0));
+      std::fill(weights.get() + lo, weights.get() + hi, 0.0);
+      auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+        if (!mine(a) && !mine(b) && !mine(c))
+        {
+          return;
+        }
+        const glm::dvec4 p0 = vertex(a), p1 = vertex(b), p2 = vertex(c);
+        glm::dvec4 dPdu, dPdv;
+        if (!detailmapping::TriangleDerivatives(
+              p0, p1, p2, tcoords.Vec2(a), tcoords.Vec2(b), tcoords.Vec2(c), dPdu, dPdv))
+        {
+          return;
+        }
+        const double area = 0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
+        if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
+        {
+          return;
+        }
+        for (const vtkIdType id : { a, b, c })
+        {
+          if (mine(id))
+          {
+            du[id] += area * dPdu;
+            dv[id] += area * dPdv;
+            weights[id] += area;
+          }
+        }
+      };
+      vtkIdType size;
+      const vtkIdType* ids;
+      auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+      for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+      {
+        polys->GetCurrentCell(size, ids);
+        for (vtkIdType k = 1; k + 1 < size; ++k)
+        {
+          addTriangle(ids[0], ids[k], ids[k + 1]);
+        }
+      }
+      auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+      for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+      {
+        strips->GetCurrentCell(size, ids);
+        for (vtkIdType k = 0; k + 2 < size; ++k)
+        {
+          addTriangle(ids[k], ids[k + 1], ids[k + 2]);
+        }
+      }
+      for (vtkIdType id = lo; id < hi; ++id)
+      {
+        if (weights[id] > 0.0)
+        {
+          du[id] /= weights[id];
+          dv[id] /= weights[id];
+        }
+      }
     }
-    const double area = 0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
-    if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
-    {
-      return;
-    }
-    for (const vtkIdType id : { a, b, c })
-    {
-      du[id] += area * dPdu;
-      dv[id] += area * dPdv;
-      weights[id] += area;
-    }
-  };
-
-  vtkIdType size;
-  const vtkIdType* ids;
-  auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    polys->GetCurrentCell(size, ids);
-    for (vtkIdType k = 1; k + 1 < size; ++k)
-    {
-      addTriangle(ids[0], ids[k], ids[k + 1]);
-    }
-  }
-  auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    strips->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k + 2 < size; ++k)
-    {
-      addTriangle(ids[k], ids[k + 1], ids[k + 2]);
-    }
-  }
-  for (vtkIdType id = 0; id < n; ++id)
-  {
-    if (weights[id] > 0.0)
-    {
-      du[id] /= weights[id];
-      dv[id] /= weights[id];
-    }
-  }
+  });
   return true;
 }
 
