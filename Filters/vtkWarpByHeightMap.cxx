@@ -558,12 +558,15 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro("OutputTangentFrames needs RecomputeNormals (and, in point-scalar mode, "
                     "texture coordinates): no tangent frames are written.");
   }
+  // Points other than plain float or double arrays are worked on, and output, as double.
   vtkSmartPointer<vtkPoints> inPoints = input->GetPoints();
-  if (inPoints->GetDataType() != VTK_FLOAT && inPoints->GetDataType() != VTK_DOUBLE)
+  if (!vtkFloatArray::SafeDownCast(inPoints->GetData()) &&
+    !vtkDoubleArray::SafeDownCast(inPoints->GetData()))
   {
+    vtkNew<vtkDoubleArray> converted;
+    converted->DeepCopy(inPoints->GetData());
     inPoints = vtkSmartPointer<vtkPoints>::New();
-    inPoints->SetDataTypeToDouble();
-    inPoints->DeepCopy(input->GetPoints());
+    inPoints->SetData(converted);
   }
   Derivatives du, dv;
   if (recompute)

@@ -202,6 +202,20 @@ int TestWarpByHeightMapBadInput(int, char*[])
       "non-finite texture coordinates: a warning, height MidLevel");
   }
   {
+    // Integer points (and points that are not plain float or double arrays) come out double.
+    auto mesh = MakePlane();
+    vtkNew<vtkPoints> integers;
+    integers->SetDataTypeToInt();
+    integers->DeepCopy(mesh->GetPoints());
+    mesh->SetPoints(integers);
+    Run run(mesh, dmtest::MakeImage(1, 1, VTK_FLOAT, [](int, int) { return 0.5; }));
+    vtkPolyData* out = run.Update();
+    check(run.Catcher->Errors.empty() && out->GetPoints() &&
+        out->GetPoints()->GetDataType() == VTK_DOUBLE && out->GetPoint(0)[2] == 0.5 &&
+        AllFinite(out),
+      "integer points: displaced as double");
+  }
+  {
     vtkNew<vtkPolyData> empty;
     Run run(empty, Ramp());
     vtkPolyData* out = run.Update();
