@@ -29,3 +29,7 @@ target_compile_definitions(BenchTangentFrames PRIVATE
   "DETAILMAPPING_NODE=\"${DETAILMAPPING_NODE}\""
   "DETAILMAPPING_NODE_SCRIPTS=\"${PROJECT_SOURCE_DIR}/Testing/node\""
   "DETAILMAPPING_BENCH_TEMP=\"${CMAKE_BINARY_DIR}\"")
+
+detailmapping_add_benchmark(BenchWarpByHeightMap
+  LIBRARIES DetailMapping::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral
+    VTK::FiltersSources)

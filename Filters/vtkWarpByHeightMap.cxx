@@ -24,8 +24,13 @@
 #include <algorithm>
 #include <atomic>
 #include <cmath>
+#include <cstdlib>
+#include <memory>
 #include <string>
-#include <vector>
+
+#ifdef __linux__
+#include <sys/mman.h>
+#endif
 
 vtkStandardNewMacro(vtkWarpByHeightMap);
 
@@ -89,17 +94,53 @@ vtkDataArray* ValidPointArray(vtkDataArray* array, int components, vtkIdType num
     : nullptr;
 }
 
+// Memory for `count` values of T, to be released with free(). On Linux, large blocks are
+// aligned to 2 MiB and marked for transparent huge pages: filling fresh memory costs one
+// page fault per page, and in a virtual machine a 4 KiB fault can cost more than the
+// work done on the page (about 17 us a fault where this was measured).
+template <typename T>
+T* AllocateLarge(size_t count)
+{
+  const size_t bytes = std::max<size_t>(count * sizeof(T), 1);
+#ifdef __linux__
+  const size_t huge = size_t(2) << 20;
+  if (bytes >= huge)
+  {
+    if (void* block = std::aligned_alloc(huge, (bytes + huge - 1) / huge * huge))
+    {
+      madvise(block, bytes, MADV_HUGEPAGE);
+      return static_cast<T*>(block);
+    }
+  }
+#endif
+  return static_cast<T*>(std::malloc(bytes));
+}
+
+struct FreeDeleter
+{
+  void operator()(void* block) const { std::free(block); }
+};
+
+using Derivatives = std::unique_ptr<glm::dvec4[], FreeDeleter>;
+
 // The area-weighted average, over the triangles (of polygons and strips) around each
 // point, of the triangles' derivatives d/du and d/dv of (P, h); h is 0 without heights.
-// Points without a triangle of non-degenerate UVs get zeros.
-void AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
-  const TupleReader& tcoords, const TupleReader& heights, double midLevel,
-  std::vector<glm::dvec4>& du, std::vector<glm::dvec4>& dv)
+// Points without a triangle of non-degenerate UVs get zeros. False when out of memory.
+// The points are split into one contiguous range per thread; each thread reads every
+// cell but works only on the triangles that touch its range, and adds only to its points,
+// so no two threads write the same point.
+bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
+  const TupleReader& tcoords, const TupleReader& heights, double midLevel, Derivatives& du,
+  Derivatives& dv)
 {
   const vtkIdType n = input->GetNumberOfPoints();
-  du.assign(n, glm::dvec4(0.0));
-  dv.assign(n, glm::dvec4(0.0));
-  std::vector<double> weights(n, 0.0);
+  du.reset(AllocateLarge<glm::dvec4>(n));
+  dv.reset(AllocateLarge<glm::dvec4>(n));
+  std::unique_ptr<double[], FreeDeleter> weights(AllocateLarge<double>(n));
+  if (!du || !dv || !weights)
+  {
+    return false;
+  }
   auto vertex = [&](vtkIdType id) {
     double h = 0.0;
     if (heights)
@@ -109,56 +150,73 @@ void AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
     }
     return glm::dvec4(points.Vec3(id), h);
   };
-  auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
-    const glm::dvec4 p0 = vertex(a), p1 = vertex(b), p2 = vertex(c);
-    glm::dvec4 dPdu, dPdv;
-    if (!detailmapping::TriangleDerivatives(
-          p0, p1, p2, tcoords.Vec2(a), tcoords.Vec2(b), tcoords.Vec2(c), dPdu, dPdv))
+  const vtkIdType pieces = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  vtkSMPTools::For(0, pieces, 1, [&](vtkIdType firstPiece, vtkIdType lastPiece) {
+    for (vtkIdType piece = firstPiece; piece < lastPiece; ++piece)
     {
-      return;
+      const vtkIdType lo = n * piece / pieces, hi = n * (piece + 1) / pieces;
+      auto mine = [lo, hi](vtkIdType id) { return id >= lo && id < hi; };
+      std::fill(du.get() + lo, du.get() + hi, glm::dvec4(0.0));
+      std::fill(dv.get() + lo, dv.get() + hi, glm::dvec4(0.0));
+      std::fill(weights.get() + lo, weights.get() + hi, 0.0);
+      auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+        if (!mine(a) && !mine(b) && !mine(c))
+        {
+          return;
+        }
+        const glm::dvec4 p0 = vertex(a), p1 = vertex(b), p2 = vertex(c);
+        glm::dvec4 dPdu, dPdv;
+        if (!detailmapping::TriangleDerivatives(
+              p0, p1, p2, tcoords.Vec2(a), tcoords.Vec2(b), tcoords.Vec2(c), dPdu, dPdv))
+        {
+          return;
+        }
+        const double area = 0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
+        if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
+        {
+          return;
+        }
+        for (const vtkIdType id : { a, b, c })
+        {
+          if (mine(id))
+          {
+            du[id] += area * dPdu;
+            dv[id] += area * dPdv;
+            weights[id] += area;
+          }
+        }
+      };
+      vtkIdType size;
+      const vtkIdType* ids;
+      auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+      for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+      {
+        polys->GetCurrentCell(size, ids);
+        for (vtkIdType k = 1; k + 1 < size; ++k)
+        {
+          addTriangle(ids[0], ids[k], ids[k + 1]);
+        }
+      }
+      auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+      for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
+      {
+        strips->GetCurrentCell(size, ids);
+        for (vtkIdType k = 0; k + 2 < size; ++k)
+        {
+          addTriangle(ids[k], ids[k + 1], ids[k + 2]);
+        }
+      }
+      for (vtkIdType id = lo; id < hi; ++id)
+      {
+        if (weights[id] > 0.0)
+        {
+          du[id] /= weights[id];
+          dv[id] /= weights[id];
+        }
+      }
     }
-    const double area =
-      0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
-    if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
-    {
-      return;
-    }
-    for (const vtkIdType id : { a, b, c })
-    {
-      du[id] += area * dPdu;
-      dv[id] += area * dPdv;
-      weights[id] += area;
-    }
-  };
-
-  vtkIdType size;
-  const vtkIdType* ids;
-  auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-  for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-  {
-    polys->GetCurrentCell(size, ids);
-    for (vtkIdType k = 1; k + 1 < size; ++k)
-    {
-      addTriangle(ids[0], ids[k], ids[k + 1]);
-    }
-  }
-  auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-  for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-  {
-    strips->GetCurrentCell(size, ids);
-    for (vtkIdType k = 0; k + 2 < size; ++k)
-    {
-      addTriangle(ids[k], ids[k + 1], ids[k + 2]);
-    }
-  }
-  for (vtkIdType id = 0; id < n; ++id)
-  {
-    if (weights[id] > 0.0)
-    {
-      du[id] /= weights[id];
-      dv[id] /= weights[id];
-    }
-  }
+  });
+  return true;
 }
 
 // Some unit vector perpendicular to the unit vector n ((1, 0, 0) when n is zero).
@@ -174,9 +232,9 @@ glm::dvec3 AnyPerpendicular(const glm::dvec3& n)
 struct WarpWork
 {
   TupleReader Normals;
-  TupleReader TCoords;   // texture mode
-  TupleReader Scalars;   // point-scalar mode
-  TupleReader DPdu;      // the input's dPdu/dPdv, if any
+  TupleReader TCoords; // texture mode
+  TupleReader Scalars; // point-scalar mode
+  TupleReader DPdu;    // the input's dPdu/dPdv, if any
   TupleReader DPdv;
   const glm::dvec4* DU = nullptr; // or else the triangles' averages (w: h_u, h_v)
   const glm::dvec4* DV = nullptr;
@@ -195,9 +253,10 @@ struct WarpWork
   std::atomic<vtkIdType> NonFiniteHeights{ 0 };
 
   // (h, h_u, h_v) of a point.
+  template <bool Texture>
   glm::dvec3 Height(vtkIdType id, vtkIdType& badCoordinates, vtkIdType& badHeights) const
   {
-    if (this->Texture)
+    if constexpr (Texture)
     {
       const double u = this->TCoords.Get(id, 0);
       const double v = this->TCoords.Get(id, 1);
@@ -223,6 +282,13 @@ struct WarpWork
   }
 
   // The displaced normal (and frame) of a point with input normal N and heights hd.
+  // With n = N / |N|, the displaced tangents are a = P + s h_u n and b = Q + s h_v n, where
+  // P and Q are dP/du and dP/dv made tangent to n, and the normal is a x b normalized. That
+  // is computed here scaled by |N|^4, with P' = |N|^2 P and Q' = |N|^2 Q:
+  //   |N|^4 (a x b) = P' x Q' + |N| s (h_v P' x N - h_u Q' x N),
+  // which needs one square root before the final normalization and no division. Where
+  // the tangents are (nearly) parallel or zero in the tangent plane,
+  // |P' x Q'| <= 1e-12 |P'| |Q'|, the normal is n.
   void Frame(vtkIdType id, const glm::dvec3& N, const glm::dvec3& hd) const
   {
     const double nn = glm::dot(N, N);
@@ -231,18 +297,25 @@ struct WarpWork
     double handedness = 1.0;
     if (nn > 0.0 && std::isfinite(nn))
     {
-      const glm::dvec3 n = N / std::sqrt(nn);
+      const double length = std::sqrt(nn);
       const glm::dvec3 pu = this->DPdu ? this->DPdu.Vec3(id) : glm::dvec3(this->DU[id]);
       const glm::dvec3 pv = this->DPdv ? this->DPdv.Vec3(id) : glm::dvec3(this->DV[id]);
-      a = pu - glm::dot(pu, n) * n + (this->Scale * hd.y) * n;
-      b = pv - glm::dot(pv, n) * n + (this->Scale * hd.z) * n;
-      const glm::dvec3 c = glm::cross(a, b);
-      const double cl = glm::length(c);
-      normal = n;
-      if (cl > 1e-12 * glm::length(a) * glm::length(b) && std::isfinite(cl))
+      const glm::dvec3 p = nn * pu - glm::dot(pu, N) * N;
+      const glm::dvec3 q = nn * pv - glm::dot(pv, N) * N;
+      const glm::dvec3 pq = glm::cross(p, q); // along N
+      const glm::dvec3 c =
+        pq + (length * this->Scale) * (hd.z * glm::cross(p, N) - hd.y * glm::cross(q, N));
+      const double cc = glm::dot(c, c);
+      normal = N * (1.0 / length);
+      if (glm::dot(pq, pq) > 1e-24 * glm::dot(p, p) * glm::dot(q, q) && std::isfinite(cc))
       {
-        handedness = glm::dot(c, n) < 0.0 ? -1.0 : 1.0;
-        normal = (handedness / cl) * c;
+        handedness = glm::dot(pq, N) < 0.0 ? -1.0 : 1.0;
+        normal = (handedness / std::sqrt(cc)) * c;
+      }
+      if (this->Frames)
+      {
+        a = p * (1.0 / nn) + (this->Scale * hd.y / length) * N;
+        b = q * (1.0 / nn) + (this->Scale * hd.z / length) * N;
       }
     }
     float* on = this->OutNormals + 3 * id;
@@ -268,15 +341,31 @@ struct WarpWork
     ot[3] = static_cast<float>(handedness);
   }
 
+  // The points begin .. end - 1, with a loop for each height source and normal mode.
   template <typename PointT>
   void Run(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
+  {
+    if (this->Texture)
+    {
+      this->Recompute ? this->Loop<true, true>(in, out, begin, end)
+                      : this->Loop<true, false>(in, out, begin, end);
+    }
+    else
+    {
+      this->Recompute ? this->Loop<false, true>(in, out, begin, end)
+                      : this->Loop<false, false>(in, out, begin, end);
+    }
+  }
+
+  template <bool Texture, bool Recompute, typename PointT>
+  void Loop(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
   {
     vtkIdType badCoordinates = 0;
     vtkIdType badHeights = 0;
     for (vtkIdType id = begin; id < end; ++id)
     {
       const glm::dvec3 N = this->Normals.Vec3(id);
-      const glm::dvec3 hd = this->Height(id, badCoordinates, badHeights);
+      const glm::dvec3 hd = this->Height<Texture>(id, badCoordinates, badHeights);
       const double d = this->Scale * (hd.x - this->Mid);
       for (int k = 0; k < 3; ++k)
       {
@@ -286,7 +375,7 @@ struct WarpWork
       {
         this->OutHeight[id] = static_cast<float>(hd.x);
       }
-      if (this->Recompute)
+      if constexpr (Recompute)
       {
         this->Frame(id, N, hd);
       }
@@ -296,12 +385,21 @@ struct WarpWork
   }
 };
 
-vtkSmartPointer<vtkFloatArray> NewPointArray(const char* name, int components, vtkIdType n)
+// A new float or double array of n tuples whose memory comes from AllocateLarge(), or
+// null when there is not enough memory.
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> NewLargeArray(const char* name, int components, vtkIdType n)
 {
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
+  const vtkIdType values = n * components;
+  auto* memory = AllocateLarge<typename ArrayT::ValueType>(values);
+  if (!memory)
+  {
+    return nullptr;
+  }
+  auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetNumberOfTuples(n);
+  array->SetArray(memory, values, 0, ArrayT::VTK_DATA_ARRAY_FREE);
   return array;
 }
 
@@ -442,14 +540,17 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     vtkWarningMacro("OutputTangentFrames needs RecomputeNormals (and, in point-scalar mode, "
                     "texture coordinates): no tangent frames are written.");
   }
+  // Points other than plain float or double arrays are worked on, and output, as double.
   vtkSmartPointer<vtkPoints> inPoints = input->GetPoints();
-  if (inPoints->GetDataType() != VTK_FLOAT && inPoints->GetDataType() != VTK_DOUBLE)
+  if (!vtkFloatArray::SafeDownCast(inPoints->GetData()) &&
+    !vtkDoubleArray::SafeDownCast(inPoints->GetData()))
   {
+    vtkNew<vtkDoubleArray> converted;
+    converted->DeepCopy(inPoints->GetData());
     inPoints = vtkSmartPointer<vtkPoints>::New();
-    inPoints->SetDataTypeToDouble();
-    inPoints->DeepCopy(input->GetPoints());
+    inPoints->SetData(converted);
   }
-  std::vector<glm::dvec4> du, dv;
+  Derivatives du, dv;
   if (recompute)
   {
     vtkDataArray* dPdu = ValidPointArray(inPD->GetArray("dPdu"), 3, numPts);
@@ -461,10 +562,14 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     }
     if (!(dPdu && dPdv) || !texture)
     {
-      AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
-        TupleReader(scalars), this->MidLevel, du, dv);
-      work.DU = du.data();
-      work.DV = dv.data();
+      if (!AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
+            TupleReader(scalars), this->MidLevel, du, dv))
+      {
+        vtkErrorMacro("Out of memory for the tangents of " << numPts << " points.");
+        return 0;
+      }
+      work.DU = du.get();
+      work.DV = dv.get();
     }
   }
 
@@ -474,29 +579,44 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   work.Scalars = TupleReader(scalars);
   work.Recompute = recompute;
   work.Frames = recompute && this->OutputTangentFrames;
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetDataType(inPoints->GetDataType());
-  outPoints->SetNumberOfPoints(numPts);
+  vtkSmartPointer<vtkDataArray> outPointData;
+  if (inPoints->GetDataType() == VTK_FLOAT)
+  {
+    outPointData = NewLargeArray<vtkFloatArray>("Points", 3, numPts);
+  }
+  else
+  {
+    outPointData = NewLargeArray<vtkDoubleArray>("Points", 3, numPts);
+  }
   vtkSmartPointer<vtkFloatArray> outNormals, tangents, outDPdu, outDPdv, heights;
   if (recompute)
   {
-    outNormals = NewPointArray(normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
-    work.OutNormals = outNormals->GetPointer(0);
+    outNormals =
+      NewLargeArray<vtkFloatArray>(normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
   }
   if (work.Frames)
   {
-    tangents = NewPointArray("Tangents", 4, numPts);
-    outDPdu = NewPointArray("dPdu", 3, numPts);
-    outDPdv = NewPointArray("dPdv", 3, numPts);
-    work.OutTangents = tangents->GetPointer(0);
-    work.OutDPdu = outDPdu->GetPointer(0);
-    work.OutDPdv = outDPdv->GetPointer(0);
+    tangents = NewLargeArray<vtkFloatArray>("Tangents", 4, numPts);
+    outDPdu = NewLargeArray<vtkFloatArray>("dPdu", 3, numPts);
+    outDPdv = NewLargeArray<vtkFloatArray>("dPdv", 3, numPts);
   }
   if (this->OutputHeight)
   {
-    heights = NewPointArray("Height", 1, numPts);
-    work.OutHeight = heights->GetPointer(0);
+    heights = NewLargeArray<vtkFloatArray>("Height", 1, numPts);
   }
+  if (!outPointData || (recompute && !outNormals) ||
+    (work.Frames && !(tangents && outDPdu && outDPdv)) || (this->OutputHeight && !heights))
+  {
+    vtkErrorMacro("Out of memory for the output of " << numPts << " points.");
+    return 0;
+  }
+  vtkNew<vtkPoints> outPoints;
+  outPoints->SetData(outPointData);
+  work.OutNormals = outNormals ? outNormals->GetPointer(0) : nullptr;
+  work.OutTangents = tangents ? tangents->GetPointer(0) : nullptr;
+  work.OutDPdu = outDPdu ? outDPdu->GetPointer(0) : nullptr;
+  work.OutDPdv = outDPdv ? outDPdv->GetPointer(0) : nullptr;
+  work.OutHeight = heights ? heights->GetPointer(0) : nullptr;
 
   // The work, in blocks between which progress is reported and abort is checked.
   const vtkIdType block = std::max<vtkIdType>(numPts / 10 + 1, 65536);
@@ -504,9 +624,8 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   {
     const vtkIdType end = std::min(numPts, begin + block);
     auto run = [&](auto* in, auto* out) {
-      vtkSMPTools::For(begin, end, [&](vtkIdType first, vtkIdType last) {
-        work.Run(in, out, first, last);
-      });
+      vtkSMPTools::For(
+        begin, end, [&](vtkIdType first, vtkIdType last) { work.Run(in, out, first, last); });
     };
     if (inPoints->GetDataType() == VTK_FLOAT)
     {
@@ -532,8 +651,9 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (work.NonFiniteHeights > 0)
   {
-    vtkWarningMacro(<< work.NonFiniteHeights << " point(s) have non-finite heights: they are "
-                                                "treated as MidLevel ("
+    vtkWarningMacro(<< work.NonFiniteHeights
+                    << " point(s) have non-finite heights: they are "
+                       "treated as MidLevel ("
                     << this->MidLevel << ").");
   }
 
@@ -545,7 +665,8 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   outPD->SetNormals(recompute ? outNormals.GetPointer() : normals.GetPointer());
   if (work.Frames)
   {
-    for (vtkFloatArray* array : { tangents.GetPointer(), outDPdu.GetPointer(), outDPdv.GetPointer() })
+    for (vtkFloatArray* array :
+      { tangents.GetPointer(), outDPdu.GetPointer(), outDPdv.GetPointer() })
     {
       outPD->RemoveArray(array->GetName());
       outPD->AddArray(array);

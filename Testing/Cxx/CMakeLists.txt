@@ -6,16 +6,22 @@ set(detailmapping_unit_tests
   TestOIIOImageOrientation
   TestOIIOImageBadInput
   TestBakeRoundTrip
+  TestHeightFieldSampler
   TestNormalMapBaker
   TestNormalMapToHeightMap
   TestSeamPreservingDecimation
   TestTangentFrames
   TestTangentFramesBadInput
+  TestWarpByHeightMapPlane
+  TestWarpByHeightMapSphere
+  TestWarpByHeightMapParity
+  TestWarpByHeightMapBadInput
   TestDetailMappingFallbacks
   TestDetailMappingConsistency
   TestDetailMappingFidelity)
 set(detailmapping_image_tests
   TestHeightMapToNormalMap
+  TestWarpByHeightMapImage
   TestDetailMappingTechniques
   TestDetailMappingScenes)
 # Tests against reference implementations run on node (Testing/node, see scripts/setup.sh):
@@ -32,7 +38,8 @@ create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
 add_executable(DetailMappingCxxTests ${driver_sources})
 target_link_libraries(DetailMappingCxxTests PRIVATE
   DetailMapping::Core DetailMapping::Filters DetailMapping::Rendering
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersSources VTK::FiltersTexture
+  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
+  VTK::FiltersSources VTK::FiltersTexture
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)
 vtk_module_autoinit(TARGETS DetailMappingCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

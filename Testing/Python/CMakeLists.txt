@@ -6,7 +6,8 @@ set(detailmapping_python_unit_tests
   TestDetailmapTool
   TestPythonImport
   TestDetailMappingMapper
-  TestTangentFramesPython)
+  TestTangentFramesPython
+  TestWarpByHeightMap)
 set(detailmapping_python_image_tests)
 
 foreach (test IN LISTS detailmapping_python_unit_tests detailmapping_python_image_tests)
