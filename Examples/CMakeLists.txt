@@ -64,4 +64,20 @@ if (DETAILMAPPING_TESTING_DIR)
   set_tests_properties(Example.Python.TangentFramesGlyphs PROPERTIES
     LABELS "image;example;python;node"
     ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+
+  add_test(NAME Example.Python.TechniqueGallery
+    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestTechniqueGallery.py"
+      -D "${data}" -B "${baselines}" -T "${temp}")
+  set_tests_properties(Example.Python.TechniqueGallery PROPERTIES
+    LABELS "image;example;python"
+    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+
+  add_test(NAME Example.Python.DisplacedSphere
+    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestDisplacedSphere.py"
+      -D "${data}" -B "${baselines}" -T "${temp}")
+  set_tests_properties(Example.Python.DisplacedSphere PROPERTIES
+    LABELS "image;example;python"
+    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
 endif ()
