@@ -22,9 +22,13 @@ cmake --build "$build/examples-gallery" >/dev/null
 mkdir -p "$out"
 export PYTHONPATH="$build/lib/python3/dist-packages:$root/Examples/Python${PYTHONPATH:+:$PYTHONPATH}"
 bin="$build/examples-gallery"
+py="/usr/bin/python3 $root/Examples/Python"
 pictures=(
+  "technique-gallery.png|$bin/TechniqueGallery $data --output"
+  "technique-gallery-python.png|$py/technique_gallery.py $data --output"
+  "displaced-sphere.png|$py/DisplacedSphere.py --screenshot"
+  "tangent-frames.png|$py/TangentFramesGlyphs.py --output"
   "textured-plane.png|$bin/TexturedPlane $data/bricks-albedo.png --output"
-  "textured-plane-python.png|/usr/bin/python3 $root/Examples/Python/textured_plane.py $data/bricks-albedo.png --output"
 )
 for entry in "${pictures[@]}"; do
   name="${entry%%|*}"
