@@ -15,20 +15,21 @@
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
 #include "vtkTexture.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-namespace {
+namespace
+{
 constexpr int Width = 1024;
 constexpr int Height = 768;
 constexpr double HeightScale = 0.06;
 constexpr int Frames = 10;
 
-using Pixels = std::vector<unsigned char>;
+using dmscene::Pixels;
+using dmscene::PSNR;
 
 struct Bench
 {
@@ -76,32 +77,9 @@ struct Bench
     return elapsed.count() / Frames;
   }
 
-  Pixels Grab()
-  {
-    vtkNew<vtkUnsignedCharArray> pixels;
-    this->Window->GetPixelData(0, 0, Width - 1, Height - 1, 1, pixels);
-    return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Width * Height);
-  }
+  Pixels Grab() { return dmscene::Grab(this->Window); }
 };
 
-double PSNR(const Pixels& truth, const Pixels& image)
-{
-  double sum = 0.0;
-  long count = 0;
-  for (size_t p = 0; p < truth.size(); p += 3)
-  {
-    if (truth[p] + truth[p + 1] + truth[p + 2] > 0 && image[p] + image[p + 1] + image[p + 2] > 0)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const double d = static_cast<double>(truth[p + c]) - image[p + c];
-        sum += d * d;
-      }
-      ++count;
-    }
-  }
-  return 10.0 * std::log10(255.0 * 255.0 / std::max(sum / (3.0 * std::max(count, 1L)), 1e-10));
-}
 }
 
 int main()

@@ -45,7 +45,8 @@
 
 vtkStandardNewMacro(vtkDetailMappingMapper);
 
-namespace {
+namespace
+{
 const char* const TechniqueNames[] = { "None", "Bump", "NormalMap", "Parallax",
   "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion" };
 const char* const SpaceNames[] = { "Tangent", "Object", "World" };

@@ -15,11 +15,14 @@
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkTexturedSphereSource.h"
+#include "vtkUnsignedCharArray.h"
 
 #include <algorithm>
 #include <cmath>
+#include <vector>
 
-namespace dmscene {
+namespace dmscene
+{
 // Bricks of 1/2 x 1/4 in texture space, every other row shifted by half a brick, with
 // mortar joints and smooth (C1) bevels: h = 1 on a brick's face, 0 in the joints.
 struct Bricks
@@ -112,6 +115,38 @@ inline vtkSmartPointer<vtkFloatArray> AddPointArray(
   array->SetNumberOfTuples(mesh->GetNumberOfPoints());
   mesh->GetPointData()->AddArray(array);
   return array;
+}
+
+// A window's RGB pixels, bottom row first.
+using Pixels = std::vector<unsigned char>;
+inline Pixels Grab(vtkRenderWindow* window)
+{
+  const int* size = window->GetSize();
+  vtkNew<vtkUnsignedCharArray> pixels;
+  window->GetPixelData(0, 0, size[0] - 1, size[1] - 1, 1, pixels);
+  return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * size[0] * size[1]);
+}
+
+// PSNR (dB) of `image` against `truth` over the pixels where both show the object (are not
+// black): silhouettes, which only true displacement moves, are left out.
+inline double PSNR(const Pixels& truth, const Pixels& image)
+{
+  double sum = 0.0;
+  long count = 0;
+  for (size_t p = 0; p < truth.size(); p += 3)
+  {
+    if (truth[p] + truth[p + 1] + truth[p + 2] > 0 && image[p] + image[p + 1] + image[p + 2] > 0)
+    {
+      for (int c = 0; c < 3; ++c)
+      {
+        const double d = static_cast<double>(truth[p + c]) - image[p + c];
+        sum += d * d;
+      }
+      ++count;
+    }
+  }
+  const double mse = sum / (3.0 * std::max(count, 1L));
+  return 10.0 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
 }
 
 // One window for all the scenes of a test: each window is an X connection, and Xvfb has few.

@@ -20,16 +20,16 @@
 #include "vtkRenderer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <functional>
 #include <vector>
 
-namespace {
+namespace
+{
 constexpr int Size = 96;
 constexpr double HeightScale = 0.05;
 
-using Pixels = std::vector<unsigned char>;
+using dmscene::Pixels;
 
 struct Scene
 {
@@ -75,9 +75,7 @@ struct Scene
   Pixels Render()
   {
     this->Window->Render();
-    vtkNew<vtkUnsignedCharArray> pixels;
-    this->Window->GetPixelData(0, 0, Size - 1, Size - 1, 1, pixels);
-    return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Size * Size);
+    return dmscene::Grab(this->Window);
   }
 };
 

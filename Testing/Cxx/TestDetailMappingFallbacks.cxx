@@ -18,7 +18,8 @@
 
 #include <functional>
 
-namespace {
+namespace
+{
 using Technique = vtkDetailMappingMapper::TechniqueType;
 
 struct Scene

@@ -19,43 +19,20 @@
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkWindowToImageFilter.h"
 
 #include <cmath>
 #include <cstdio>
 #include <vector>
 
-namespace {
+namespace
+{
 constexpr int Size = 160;
 constexpr double HeightScale = 0.06;
 constexpr double Background = 0.0;
 
-using Pixels = std::vector<unsigned char>;
-
-// PSNR (dB) of `image` against `truth` over the pixels where both show the object (the
-// silhouettes, which no technique but displacement moves, are left out).
-double PSNR(const Pixels& truth, const Pixels& image)
-{
-  double sum = 0.0;
-  long count = 0;
-  for (size_t p = 0; p < truth.size(); p += 3)
-  {
-    const bool object =
-      truth[p] + truth[p + 1] + truth[p + 2] > 0 && image[p] + image[p + 1] + image[p + 2] > 0;
-    if (object)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const double d = static_cast<double>(truth[p + c]) - image[p + c];
-        sum += d * d;
-      }
-      ++count;
-    }
-  }
-  const double mse = sum / (3.0 * std::max(count, 1L));
-  return 10.0 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
-}
+using dmscene::Pixels;
+using dmscene::PSNR;
 }
 
 int TestDetailMappingFidelity(int argc, char* argv[])
@@ -111,9 +88,7 @@ int TestDetailMappingFidelity(int argc, char* argv[])
       writer->SetFileName((temp + "/TestDetailMappingFidelity-" + name + ".png").c_str());
       writer->Write();
     }
-    vtkNew<vtkUnsignedCharArray> pixels;
-    window->GetPixelData(0, 0, Size - 1, Size - 1, 1, pixels);
-    return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Size * Size);
+    return dmscene::Grab(window);
   };
 
   // The camera 1.5 from the plane's centre, `degrees` from its normal.

@@ -2,10 +2,11 @@
 //   a sphere with parallax-occlusion mapping under an actor texture (the brick colours,
 //   which must stay on the displaced bricks);  a sphere with normal mapping and scalar
 //   colouring;  a sphere with bump mapping under two coloured lights;
-//   a plane with POM and PBR interpolation, the brick colours as albedoTex;  a plane with relief mapping under a positional
-//   light and a parallel camera;  a plane with an object-space normal map, seen from below;
-//   POM under a grazing light without and with self-shadowing;  POM with depth correction
-//   and a box that crosses the relief (its top hides in the joints, not under the bricks).
+//   a plane with POM and PBR interpolation, the brick colours as albedoTex;  a plane with relief
+//   mapping under a positional light and a parallel camera;  a plane with an object-space normal
+//   map, seen from below; POM under a grazing light without and with self-shadowing;  POM with
+//   depth correction and a box that crosses the relief (its top hides in the joints, not under the
+//   bricks).
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -23,7 +24,8 @@
 #include "vtkRenderer.h"
 #include "vtkTexture.h"
 
-namespace {
+namespace
+{
 constexpr int Tile = 130;
 constexpr double HeightScale = 0.05;
 

@@ -20,7 +20,8 @@
 
 #include <cmath>
 
-namespace {
+namespace
+{
 constexpr int Tile = 130;
 constexpr double HeightScale = 0.06;
 
