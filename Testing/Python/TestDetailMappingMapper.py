@@ -39,6 +39,12 @@ def plane():
     return mesh
 
 
+# One window for the whole test: each window is an X connection.
+WINDOW = vtkRenderWindow()
+WINDOW.SetOffScreenRendering(1)
+WINDOW.SetSize(48, 48)
+
+
 class TestDetailMappingMapper(Testing.vtkTest):
     def render(self, mapper):
         warnings = []
@@ -49,11 +55,9 @@ class TestDetailMappingMapper(Testing.vtkTest):
         renderer.AddActor(actor)
         renderer.GetActiveCamera().SetPosition(0.0, -1.5, 1.5)
         renderer.ResetCamera()
-        window = vtkRenderWindow()
-        window.SetOffScreenRendering(1)
-        window.SetSize(48, 48)
-        window.AddRenderer(renderer)
-        window.Render()
+        WINDOW.AddRenderer(renderer)
+        WINDOW.Render()
+        WINDOW.RemoveRenderer(renderer)
         return warnings
 
     def testClass(self):
