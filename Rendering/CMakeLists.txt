@@ -7,6 +7,8 @@ set(shader_files
   glsl/vtkDetailMappingDecVS.glsl
   glsl/vtkDetailMappingImplVS.glsl
   glsl/vtkDetailMappingDisplaceVS.glsl
+  glsl/vtkDetailMappingDecGS.glsl
+  glsl/vtkDetailMappingImplGS.glsl
   glsl/vtkDetailMappingDecFS.glsl
   glsl/vtkDetailMappingUniformFlowFS.glsl
   glsl/vtkDetailMappingFrameFS.glsl

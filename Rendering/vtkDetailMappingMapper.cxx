@@ -23,11 +23,13 @@
 #include "vtk_glew.h"
 
 #include "vtkDetailMappingDecFS.h"
+#include "vtkDetailMappingDecGS.h"
 #include "vtkDetailMappingDecVS.h"
 #include "vtkDetailMappingDisplaceVS.h"
 #include "vtkDetailMappingFrameFS.h"
 #include "vtkDetailMappingHeightNormalFS.h"
 #include "vtkDetailMappingImplFS.h"
+#include "vtkDetailMappingImplGS.h"
 #include "vtkDetailMappingImplVS.h"
 #include "vtkDetailMappingMapNormalFS.h"
 #include "vtkDetailMappingNoOffsetFS.h"
@@ -588,9 +590,17 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   }
   vs = shaders[vtkShader::Vertex]->GetSource();
   fs = shaders[vtkShader::Fragment]->GetSource();
-  const bool geometryShader =
-    shaders[vtkShader::Geometry] && !shaders[vtkShader::Geometry]->GetSource().empty();
-  const bool lit = fs.find("vec3 normalVCVSOutput") != std::string::npos &&
+  // A geometry shader (VTK's surface with edges) must pass the detail varyings on: after
+  // the copy of each emitted vertex's position, with the same index.
+  vtkShader* geometry = shaders[vtkShader::Geometry];
+  std::string gs = geometry ? geometry->GetSource() : std::string();
+  const std::regex positionCopy(R"(vertexVCGSOutput = vertexVCVSOutput\[([^\]]+)\];)");
+  std::smatch copy;
+  const bool passable = gs.empty() ||
+    (gs.find("//VTK::Normal::Dec") != std::string::npos &&
+      std::regex_search(gs, copy, positionCopy));
+  const bool lit = (fs.find("vec3 normalVCVSOutput") != std::string::npos ||
+                     fs.find("vec3 normalVCGSOutput") != std::string::npos) &&
     fs.find("vec4 vertexVC") != std::string::npos;
   bool tagged = true;
   for (const char* tag : { "//VTK::DetailMapping::Dec", "//VTK::DetailMapping::Impl" })
@@ -603,7 +613,7 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   const bool displaceable =
     vs.find("normalVCVSOutput = normalMatrix * normalMC;") != std::string::npos &&
     std::regex_search(vs, projected);
-  if (geometryShader || !lit || !tagged || (this->State.VertexDisplacement && !displaceable))
+  if (!passable || !lit || !tagged || (this->State.VertexDisplacement && !displaceable))
   {
     this->WarnOnce(std::string(GetTechniqueAsString(this->State.Technique)) +
       ": this actor's shaders have no lit surface normal to perturb (lighting off, or "
@@ -616,6 +626,11 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
   // before mapping are left alone.
   const int technique = this->State.Technique;
   const std::string varying = "in vec2 tcoordVCVSOutput;";
+  const std::string varyingAfterGS = "in vec2 tcoordVCGSOutput;";
+  if (!gs.empty())
+  {
+    vtkShaderProgram::Substitute(fs, varyingAfterGS, varying, false);
+  }
   const bool overrideTCoord = technique != NONE && fs.find(varying) != std::string::npos &&
     !(this->InterpolateScalarsBeforeMapping && this->ColorCoordinates);
   if (overrideTCoord)
@@ -657,13 +672,27 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
     vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Impl", vtkDetailMappingImplFS);
   }
 
-  this->InjectedHash = std::hash<std::string>()(vs + fs);
+  if (!gs.empty())
+  {
+    const std::string index = "#define DM_GS_VERTEX " + copy.str(1) + "\n";
+    gs.insert(copy.position(0) + copy.length(0), std::string("\n") + vtkDetailMappingImplGS);
+    vtkShaderProgram::Substitute(
+      gs, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + defines + index + vtkDetailMappingDecGS);
+    // Downstream of a geometry shader the fragment stage reads its outputs.
+    vtkShaderProgram::Substitute(fs, "VSOutput", "GSOutput", true);
+  }
+
+  this->InjectedHash = std::hash<std::string>()(vs + gs + fs);
   if (this->FailedShaders.count(this->InjectedHash))
   {
     return;
   }
   shaders[vtkShader::Vertex]->SetSource(vs);
   shaders[vtkShader::Fragment]->SetSource(fs);
+  if (geometry)
+  {
+    geometry->SetSource(gs);
+  }
   injected = true;
 }
 

@@ -453,6 +453,23 @@ int TestDetailMappingConsistency(int, char*[])
     check(sixteenBits < 0.2, "maps: a 16-bit height map keeps its precision");
   }
 
+  // Surface with edges (VTK adds a geometry shader): the detail survives and the edges show.
+  {
+    Scene scene;
+    auto mapper = MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
+    auto actor = scene.Add(mapper);
+    const Pixels plain = scene.Render();
+    actor->GetProperty()->EdgeVisibilityOn();
+    actor->GetProperty()->SetEdgeColor(0.0, 1.0, 0.0);
+    const Pixels edges = scene.Render();
+    mapper->SetTechniqueToNone();
+    const Pixels edgesOnly = scene.Render();
+    check(scene.Messages->Warnings.empty() && scene.Messages->Errors.empty(),
+      "edges: no warning or error");
+    check(Difference(plain, edges) > 0.5, "edges: drawn");
+    check(Difference(edges, edgesOnly) > 3.0, "edges: the detail stays");
+  }
+
   // Hardware picking renders through the detail shaders too, and finds the actor.
   {
     Scene scene;

@@ -1,0 +1,14 @@
+// vtkDetailMappingMapper, geometry stage (VTK's surface-with-edges shader): the detail
+// varyings pass through. DM_GS_VERTEX is the index of the vertex being emitted.
+in vec2 dmTCoordVSOutput[];
+out vec2 dmTCoordGSOutput;
+#ifdef DM_TANGENTS
+in vec4 dmTangentVCVSOutput[];
+out vec4 dmTangentVCGSOutput;
+#endif
+#ifdef DM_DERIVATIVES
+in vec3 dmDPduVCVSOutput[];
+out vec3 dmDPduVCGSOutput;
+in vec3 dmDPdvVCVSOutput[];
+out vec3 dmDPdvVCGSOutput;
+#endif

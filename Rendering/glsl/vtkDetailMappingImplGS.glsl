@@ -1,0 +1,8 @@
+    dmTCoordGSOutput = dmTCoordVSOutput[DM_GS_VERTEX];
+#ifdef DM_TANGENTS
+    dmTangentVCGSOutput = dmTangentVCVSOutput[DM_GS_VERTEX];
+#endif
+#ifdef DM_DERIVATIVES
+    dmDPduVCGSOutput = dmDPduVCVSOutput[DM_GS_VERTEX];
+    dmDPdvVCGSOutput = dmDPdvVCVSOutput[DM_GS_VERTEX];
+#endif
