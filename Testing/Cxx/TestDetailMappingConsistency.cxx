@@ -20,16 +20,16 @@
 #include "vtkRenderer.h"
 #include "vtkTransform.h"
 #include "vtkTransformPolyDataFilter.h"
-#include "vtkUnsignedCharArray.h"
 
 #include <functional>
 #include <vector>
 
-namespace {
+namespace
+{
 constexpr int Size = 96;
 constexpr double HeightScale = 0.05;
 
-using Pixels = std::vector<unsigned char>;
+using dmscene::Pixels;
 
 struct Scene
 {
@@ -75,9 +75,7 @@ struct Scene
   Pixels Render()
   {
     this->Window->Render();
-    vtkNew<vtkUnsignedCharArray> pixels;
-    this->Window->GetPixelData(0, 0, Size - 1, Size - 1, 1, pixels);
-    return Pixels(pixels->GetPointer(0), pixels->GetPointer(0) + 3 * Size * Size);
+    return dmscene::Grab(this->Window);
   }
 };
 
@@ -453,6 +451,23 @@ int TestDetailMappingConsistency(int, char*[])
         render(nullptr, ushortHeights, vtkDetailMappingMapper::RELIEF, nothing));
     std::cout << "16-bit against float heights: " << sixteenBits << "\n";
     check(sixteenBits < 0.2, "maps: a 16-bit height map keeps its precision");
+  }
+
+  // Surface with edges (VTK adds a geometry shader): the detail survives and the edges show.
+  {
+    Scene scene;
+    auto mapper = MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
+    auto actor = scene.Add(mapper);
+    const Pixels plain = scene.Render();
+    actor->GetProperty()->EdgeVisibilityOn();
+    actor->GetProperty()->SetEdgeColor(0.0, 1.0, 0.0);
+    const Pixels edges = scene.Render();
+    mapper->SetTechniqueToNone();
+    const Pixels edgesOnly = scene.Render();
+    check(scene.Messages->Warnings.empty() && scene.Messages->Errors.empty(),
+      "edges: no warning or error");
+    check(Difference(plain, edges) > 0.5, "edges: drawn");
+    check(Difference(edges, edgesOnly) > 3.0, "edges: the detail stays");
   }
 
   // Hardware picking renders through the detail shaders too, and finds the actor.
