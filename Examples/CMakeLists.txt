@@ -17,7 +17,7 @@ find_package(VTK REQUIRED COMPONENTS
 set(DETAILMAPPING_TESTING_DIR "" CACHE PATH "The project's Testing/ folder (data and baselines)")
 
 # C++ examples.
-set(cxx_examples TexturedPlane TechniqueGallery)
+set(cxx_examples TexturedPlane TechniqueGallery DetailViewer)
 foreach (example IN LISTS cxx_examples)
   add_executable(${example} Cxx/${example}.cxx)
   target_link_libraries(${example} PRIVATE
@@ -47,6 +47,13 @@ if (DETAILMAPPING_TESTING_DIR)
     COMMAND TechniqueGallery "${data}" --tile 100
       -V "${baselines}/TechniqueGallery.png" -T "${temp}")
   set_tests_properties(Example.Cxx.TechniqueGallery PROPERTIES LABELS "image;example")
+
+  # The viewer after typed keys: POM -> next (wraps to None) -> 7 (Relief) -> HeightScale
+  # up twice -> self-shadowing on.
+  add_test(NAME Example.Cxx.DetailViewer
+    COMMAND DetailViewer "${data}" --keys "n7++s"
+      -V "${baselines}/DetailViewer.png" -T "${temp}")
+  set_tests_properties(Example.Cxx.DetailViewer PROPERTIES LABELS "image;example")
 
   # The Python example renders the same scene, against the same baseline.
   add_test(NAME Example.Python.TexturedPlane

@@ -26,6 +26,8 @@ py="/usr/bin/python3 $root/Examples/Python"
 pictures=(
   "technique-gallery.png|$bin/TechniqueGallery $data --output"
   "technique-gallery-python.png|$py/technique_gallery.py $data --output"
+  "detail-viewer-pom.png|$bin/DetailViewer $data --output"
+  "detail-viewer-relief-shadows.png|$bin/DetailViewer $data --keys 7++s --output"
   "displaced-sphere.png|$py/DisplacedSphere.py --screenshot"
   "tangent-frames.png|$py/TangentFramesGlyphs.py --output"
   "textured-plane.png|$bin/TexturedPlane $data/bricks-albedo.png --output"
