@@ -20,7 +20,6 @@
 #include "vtkTangentFrames.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkTriangleFilter.h"
-#include "vtkUnsignedCharArray.h"
 #include "vtkWarpByHeightMap.h"
 #include "vtkWindowToImageFilter.h"
 
@@ -33,7 +32,7 @@ constexpr int Size = 300;
 
 // Renders `mapper` alone under a grazing directional light and the headlight; returns the
 // RGB pixels and writes them to `file`.
-std::vector<unsigned char> Render(vtkMapper* mapper, const std::string& file)
+dmscene::Pixels Render(vtkMapper* mapper, const std::string& file)
 {
   vtkRenderWindow* window = dmscene::SharedWindow();
   window->SetSize(Size, Size);
@@ -66,45 +65,15 @@ std::vector<unsigned char> Render(vtkMapper* mapper, const std::string& file)
   vtkNew<vtkWindowToImageFilter> grab;
   grab->SetInput(window);
   grab->ReadFrontBufferOff();
-  grab->Update();
-  window->RemoveRenderer(renderer);
   vtkNew<vtkOIIOImageWriter> writer;
   writer->SetInputConnection(grab->GetOutputPort());
   writer->SetFileName(file.c_str());
   writer->Write();
-  auto* rgb = vtkUnsignedCharArray::SafeDownCast(grab->GetOutput()->GetPointData()->GetScalars());
-  std::vector<unsigned char> pixels;
-  for (vtkIdType t = 0; rgb && t < rgb->GetNumberOfTuples(); ++t)
-  {
-    for (int c = 0; c < 3; ++c)
-    {
-      pixels.push_back(rgb->GetTypedComponent(t, c));
-    }
-  }
+  const dmscene::Pixels pixels = dmscene::Grab(window);
+  window->RemoveRenderer(renderer);
   return pixels;
 }
-
-// PSNR (dB) over the pixels where both pictures show the object.
-double PSNR(const std::vector<unsigned char>& truth, const std::vector<unsigned char>& image)
-{
-  double sum = 0.0;
-  long count = 0;
-  for (size_t p = 0; p + 2 < truth.size() && p + 2 < image.size(); p += 3)
-  {
-    if (truth[p] + truth[p + 1] + truth[p + 2] > 0 && image[p] + image[p + 1] + image[p + 2] > 0)
-    {
-      for (int c = 0; c < 3; ++c)
-      {
-        const double d = static_cast<double>(truth[p + c]) - image[p + c];
-        sum += d * d;
-      }
-      ++count;
-    }
-  }
-  return 10.0 * std::log10(255.0 * 255.0 / std::max(sum / (3.0 * std::max(count, 1L)), 1e-10));
 }
-}
-
 int TestBakeRoundTrip(int argc, char* argv[])
 {
   dmtest::Checker check;
@@ -179,7 +148,7 @@ int TestBakeRoundTrip(int argc, char* argv[])
   const auto plain = Render(plainMapper, temp + "/TestBakeRoundTrip-plain.png");
   check(lowMapper->GetRenderedTechnique() == vtkDetailMappingMapper::NORMAL_MAP,
     "the low-poly rendered with the normal map");
-  const double withMap = PSNR(truth, baked), without = PSNR(truth, plain);
+  const double withMap = dmscene::PSNR(truth, baked), without = dmscene::PSNR(truth, plain);
   std::printf("PSNR against the high-poly: low-poly with the baked map %.2f dB, without %.2f dB\n",
     withMap, without);
   check(withMap > without + 5.0, "the baked map brings the low-poly 5 dB closer to the high-poly");
