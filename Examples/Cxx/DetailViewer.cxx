@@ -11,8 +11,8 @@
 // The data folder holds bricks-height.png and bricks-albedo.png (Testing/Data).
 #include "vtkDetailMappingMapper.h"
 #include "vtkHeightMapToNormalMap.h"
+#include "ExampleOutput.h"
 #include "vtkOIIOImageReader.h"
-#include "vtkOIIOImageWriter.h"
 #include "vtkTangentFrames.h"
 
 #include "vtkActor.h"
@@ -25,7 +25,6 @@
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
@@ -33,7 +32,6 @@
 #include "vtkTextProperty.h"
 #include "vtkTexture.h"
 #include "vtkTexturedSphereSource.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cstdio>
 #include <cstring>
@@ -229,22 +227,5 @@ int main(int argc, char* argv[])
   }
   window->Render();
 
-  if (!output.empty())
-  {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    vtkNew<vtkOIIOImageWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName(output.c_str());
-    writer->Write();
-    return writer->GetErrorCode() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-  }
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR ||
-    (result == vtkRegressionTester::NOT_RUN && argc == 2))
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return FinishExample(window, interactor, output, argc, argv);
 }

@@ -10,8 +10,8 @@
 // The data folder holds bricks-height.png (16-bit) and bricks-albedo.png (Testing/Data).
 #include "vtkDetailMappingMapper.h"
 #include "vtkHeightMapToNormalMap.h"
+#include "ExampleOutput.h"
 #include "vtkOIIOImageReader.h"
-#include "vtkOIIOImageWriter.h"
 #include "vtkTangentFrames.h"
 
 #include "vtkActor.h"
@@ -20,14 +20,12 @@
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkTextActor.h"
 #include "vtkTextProperty.h"
 #include "vtkTexture.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cstdlib>
 #include <cstring>
@@ -166,22 +164,5 @@ int main(int argc, char* argv[])
   interactor->SetRenderWindow(window);
   window->Render();
 
-  if (!output.empty())
-  {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    vtkNew<vtkOIIOImageWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName(output.c_str());
-    writer->Write();
-    return writer->GetErrorCode() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-  }
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR ||
-    (result == vtkRegressionTester::NOT_RUN && argc == 2))
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return FinishExample(window, interactor, output, argc, argv);
 }

@@ -3,8 +3,8 @@
 //   TexturedPlane <texture>                      interactive window
 //   TexturedPlane <texture> --output <file.png>  render offscreen to a file
 //   TexturedPlane <texture> -V <baseline.png> -T <dir>   regression test
+#include "ExampleOutput.h"
 #include "vtkOIIOImageReader.h"
-#include "vtkOIIOImageWriter.h"
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
@@ -13,12 +13,10 @@
 #include "vtkPlaneSource.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
-#include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
 #include "vtkRenderer.h"
 #include "vtkTexture.h"
-#include "vtkWindowToImageFilter.h"
 
 #include <cstring>
 #include <iostream>
@@ -89,23 +87,5 @@ int main(int argc, char* argv[])
   interactor->SetRenderWindow(window);
   window->Render();
 
-  if (!output.empty())
-  {
-    vtkNew<vtkWindowToImageFilter> grab;
-    grab->SetInput(window);
-    grab->ReadFrontBufferOff();
-    vtkNew<vtkOIIOImageWriter> writer;
-    writer->SetInputConnection(grab->GetOutputPort());
-    writer->SetFileName(output.c_str());
-    writer->Write();
-    return writer->GetErrorCode() == 0 ? EXIT_SUCCESS : EXIT_FAILURE;
-  }
-
-  const int result = vtkRegressionTestImage(window);
-  if (result == vtkRegressionTester::DO_INTERACTOR ||
-    (result == vtkRegressionTester::NOT_RUN && argc == 2))
-  {
-    interactor->Start();
-  }
-  return result == vtkRegressionTester::FAILED ? EXIT_FAILURE : EXIT_SUCCESS;
+  return FinishExample(window, interactor, output, argc, argv);
 }
