@@ -80,6 +80,14 @@ if (DETAILMAPPING_TESTING_DIR)
     LABELS "image;example;python"
     ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
 
+  add_test(NAME Example.Python.BakePipeline
+    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
+      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestBakePipeline.py"
+      -D "${data}" -B "${baselines}" -T "${temp}")
+  set_tests_properties(Example.Python.BakePipeline PROPERTIES
+    LABELS "image;example;python"
+    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+
   add_test(NAME Example.Python.DisplacedSphere
     COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
       "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestDisplacedSphere.py"

@@ -28,6 +28,7 @@ pictures=(
   "technique-gallery-python.png|$py/technique_gallery.py $data --output"
   "detail-viewer-pom.png|$bin/DetailViewer $data --output"
   "detail-viewer-relief-shadows.png|$bin/DetailViewer $data --keys 7++s --output"
+  "bake-pipeline.png|$py/bake_pipeline.py --maps $out/bake-pipeline --output"
   "displaced-sphere.png|$py/DisplacedSphere.py --screenshot"
   "tangent-frames.png|$py/TangentFramesGlyphs.py --output"
   "textured-plane.png|$bin/TexturedPlane $data/bricks-albedo.png --output"

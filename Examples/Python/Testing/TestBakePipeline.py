@@ -1,0 +1,21 @@
+"""Regression test of the bake_pipeline example: the dense mesh, the simplified one and the
+simplified one with its baked normal map, side by side; the simplification reaches its
+target and the map is rendered as a normal map."""
+from vtkmodules.test import Testing
+
+import bake_pipeline
+from detailmapping import vtkDetailMappingMapper
+
+
+class TestBakePipeline(Testing.vtkTest):
+    def testPipeline(self):
+        window, mapper = bake_pipeline.make_scene(1000, width=400)
+        window.Render()
+        low = mapper.GetInput().GetNumberOfPolys()
+        self.assertTrue(900 <= low <= 1100, low)
+        self.assertEqual(mapper.GetRenderedTechnique(), vtkDetailMappingMapper.NORMAL_MAP)
+        Testing.compareImage(window, Testing.getAbsImagePath("BakePipeline.png"))
+
+
+if __name__ == "__main__":
+    Testing.main([(TestBakePipeline, "test")])
