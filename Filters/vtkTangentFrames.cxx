@@ -71,10 +71,22 @@ glm::vec3 SafeNormalize(const glm::vec3& v)
   return v;
 }
 
-// v projected onto the plane orthogonal to n, normalized.
-glm::vec3 ProjectNormalized(const glm::vec3& v, const glm::vec3& n)
+// acos(x) for x in [-1, 1] (NaN stays NaN), within 5e-7 rad of the exact value (std::acos on
+// floats is within 2e-7): Abramowitz and Stegun's 4.4.46, in a fraction of std::acos's time.
+// The frames move by as little, far below what matching the reference asks.
+float Acos(float x)
 {
-  return SafeNormalize(v - Dot(n, v) * n);
+  const float a = std::fabs(x);
+  float p = -0.0012624911f;
+  p = p * a + 0.0066700901f;
+  p = p * a - 0.0170881256f;
+  p = p * a + 0.0308918810f;
+  p = p * a - 0.0501743046f;
+  p = p * a + 0.0889789874f;
+  p = p * a - 0.2145988016f;
+  p = p * a + 1.5707963050f;
+  const float r = std::sqrt(1.0f - a) * p;
+  return x < 0 ? 3.14159265358979f - r : r;
 }
 
 bool SameFrame(const glm::vec4& a, const glm::vec4& b)
@@ -221,7 +233,7 @@ struct Slot
   Index Group;  // -1 while unassigned
   glm::vec3 Os; // triangle tangent and bitangent projected onto the vertex's tangent plane
   glm::vec3 Ot;
-  glm::vec3 NextEdge; // edge (corner, next) projected onto the tangent plane, normalized
+  Index PreviousEdge; // where ProjectFan puts edge (prev, corner) when Right is -1
   float Angle;  // corner angle in the tangent plane
   glm::vec4 Frame;
 };
@@ -262,8 +274,9 @@ struct Scratch
 {
   std::vector<Slot> Slots;
   std::vector<EdgeEntry> Edges;
-  std::vector<Index> Stack;
-  std::vector<Index> Members;
+  std::vector<float> X; // vectors projected onto the tangent plane (ProjectFan)
+  std::vector<float> Y;
+  std::vector<float> Z;
   std::vector<Index> SubMembers;
   std::vector<std::vector<Index>> SubGroups;
   std::vector<glm::vec3> SubFrames;
@@ -634,10 +647,11 @@ private:
     }
   }
 
-  // Grows group `group` from slot `start` through neighbours of the same handedness, in
-  // the reference's depth-first order (left before right). `flags` and `touched` are the
-  // global triangle state when the fan may hold GroupWithAny triangles (whose handedness
-  // the first group to reach them decides), null otherwise.
+  // Grows group `group` from slot `start` through neighbours of the same handedness, as
+  // the reference's depth-first search does. Each slot has at most one neighbour on either
+  // side, so the group is the run of them on either side of `start`. `flags` and `touched`
+  // are the global triangle state when the fan may hold GroupWithAny triangles (whose
+  // handedness the first group to reach them decides), null otherwise.
   static void Flood(Scratch& s, Index start, Index group, std::uint8_t* flags, std::uint8_t* touched)
   {
     auto claim = [&](Slot& slot) {
@@ -646,22 +660,15 @@ private:
       {
         touched[slot.Triangle] |= static_cast<std::uint8_t>(1 << slot.Corner);
       }
-      s.Stack.push_back(slot.Right);
-      s.Stack.push_back(slot.Left);
     };
     Slot& first = s.Slots[start];
     const bool orient = (flags ? flags[first.Triangle] : first.Flags) & OrientPreserving;
-    s.Stack.clear();
-    claim(first);
-    while (!s.Stack.empty())
-    {
-      const Index k = s.Stack.back();
-      s.Stack.pop_back();
+    auto joins = [&](Index k) {
       if (k < 0 || s.Slots[k].Group >= 0)
       {
-        continue;
+        return false;
       }
-      Slot& slot = s.Slots[k];
+      const Slot& slot = s.Slots[k];
       std::uint8_t f = slot.Flags;
       if (flags)
       {
@@ -672,11 +679,16 @@ private:
         }
         f = global;
       }
-      if (static_cast<bool>(f & OrientPreserving) != orient)
-      {
-        continue;
-      }
-      claim(slot);
+      return static_cast<bool>(f & OrientPreserving) == orient;
+    };
+    claim(first);
+    for (Index k = first.Left; joins(k); k = s.Slots[k].Left)
+    {
+      claim(s.Slots[k]);
+    }
+    for (Index k = first.Right; joins(k); k = s.Slots[k].Right)
+    {
+      claim(s.Slots[k]);
     }
   }
 
@@ -777,37 +789,20 @@ private:
     }
 
     const glm::vec3 n = this->Normals->Vec3(v);
-    const glm::vec3 center = this->Points->Vec3(v);
+    this->ProjectFan(v, n, s);
     for (Slot& slot : s.Slots)
     {
       slot.Frame = glm::vec4(1, 0, 0, -1); // the reference's frame for corners no group reaches
-      if (!(slot.Flags & Degenerate))
-      {
-        const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
-        const glm::vec3 next = this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3));
-        slot.NextEdge = ProjectNormalized(next - center, n);
-      }
-    }
-    for (Slot& slot : s.Slots)
-    {
       if (slot.Flags & (Degenerate | GroupWithAny))
       {
         continue;
       }
-      slot.Os = ProjectNormalized(this->Os[slot.Triangle], n);
-      slot.Ot = ProjectNormalized(this->Ot[slot.Triangle], n);
       // The previous edge is the next edge of the triangle across it, when there is one.
-      glm::vec3 previousEdge;
-      if (slot.Right >= 0)
-      {
-        previousEdge = s.Slots[slot.Right].NextEdge;
-      }
-      else
-      {
-        const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
-        previousEdge = ProjectNormalized(this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3)) - center, n);
-      }
-      slot.Angle = std::acos(std::clamp(Dot(previousEdge, slot.NextEdge), -1.0f, 1.0f));
+      const Index previous = slot.Right >= 0 ? 2 * count + slot.Right : slot.PreviousEdge;
+      const glm::vec3 e1(s.X[previous], s.Y[previous], s.Z[previous]);
+      const Index next = 2 * count + static_cast<Index>(&slot - s.Slots.data());
+      const glm::vec3 e2(s.X[next], s.Y[next], s.Z[next]);
+      slot.Angle = Acos(std::clamp(Dot(e1, e2), -1.0f, 1.0f));
     }
 
     // The members of each group, in fan order (a counting sort by group).
@@ -838,18 +833,19 @@ private:
     s.GroupStart[0] = 0;
     for (Index g = 0; g < groups; ++g)
     {
-      s.Members.assign(s.ByGroup.begin() + s.GroupStart[g], s.ByGroup.begin() + s.GroupStart[g + 1]);
-      if (s.Members.empty())
+      const Index* first = s.ByGroup.data() + s.GroupStart[g];
+      const Index* last = s.ByGroup.data() + s.GroupStart[g + 1];
+      if (first == last)
       {
         continue;
       }
-      const float w = (s.Slots[s.Members[0]].Flags & OrientPreserving) ? 1.0f : -1.0f;
-      if (this->AllCompatible(s))
+      const float w = (s.Slots[*first].Flags & OrientPreserving) ? 1.0f : -1.0f;
+      if (AllCompatible(s, first, last))
       {
-        const glm::vec3 os = this->Average(s, s.Members);
-        for (Index k : s.Members)
+        const glm::vec3 os = Average(s, first, last);
+        for (const Index* k = first; k != last; ++k)
         {
-          s.Slots[k].Frame = glm::vec4(os, w);
+          s.Slots[*k].Frame = glm::vec4(os, w);
         }
         continue;
       }
@@ -857,27 +853,27 @@ private:
       // the members compatible with it (its "subgroup"), as the reference does.
       s.SubGroups.clear();
       s.SubFrames.clear();
-      for (Index a : s.Members)
+      for (const Index* a = first; a != last; ++a)
       {
-        const Slot& sa = s.Slots[a];
+        const Slot& sa = s.Slots[*a];
         s.SubMembers.clear();
-        for (Index b : s.Members)
+        for (const Index* b = first; b != last; ++b)
         {
-          const Slot& sb = s.Slots[b];
-          if (((sa.Flags | sb.Flags) & GroupWithAny) || a == b ||
+          const Slot& sb = s.Slots[*b];
+          if (((sa.Flags | sb.Flags) & GroupWithAny) || *a == *b ||
             (Dot(sa.Os, sb.Os) > ThresholdCos && Dot(sa.Ot, sb.Ot) > ThresholdCos))
           {
-            s.SubMembers.push_back(b);
+            s.SubMembers.push_back(*b);
           }
         }
         auto found = std::find(s.SubGroups.begin(), s.SubGroups.end(), s.SubMembers);
         if (found == s.SubGroups.end())
         {
           s.SubGroups.push_back(s.SubMembers);
-          s.SubFrames.push_back(this->Average(s, s.SubMembers));
+          s.SubFrames.push_back(Average(s, s.SubMembers.data(), s.SubMembers.data() + s.SubMembers.size()));
           found = s.SubGroups.end() - 1;
         }
-        s.Slots[a].Frame = glm::vec4(s.SubFrames[found - s.SubGroups.begin()], w);
+        s.Slots[*a].Frame = glm::vec4(s.SubFrames[found - s.SubGroups.begin()], w);
       }
     }
 
@@ -904,15 +900,77 @@ private:
     }
   }
 
+  // Projects the fan's vectors onto the tangent plane of normal n and normalizes them, all
+  // in one loop that the compiler vectorizes: for slot k, its triangle's tangent (at k in
+  // X, Y, Z), bitangent (count + k) and edge after the corner (2 count + k), then the edges
+  // before the corners where no triangle shares them (slot.PreviousEdge). The slots'
+  // tangents and bitangents are set from them.
+  void ProjectFan(Index v, const glm::vec3& n, Scratch& s) const
+  {
+    const Index count = static_cast<Index>(s.Slots.size());
+    Index size = 3 * count;
+    for (const Slot& slot : s.Slots)
+    {
+      size += slot.Right < 0 && !(slot.Flags & (Degenerate | GroupWithAny));
+    }
+    s.X.resize(size);
+    s.Y.resize(size);
+    s.Z.resize(size);
+    const glm::vec3 center = this->Points->Vec3(v);
+    auto put = [&s](Index i, const glm::vec3& value) {
+      s.X[i] = value.x;
+      s.Y[i] = value.y;
+      s.Z[i] = value.z;
+    };
+    Index extra = 3 * count;
+    for (Index k = 0; k < count; ++k)
+    {
+      Slot& slot = s.Slots[k];
+      const bool good = !(slot.Flags & (Degenerate | GroupWithAny));
+      put(k, good ? this->Os[slot.Triangle] : glm::vec3(0.0f));
+      put(count + k, good ? this->Ot[slot.Triangle] : glm::vec3(0.0f));
+      const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
+      put(2 * count + k,
+        (slot.Flags & Degenerate) ? glm::vec3(0.0f)
+                                  : this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3)) - center);
+      if (good && slot.Right < 0)
+      {
+        slot.PreviousEdge = extra;
+        put(extra++, this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3)) - center);
+      }
+    }
+    float* x = s.X.data();
+    float* y = s.Y.data();
+    float* z = s.Z.data();
+    for (Index i = 0; i < size; ++i)
+    {
+      // ProjectNormalized, without branches.
+      const float d = n.x * x[i] + n.y * y[i] + n.z * z[i];
+      const float px = x[i] - d * n.x;
+      const float py = y[i] - d * n.y;
+      const float pz = z[i] - d * n.z;
+      const bool notZero = NotZero(px) | NotZero(py) | NotZero(pz);
+      const float scale = 1.0f / std::sqrt(px * px + py * py + pz * pz);
+      x[i] = notZero ? px * scale : px;
+      y[i] = notZero ? py * scale : py;
+      z[i] = notZero ? pz * scale : pz;
+    }
+    for (Index k = 0; k < count; ++k)
+    {
+      s.Slots[k].Os = glm::vec3(x[k], y[k], z[k]);
+      s.Slots[k].Ot = glm::vec3(x[count + k], y[count + k], z[count + k]);
+    }
+  }
+
   // True when no two tangents (nor bitangents) of the group's textured members can be
   // exactly opposite: all lie within 85 degrees of the first one's. Then every corner's
   // subgroup is the whole group.
-  static bool AllCompatible(const Scratch& s)
+  static bool AllCompatible(const Scratch& s, const Index* first, const Index* last)
   {
     const Slot* reference = nullptr;
-    for (Index k : s.Members)
+    for (const Index* k = first; k != last; ++k)
     {
-      const Slot& slot = s.Slots[k];
+      const Slot& slot = s.Slots[*k];
       if (slot.Flags & GroupWithAny)
       {
         continue;
@@ -929,14 +987,15 @@ private:
     return true;
   }
 
-  // The angle-weighted average tangent of `members`. A non-finite contribution (from NaN or
-  // Inf in the input, where the reference would give NaN) is left out.
-  static glm::vec3 Average(const Scratch& s, const std::vector<Index>& members)
+  // The angle-weighted average tangent of the members [first, last). A non-finite
+  // contribution (from NaN or Inf in the input, where the reference would give NaN) is
+  // left out.
+  static glm::vec3 Average(const Scratch& s, const Index* first, const Index* last)
   {
     glm::vec3 os(0.0f);
-    for (Index k : members)
+    for (const Index* k = first; k != last; ++k)
     {
-      const Slot& slot = s.Slots[k];
+      const Slot& slot = s.Slots[*k];
       if (!(slot.Flags & GroupWithAny) && std::isfinite(slot.Angle) && Finite(slot.Os))
       {
         os = os + slot.Angle * slot.Os;
