@@ -26,9 +26,14 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h> // For madvise
+#endif
 
 vtkStandardNewMacro(vtkTangentFrames);
 
@@ -158,6 +163,42 @@ TriangleTangent ComputeTriangleTangent(const glm::vec3& v1, const glm::vec3& v2,
     }
   }
   return r;
+}
+
+//------------------------------------------------------------------------------
+// Uninitialized memory for `bytes`, released with std::free. Blocks of several megabytes
+// are aligned to and advised onto huge pages where Linux offers them: faulting in fresh
+// 4 KiB pages otherwise takes as long as the rest of the filter on some machines.
+void* AllocateLarge(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr size_t Huge = size_t(2) << 20;
+  if (bytes >= 2 * Huge)
+  {
+    const size_t rounded = (bytes + Huge - 1) / Huge * Huge;
+    if (void* block = std::aligned_alloc(Huge, rounded))
+    {
+      madvise(block, rounded, MADV_HUGEPAGE);
+      return block;
+    }
+  }
+#endif
+  return std::malloc(bytes);
+}
+
+struct FreeDeleter
+{
+  void operator()(void* block) const { std::free(block); }
+};
+
+// An uninitialized array of n trivial T from AllocateLarge.
+template <typename T>
+using LargeArray = std::unique_ptr<T[], FreeDeleter>;
+
+template <typename T>
+LargeArray<T> NewLargeArray(size_t n)
+{
+  return LargeArray<T>(static_cast<T*>(AllocateLarge(sizeof(T) * n)));
 }
 
 //------------------------------------------------------------------------------
@@ -340,12 +381,12 @@ public:
   }
 
 private:
-  std::vector<Index> Canonical;      // point -> welded representative point
+  LargeArray<Index> Canonical;       // point -> welded representative point
   std::vector<std::uint8_t> Flags;   // per triangle
-  std::unique_ptr<glm::vec3[]> Os;   // per triangle: unit tangent direction (sign folded in)
-  std::unique_ptr<glm::vec3[]> Ot;   // per triangle: unit bitangent direction
-  std::vector<Index> FanOffsets;     // per representative point, into FanCorners
-  std::unique_ptr<Index[]> FanCorners; // corner ids (3 * triangle + corner), by triangle
+  LargeArray<glm::vec3> Os;          // per triangle: unit tangent direction (sign folded in)
+  LargeArray<glm::vec3> Ot;          // per triangle: unit bitangent direction
+  LargeArray<Index> FanOffsets;      // per representative point, into FanCorners
+  LargeArray<Index> FanCorners;      // corner ids (3 * triangle + corner), by triangle
   bool AnyGroupWithAny = false;
   std::vector<std::uint8_t> HasAny;  // per vertex: its fan has a GroupWithAny triangle
   std::vector<Index> Assigned;       // per fan slot: group, for the HasAny fans
@@ -361,7 +402,7 @@ private:
   void Weld()
   {
     const vtkIdType n = this->NumberOfPoints;
-    this->Canonical.resize(n);
+    this->Canonical = NewLargeArray<Index>(n);
     size_t size = 1024;
     while (size < static_cast<size_t>(2 * n))
     {
@@ -369,11 +410,11 @@ private:
     }
     const size_t mask = size - 1;
     constexpr std::uint64_t Empty = ~std::uint64_t(0);
-    std::vector<std::atomic<std::uint64_t>> table(size);
+    LargeArray<std::atomic<std::uint64_t>> table = NewLargeArray<std::atomic<std::uint64_t>>(size);
     vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
-        table[i].store(Empty, std::memory_order_relaxed);
+        new (&table[i]) std::atomic<std::uint64_t>(Empty);
       }
     });
 
@@ -468,8 +509,8 @@ private:
   void ClassifyTriangles()
   {
     this->Flags.resize(this->NumberOfTriangles);
-    this->Os.reset(new glm::vec3[this->NumberOfTriangles]);
-    this->Ot.reset(new glm::vec3[this->NumberOfTriangles]);
+    this->Os = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
+    this->Ot = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
@@ -514,18 +555,19 @@ private:
     const vtkIdType n = this->NumberOfPoints;
     const vtkIdType chunks = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
     const vtkIdType chunkSize = (corners + chunks - 1) / chunks;
-    std::vector<std::vector<Index>> cursors(chunks);
+    std::vector<LargeArray<Index>> cursors(chunks);
     vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType k = begin; k < end; ++k)
       {
-        cursors[k].assign(n, 0);
+        cursors[k] = NewLargeArray<Index>(n);
+        std::fill(cursors[k].get(), cursors[k].get() + n, 0);
         for (vtkIdType c = k * chunkSize; c < std::min(corners, (k + 1) * chunkSize); ++c)
         {
           ++cursors[k][this->VertexOf(c)];
         }
       }
     });
-    this->FanOffsets.resize(n + 1);
+    this->FanOffsets = NewLargeArray<Index>(n + 1);
     Index sum = 0;
     for (vtkIdType v = 0; v < n; ++v)
     {
@@ -538,7 +580,7 @@ private:
       }
     }
     this->FanOffsets[n] = sum;
-    this->FanCorners.reset(new Index[corners]);
+    this->FanCorners = NewLargeArray<Index>(corners);
     vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType k = begin; k < end; ++k)
       {
@@ -1240,7 +1282,7 @@ int vtkTangentFrames::RequestData(
   const bool derivatives = this->OutputBitangents;
 
   auto allocate = [numberOfPoints](int components) {
-    return static_cast<float*>(std::malloc(sizeof(float) * components * numberOfPoints));
+    return static_cast<float*>(AllocateLarge(sizeof(float) * components * numberOfPoints));
   };
   float* tangents = allocate(4);
   float* du = derivatives ? allocate(3) : nullptr;
