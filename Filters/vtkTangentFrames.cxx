@@ -1052,13 +1052,18 @@ private:
     // The fan's slots by point (welded points share a fan), in fan order within a point.
     const Index count = static_cast<Index>(s.Slots.size());
     s.ByPoint.resize(count);
+    bool onePoint = true;
     for (Index k = 0; k < count; ++k)
     {
       s.ByPoint[k] = k;
+      onePoint = onePoint && s.Slots[k].Point == s.Slots[0].Point;
     }
-    std::sort(s.ByPoint.begin(), s.ByPoint.end(), [&s](Index a, Index b) {
-      return s.Slots[a].Point < s.Slots[b].Point || (s.Slots[a].Point == s.Slots[b].Point && a < b);
-    });
+    if (!onePoint)
+    {
+      std::sort(s.ByPoint.begin(), s.ByPoint.end(), [&s](Index a, Index b) {
+        return s.Slots[a].Point < s.Slots[b].Point || (s.Slots[a].Point == s.Slots[b].Point && a < b);
+      });
+    }
     for (Index first = 0, last = 0; first < count; first = last)
     {
       const Index p = s.Slots[s.ByPoint[first]].Point;
