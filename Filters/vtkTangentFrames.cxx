@@ -26,9 +26,14 @@
 #include <cstring>
 #include <limits>
 #include <memory>
+#include <new>
 #include <string>
 #include <type_traits>
 #include <vector>
+
+#if defined(__linux__)
+#include <sys/mman.h> // For madvise
+#endif
 
 vtkStandardNewMacro(vtkTangentFrames);
 
@@ -71,10 +76,22 @@ glm::vec3 SafeNormalize(const glm::vec3& v)
   return v;
 }
 
-// v projected onto the plane orthogonal to n, normalized.
-glm::vec3 ProjectNormalized(const glm::vec3& v, const glm::vec3& n)
+// acos(x) for x in [-1, 1] (NaN stays NaN), within 5e-7 rad of the exact value (std::acos on
+// floats is within 2e-7): Abramowitz and Stegun's 4.4.46, in a fraction of std::acos's time.
+// The frames move by as little, far below what matching the reference asks.
+float Acos(float x)
 {
-  return SafeNormalize(v - Dot(n, v) * n);
+  const float a = std::fabs(x);
+  float p = -0.0012624911f;
+  p = p * a + 0.0066700901f;
+  p = p * a - 0.0170881256f;
+  p = p * a + 0.0308918810f;
+  p = p * a - 0.0501743046f;
+  p = p * a + 0.0889789874f;
+  p = p * a - 0.2145988016f;
+  p = p * a + 1.5707963050f;
+  const float r = std::sqrt(1.0f - a) * p;
+  return x < 0 ? 3.14159265358979f - r : r;
 }
 
 bool SameFrame(const glm::vec4& a, const glm::vec4& b)
@@ -146,6 +163,42 @@ TriangleTangent ComputeTriangleTangent(const glm::vec3& v1, const glm::vec3& v2,
     }
   }
   return r;
+}
+
+//------------------------------------------------------------------------------
+// Uninitialized memory for `bytes`, released with std::free. Blocks of several megabytes
+// are aligned to and advised onto huge pages where Linux offers them: faulting in fresh
+// 4 KiB pages otherwise took about a third of the filter's time where it was measured.
+void* AllocateLarge(size_t bytes)
+{
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  constexpr size_t Huge = size_t(2) << 20;
+  if (bytes >= 2 * Huge)
+  {
+    const size_t rounded = (bytes + Huge - 1) / Huge * Huge;
+    if (void* block = std::aligned_alloc(Huge, rounded))
+    {
+      madvise(block, rounded, MADV_HUGEPAGE);
+      return block;
+    }
+  }
+#endif
+  return std::malloc(bytes);
+}
+
+struct FreeDeleter
+{
+  void operator()(void* block) const { std::free(block); }
+};
+
+// An uninitialized array of n trivial T from AllocateLarge.
+template <typename T>
+using LargeArray = std::unique_ptr<T[], FreeDeleter>;
+
+template <typename T>
+LargeArray<T> NewLargeArray(size_t n)
+{
+  return LargeArray<T>(static_cast<T*>(AllocateLarge(sizeof(T) * n)));
 }
 
 //------------------------------------------------------------------------------
@@ -221,7 +274,7 @@ struct Slot
   Index Group;  // -1 while unassigned
   glm::vec3 Os; // triangle tangent and bitangent projected onto the vertex's tangent plane
   glm::vec3 Ot;
-  glm::vec3 NextEdge; // edge (corner, next) projected onto the tangent plane, normalized
+  Index PreviousEdge; // where ProjectFan puts edge (prev, corner) when Right is -1
   float Angle;  // corner angle in the tangent plane
   glm::vec4 Frame;
 };
@@ -262,8 +315,9 @@ struct Scratch
 {
   std::vector<Slot> Slots;
   std::vector<EdgeEntry> Edges;
-  std::vector<Index> Stack;
-  std::vector<Index> Members;
+  std::vector<float> X; // vectors projected onto the tangent plane (ProjectFan)
+  std::vector<float> Y;
+  std::vector<float> Z;
   std::vector<Index> SubMembers;
   std::vector<std::vector<Index>> SubGroups;
   std::vector<glm::vec3> SubFrames;
@@ -327,12 +381,12 @@ public:
   }
 
 private:
-  std::vector<Index> Canonical;      // point -> welded representative point
+  LargeArray<Index> Canonical;       // point -> welded representative point
   std::vector<std::uint8_t> Flags;   // per triangle
-  std::unique_ptr<glm::vec3[]> Os;   // per triangle: unit tangent direction (sign folded in)
-  std::unique_ptr<glm::vec3[]> Ot;   // per triangle: unit bitangent direction
-  std::vector<Index> FanOffsets;     // per representative point, into FanCorners
-  std::unique_ptr<Index[]> FanCorners; // corner ids (3 * triangle + corner), by triangle
+  LargeArray<glm::vec3> Os;          // per triangle: unit tangent direction (sign folded in)
+  LargeArray<glm::vec3> Ot;          // per triangle: unit bitangent direction
+  LargeArray<Index> FanOffsets;      // per representative point, into FanCorners
+  LargeArray<Index> FanCorners;      // corner ids (3 * triangle + corner), by triangle
   bool AnyGroupWithAny = false;
   std::vector<std::uint8_t> HasAny;  // per vertex: its fan has a GroupWithAny triangle
   std::vector<Index> Assigned;       // per fan slot: group, for the HasAny fans
@@ -348,7 +402,7 @@ private:
   void Weld()
   {
     const vtkIdType n = this->NumberOfPoints;
-    this->Canonical.resize(n);
+    this->Canonical = NewLargeArray<Index>(n);
     size_t size = 1024;
     while (size < static_cast<size_t>(2 * n))
     {
@@ -356,11 +410,11 @@ private:
     }
     const size_t mask = size - 1;
     constexpr std::uint64_t Empty = ~std::uint64_t(0);
-    std::vector<std::atomic<std::uint64_t>> table(size);
+    LargeArray<std::atomic<std::uint64_t>> table = NewLargeArray<std::atomic<std::uint64_t>>(size);
     vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType i = begin; i < end; ++i)
       {
-        table[i].store(Empty, std::memory_order_relaxed);
+        new (&table[i]) std::atomic<std::uint64_t>(Empty);
       }
     });
 
@@ -455,8 +509,8 @@ private:
   void ClassifyTriangles()
   {
     this->Flags.resize(this->NumberOfTriangles);
-    this->Os.reset(new glm::vec3[this->NumberOfTriangles]);
-    this->Ot.reset(new glm::vec3[this->NumberOfTriangles]);
+    this->Os = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
+    this->Ot = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
@@ -501,18 +555,19 @@ private:
     const vtkIdType n = this->NumberOfPoints;
     const vtkIdType chunks = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
     const vtkIdType chunkSize = (corners + chunks - 1) / chunks;
-    std::vector<std::vector<Index>> cursors(chunks);
+    std::vector<LargeArray<Index>> cursors(chunks);
     vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType k = begin; k < end; ++k)
       {
-        cursors[k].assign(n, 0);
+        cursors[k] = NewLargeArray<Index>(n);
+        std::fill(cursors[k].get(), cursors[k].get() + n, 0);
         for (vtkIdType c = k * chunkSize; c < std::min(corners, (k + 1) * chunkSize); ++c)
         {
           ++cursors[k][this->VertexOf(c)];
         }
       }
     });
-    this->FanOffsets.resize(n + 1);
+    this->FanOffsets = NewLargeArray<Index>(n + 1);
     Index sum = 0;
     for (vtkIdType v = 0; v < n; ++v)
     {
@@ -525,7 +580,7 @@ private:
       }
     }
     this->FanOffsets[n] = sum;
-    this->FanCorners.reset(new Index[corners]);
+    this->FanCorners = NewLargeArray<Index>(corners);
     vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
       for (vtkIdType k = begin; k < end; ++k)
       {
@@ -634,10 +689,11 @@ private:
     }
   }
 
-  // Grows group `group` from slot `start` through neighbours of the same handedness, in
-  // the reference's depth-first order (left before right). `flags` and `touched` are the
-  // global triangle state when the fan may hold GroupWithAny triangles (whose handedness
-  // the first group to reach them decides), null otherwise.
+  // Grows group `group` from slot `start` through neighbours of the same handedness, as
+  // the reference's depth-first search does. Each slot has at most one neighbour on either
+  // side, so the group is the run of them on either side of `start`. `flags` and `touched`
+  // are the global triangle state when the fan may hold GroupWithAny triangles (whose
+  // handedness the first group to reach them decides), null otherwise.
   static void Flood(Scratch& s, Index start, Index group, std::uint8_t* flags, std::uint8_t* touched)
   {
     auto claim = [&](Slot& slot) {
@@ -646,22 +702,15 @@ private:
       {
         touched[slot.Triangle] |= static_cast<std::uint8_t>(1 << slot.Corner);
       }
-      s.Stack.push_back(slot.Right);
-      s.Stack.push_back(slot.Left);
     };
     Slot& first = s.Slots[start];
     const bool orient = (flags ? flags[first.Triangle] : first.Flags) & OrientPreserving;
-    s.Stack.clear();
-    claim(first);
-    while (!s.Stack.empty())
-    {
-      const Index k = s.Stack.back();
-      s.Stack.pop_back();
+    auto joins = [&](Index k) {
       if (k < 0 || s.Slots[k].Group >= 0)
       {
-        continue;
+        return false;
       }
-      Slot& slot = s.Slots[k];
+      const Slot& slot = s.Slots[k];
       std::uint8_t f = slot.Flags;
       if (flags)
       {
@@ -672,11 +721,16 @@ private:
         }
         f = global;
       }
-      if (static_cast<bool>(f & OrientPreserving) != orient)
-      {
-        continue;
-      }
-      claim(slot);
+      return static_cast<bool>(f & OrientPreserving) == orient;
+    };
+    claim(first);
+    for (Index k = first.Left; joins(k); k = s.Slots[k].Left)
+    {
+      claim(s.Slots[k]);
+    }
+    for (Index k = first.Right; joins(k); k = s.Slots[k].Right)
+    {
+      claim(s.Slots[k]);
     }
   }
 
@@ -777,37 +831,20 @@ private:
     }
 
     const glm::vec3 n = this->Normals->Vec3(v);
-    const glm::vec3 center = this->Points->Vec3(v);
+    this->ProjectFan(v, n, s);
     for (Slot& slot : s.Slots)
     {
       slot.Frame = glm::vec4(1, 0, 0, -1); // the reference's frame for corners no group reaches
-      if (!(slot.Flags & Degenerate))
-      {
-        const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
-        const glm::vec3 next = this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3));
-        slot.NextEdge = ProjectNormalized(next - center, n);
-      }
-    }
-    for (Slot& slot : s.Slots)
-    {
       if (slot.Flags & (Degenerate | GroupWithAny))
       {
         continue;
       }
-      slot.Os = ProjectNormalized(this->Os[slot.Triangle], n);
-      slot.Ot = ProjectNormalized(this->Ot[slot.Triangle], n);
       // The previous edge is the next edge of the triangle across it, when there is one.
-      glm::vec3 previousEdge;
-      if (slot.Right >= 0)
-      {
-        previousEdge = s.Slots[slot.Right].NextEdge;
-      }
-      else
-      {
-        const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
-        previousEdge = ProjectNormalized(this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3)) - center, n);
-      }
-      slot.Angle = std::acos(std::clamp(Dot(previousEdge, slot.NextEdge), -1.0f, 1.0f));
+      const Index previous = slot.Right >= 0 ? 2 * count + slot.Right : slot.PreviousEdge;
+      const glm::vec3 e1(s.X[previous], s.Y[previous], s.Z[previous]);
+      const Index next = 2 * count + static_cast<Index>(&slot - s.Slots.data());
+      const glm::vec3 e2(s.X[next], s.Y[next], s.Z[next]);
+      slot.Angle = Acos(std::clamp(Dot(e1, e2), -1.0f, 1.0f));
     }
 
     // The members of each group, in fan order (a counting sort by group).
@@ -838,18 +875,19 @@ private:
     s.GroupStart[0] = 0;
     for (Index g = 0; g < groups; ++g)
     {
-      s.Members.assign(s.ByGroup.begin() + s.GroupStart[g], s.ByGroup.begin() + s.GroupStart[g + 1]);
-      if (s.Members.empty())
+      const Index* first = s.ByGroup.data() + s.GroupStart[g];
+      const Index* last = s.ByGroup.data() + s.GroupStart[g + 1];
+      if (first == last)
       {
         continue;
       }
-      const float w = (s.Slots[s.Members[0]].Flags & OrientPreserving) ? 1.0f : -1.0f;
-      if (this->AllCompatible(s))
+      const float w = (s.Slots[*first].Flags & OrientPreserving) ? 1.0f : -1.0f;
+      if (AllCompatible(s, first, last))
       {
-        const glm::vec3 os = this->Average(s, s.Members);
-        for (Index k : s.Members)
+        const glm::vec3 os = Average(s, first, last);
+        for (const Index* k = first; k != last; ++k)
         {
-          s.Slots[k].Frame = glm::vec4(os, w);
+          s.Slots[*k].Frame = glm::vec4(os, w);
         }
         continue;
       }
@@ -857,27 +895,27 @@ private:
       // the members compatible with it (its "subgroup"), as the reference does.
       s.SubGroups.clear();
       s.SubFrames.clear();
-      for (Index a : s.Members)
+      for (const Index* a = first; a != last; ++a)
       {
-        const Slot& sa = s.Slots[a];
+        const Slot& sa = s.Slots[*a];
         s.SubMembers.clear();
-        for (Index b : s.Members)
+        for (const Index* b = first; b != last; ++b)
         {
-          const Slot& sb = s.Slots[b];
-          if (((sa.Flags | sb.Flags) & GroupWithAny) || a == b ||
+          const Slot& sb = s.Slots[*b];
+          if (((sa.Flags | sb.Flags) & GroupWithAny) || *a == *b ||
             (Dot(sa.Os, sb.Os) > ThresholdCos && Dot(sa.Ot, sb.Ot) > ThresholdCos))
           {
-            s.SubMembers.push_back(b);
+            s.SubMembers.push_back(*b);
           }
         }
         auto found = std::find(s.SubGroups.begin(), s.SubGroups.end(), s.SubMembers);
         if (found == s.SubGroups.end())
         {
           s.SubGroups.push_back(s.SubMembers);
-          s.SubFrames.push_back(this->Average(s, s.SubMembers));
+          s.SubFrames.push_back(Average(s, s.SubMembers.data(), s.SubMembers.data() + s.SubMembers.size()));
           found = s.SubGroups.end() - 1;
         }
-        s.Slots[a].Frame = glm::vec4(s.SubFrames[found - s.SubGroups.begin()], w);
+        s.Slots[*a].Frame = glm::vec4(s.SubFrames[found - s.SubGroups.begin()], w);
       }
     }
 
@@ -904,15 +942,77 @@ private:
     }
   }
 
+  // Projects the fan's vectors onto the tangent plane of normal n and normalizes them, all
+  // in one loop that the compiler vectorizes: for slot k, its triangle's tangent (at k in
+  // X, Y, Z), bitangent (count + k) and edge after the corner (2 count + k), then the edges
+  // before the corners where no triangle shares them (slot.PreviousEdge). The slots'
+  // tangents and bitangents are set from them.
+  void ProjectFan(Index v, const glm::vec3& n, Scratch& s) const
+  {
+    const Index count = static_cast<Index>(s.Slots.size());
+    Index size = 3 * count;
+    for (const Slot& slot : s.Slots)
+    {
+      size += slot.Right < 0 && !(slot.Flags & (Degenerate | GroupWithAny));
+    }
+    s.X.resize(size);
+    s.Y.resize(size);
+    s.Z.resize(size);
+    const glm::vec3 center = this->Points->Vec3(v);
+    auto put = [&s](Index i, const glm::vec3& value) {
+      s.X[i] = value.x;
+      s.Y[i] = value.y;
+      s.Z[i] = value.z;
+    };
+    Index extra = 3 * count;
+    for (Index k = 0; k < count; ++k)
+    {
+      Slot& slot = s.Slots[k];
+      const bool good = !(slot.Flags & (Degenerate | GroupWithAny));
+      put(k, good ? this->Os[slot.Triangle] : glm::vec3(0.0f));
+      put(count + k, good ? this->Ot[slot.Triangle] : glm::vec3(0.0f));
+      const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
+      put(2 * count + k,
+        (slot.Flags & Degenerate) ? glm::vec3(0.0f)
+                                  : this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3)) - center);
+      if (good && slot.Right < 0)
+      {
+        slot.PreviousEdge = extra;
+        put(extra++, this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3)) - center);
+      }
+    }
+    float* x = s.X.data();
+    float* y = s.Y.data();
+    float* z = s.Z.data();
+    for (Index i = 0; i < size; ++i)
+    {
+      // ProjectNormalized, without branches.
+      const float d = n.x * x[i] + n.y * y[i] + n.z * z[i];
+      const float px = x[i] - d * n.x;
+      const float py = y[i] - d * n.y;
+      const float pz = z[i] - d * n.z;
+      const bool notZero = NotZero(px) | NotZero(py) | NotZero(pz);
+      const float scale = 1.0f / std::sqrt(px * px + py * py + pz * pz);
+      x[i] = notZero ? px * scale : px;
+      y[i] = notZero ? py * scale : py;
+      z[i] = notZero ? pz * scale : pz;
+    }
+    for (Index k = 0; k < count; ++k)
+    {
+      s.Slots[k].Os = glm::vec3(x[k], y[k], z[k]);
+      s.Slots[k].Ot = glm::vec3(x[count + k], y[count + k], z[count + k]);
+    }
+  }
+
   // True when no two tangents (nor bitangents) of the group's textured members can be
   // exactly opposite: all lie within 85 degrees of the first one's. Then every corner's
   // subgroup is the whole group.
-  static bool AllCompatible(const Scratch& s)
+  static bool AllCompatible(const Scratch& s, const Index* first, const Index* last)
   {
     const Slot* reference = nullptr;
-    for (Index k : s.Members)
+    for (const Index* k = first; k != last; ++k)
     {
-      const Slot& slot = s.Slots[k];
+      const Slot& slot = s.Slots[*k];
       if (slot.Flags & GroupWithAny)
       {
         continue;
@@ -929,14 +1029,15 @@ private:
     return true;
   }
 
-  // The angle-weighted average tangent of `members`. A non-finite contribution (from NaN or
-  // Inf in the input, where the reference would give NaN) is left out.
-  static glm::vec3 Average(const Scratch& s, const std::vector<Index>& members)
+  // The angle-weighted average tangent of the members [first, last). A non-finite
+  // contribution (from NaN or Inf in the input, where the reference would give NaN) is
+  // left out.
+  static glm::vec3 Average(const Scratch& s, const Index* first, const Index* last)
   {
     glm::vec3 os(0.0f);
-    for (Index k : members)
+    for (const Index* k = first; k != last; ++k)
     {
-      const Slot& slot = s.Slots[k];
+      const Slot& slot = s.Slots[*k];
       if (!(slot.Flags & GroupWithAny) && std::isfinite(slot.Angle) && Finite(slot.Os))
       {
         os = os + slot.Angle * slot.Os;
@@ -951,13 +1052,18 @@ private:
     // The fan's slots by point (welded points share a fan), in fan order within a point.
     const Index count = static_cast<Index>(s.Slots.size());
     s.ByPoint.resize(count);
+    bool onePoint = true;
     for (Index k = 0; k < count; ++k)
     {
       s.ByPoint[k] = k;
+      onePoint = onePoint && s.Slots[k].Point == s.Slots[0].Point;
     }
-    std::sort(s.ByPoint.begin(), s.ByPoint.end(), [&s](Index a, Index b) {
-      return s.Slots[a].Point < s.Slots[b].Point || (s.Slots[a].Point == s.Slots[b].Point && a < b);
-    });
+    if (!onePoint)
+    {
+      std::sort(s.ByPoint.begin(), s.ByPoint.end(), [&s](Index a, Index b) {
+        return s.Slots[a].Point < s.Slots[b].Point || (s.Slots[a].Point == s.Slots[b].Point && a < b);
+      });
+    }
     for (Index first = 0, last = 0; first < count; first = last)
     {
       const Index p = s.Slots[s.ByPoint[first]].Point;
@@ -1181,7 +1287,7 @@ int vtkTangentFrames::RequestData(
   const bool derivatives = this->OutputBitangents;
 
   auto allocate = [numberOfPoints](int components) {
-    return static_cast<float*>(std::malloc(sizeof(float) * components * numberOfPoints));
+    return static_cast<float*>(AllocateLarge(sizeof(float) * components * numberOfPoints));
   };
   float* tangents = allocate(4);
   float* du = derivatives ? allocate(3) : nullptr;
