@@ -23,6 +23,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <type_traits>
 
 namespace detailmapping
 {
@@ -48,54 +49,50 @@ struct HeightField
   Interpolation Mode = Interpolation::Linear;
   Wrap WrapMode = Wrap::Repeat;
 
+  using LinearMode = std::integral_constant<Interpolation, Interpolation::Linear>;
+  using RepeatWrap = std::integral_constant<Wrap, Wrap::Repeat>;
+
   // A texel index in [0, n) for any integer index i.
   int WrapIndex(int i, int n) const
   {
-    if (i >= 0 && i < n)
-    {
-      return i;
-    }
+    return this->WithModes([&](auto, auto wrap) { return WrapIndex<decltype(wrap)::value>(i, n); });
+  }
+
+  // Calls f(mode, wrap) with this field's interpolation and wrap mode as
+  // std::integral_constant values, so that hot loops can be compiled for each pair.
+  template <typename Functor>
+  auto WithModes(Functor&& f) const -> decltype(f(LinearMode(), RepeatWrap()))
+  {
     switch (this->WrapMode)
     {
       case Wrap::Clamp:
-        return std::min(std::max(i, 0), n - 1);
+        return this->WithMode<Wrap::Clamp>(f);
       case Wrap::Mirror:
-      {
-        const int period = 2 * n;
-        int k = i % period;
-        k = k < 0 ? k + period : k;
-        return k < n ? k : period - 1 - k;
-      }
+        return this->WithMode<Wrap::Mirror>(f);
       case Wrap::Repeat:
       default:
-      {
-        const int k = i % n;
-        return k < 0 ? k + n : k;
-      }
-    }
-  }
-
-  // The texel indices first .. first + count - 1, wrapped.
-  template <int Count>
-  void WrapIndices(int first, int n, int (&indices)[Count]) const
-  {
-    const bool inside = first >= 0 && first + Count <= n;
-    for (int k = 0; k < Count; ++k)
-    {
-      indices[k] = inside ? first + k : this->WrapIndex(first + k, n);
+        return this->WithMode<Wrap::Repeat>(f);
     }
   }
 
   // (h, h_u, h_v) at texture coordinates (u, v), which must be finite.
   glm::dvec3 SampleWithDerivatives(double u, double v) const
   {
-    const double x = this->ReduceCoordinate(u) * this->Width - 0.5;
-    const double y = this->ReduceCoordinate(v) * this->Height - 0.5;
-    if (this->Mode == Interpolation::Nearest)
+    return this->WithModes([&](auto mode, auto wrap)
+      { return this->SampleWithDerivatives<decltype(mode)::value, decltype(wrap)::value>(u, v); });
+  }
+
+  // The same, for Mode and WrapMode given at compile time (they must be this field's).
+  template <Interpolation Mode, Wrap WrapMode>
+  glm::dvec3 SampleWithDerivatives(double u, double v) const
+  {
+    const double x = ReduceCoordinate<WrapMode>(u) * this->Width - 0.5;
+    const double y = ReduceCoordinate<WrapMode>(v) * this->Height - 0.5;
+    if constexpr (Mode == Interpolation::Nearest)
     {
       int c[3], r[3];
-      this->WrapIndices(Floor(x + 0.5) - 1, this->Width, c);
-      this->WrapIndices(Floor(y + 0.5) - 1, this->Height, r);
+      WrapIndices<WrapMode>(Floor(x + 0.5) - 1, this->Width, c);
+      WrapIndices<WrapMode>(Floor(y + 0.5) - 1, this->Height, r);
       return glm::dvec3(this->Texel(c[1], r[1]),
         0.5 * this->Width * (this->Texel(c[2], r[1]) - this->Texel(c[0], r[1])),
         0.5 * this->Height * (this->Texel(c[1], r[2]) - this->Texel(c[1], r[0])));
@@ -107,15 +104,15 @@ struct HeightField
     const double tx = x - i0;
     const double ty = y - j0;
     int c[4], r[4];
-    this->WrapIndices(i0 - 1, this->Width, c);
-    this->WrapIndices(j0 - 1, this->Height, r);
+    WrapIndices<WrapMode>(i0 - 1, this->Width, c);
+    WrapIndices<WrapMode>(j0 - 1, this->Height, r);
     const float* rows[4];
     for (int b = 0; b < 4; ++b)
     {
       rows[b] = this->Texels + static_cast<size_t>(r[b]) * this->Width;
     }
 
-    if (this->Mode == Interpolation::Linear)
+    if constexpr (Mode == Interpolation::Linear)
     {
       // Value: bilinear in the inner 2 x 2. Derivatives: the bilinear blend of the central
       // differences d/dx at columns 1 and 2 (rows 1 and 2) and d/dy at rows 1 and 2.
@@ -179,6 +176,58 @@ struct HeightField
   }
 
 private:
+  template <Wrap WrapMode, typename Functor>
+  auto WithMode(Functor& f) const -> decltype(f(LinearMode(), RepeatWrap()))
+  {
+    using W = std::integral_constant<Wrap, WrapMode>;
+    switch (this->Mode)
+    {
+      case Interpolation::Nearest:
+        return f(std::integral_constant<Interpolation, Interpolation::Nearest>(), W());
+      case Interpolation::Cubic:
+        return f(std::integral_constant<Interpolation, Interpolation::Cubic>(), W());
+      case Interpolation::Linear:
+      default:
+        return f(LinearMode(), W());
+    }
+  }
+
+  template <Wrap WrapMode>
+  static int WrapIndex(int i, int n)
+  {
+    if (i >= 0 && i < n)
+    {
+      return i;
+    }
+    if constexpr (WrapMode == Wrap::Clamp)
+    {
+      return std::min(std::max(i, 0), n - 1);
+    }
+    else if constexpr (WrapMode == Wrap::Mirror)
+    {
+      const int period = 2 * n;
+      int k = i % period;
+      k = k < 0 ? k + period : k;
+      return k < n ? k : period - 1 - k;
+    }
+    else
+    {
+      const int k = i % n;
+      return k < 0 ? k + n : k;
+    }
+  }
+
+  // The texel indices first .. first + count - 1, wrapped.
+  template <Wrap WrapMode, int Count>
+  static void WrapIndices(int first, int n, int (&indices)[Count])
+  {
+    const bool inside = first >= 0 && first + Count <= n;
+    for (int k = 0; k < Count; ++k)
+    {
+      indices[k] = inside ? first + k : WrapIndex<WrapMode>(first + k, n);
+    }
+  }
+
   // floor(x) for |x| < 2^31, without a call into libm.
   static int Floor(double x)
   {
@@ -188,21 +237,24 @@ private:
 
   // A coordinate brought into a small range with the same samples, so that texel indices
   // stay far from integer overflow for coordinates far outside [0, 1].
-  double ReduceCoordinate(double s) const
+  template <Wrap WrapMode>
+  static double ReduceCoordinate(double s)
   {
     if (s >= 0.0 && s <= 1.0)
     {
       return s;
     }
-    switch (this->WrapMode)
+    if constexpr (WrapMode == Wrap::Clamp)
     {
-      case Wrap::Clamp:
-        return std::min(std::max(s, -1.0), 2.0);
-      case Wrap::Mirror:
-        return s - 2.0 * std::floor(0.5 * s);
-      case Wrap::Repeat:
-      default:
-        return s - std::floor(s);
+      return std::min(std::max(s, -1.0), 2.0);
+    }
+    else if constexpr (WrapMode == Wrap::Mirror)
+    {
+      return s - 2.0 * std::floor(0.5 * s);
+    }
+    else
+    {
+      return s - std::floor(s);
     }
   }
 };
