@@ -14,3 +14,9 @@ vtk_module_add_module(DetailMapping::Filters
   CLASSES ${classes})
 vtk_module_link(DetailMapping::Filters
   PRIVATE embree meshoptimizer::meshoptimizer)
+
+# vtkWarpByHeightMap's normal loop has square roots; without errno to set, the compiler
+# vectorizes them (the results are the same: the square root is correctly rounded).
+if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
+  set_source_files_properties(vtkWarpByHeightMap.cxx PROPERTIES COMPILE_OPTIONS -fno-math-errno)
+endif ()

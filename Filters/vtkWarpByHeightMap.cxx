@@ -25,8 +25,10 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <limits>
 #include <memory>
 #include <string>
+#include <type_traits>
 
 #ifdef __linux__
 #include <sys/mman.h>
@@ -37,7 +39,8 @@ vtkStandardNewMacro(vtkWarpByHeightMap);
 namespace
 {
 // Reads the tuples of a float or double array without virtual calls; any other array is
-// converted to double once.
+// converted to double once. Get<float>() and the like may be used on a float array only,
+// and read it without testing the type.
 class TupleReader
 {
 public:
@@ -67,15 +70,29 @@ public:
 
   explicit operator bool() const { return this->Floats || this->Doubles; }
 
+  // True for an empty reader or one of a float array.
+  bool EmptyOrFloat() const { return !this->Doubles; }
+
+  template <typename ValueT = void>
   double Get(vtkIdType tuple, int component) const
   {
     const vtkIdType k = tuple * this->Components + component;
+    if constexpr (std::is_same<ValueT, float>::value)
+    {
+      return this->Floats[k];
+    }
     return this->Floats ? this->Floats[k] : this->Doubles[k];
   }
-  glm::dvec2 Vec2(vtkIdType tuple) const { return { this->Get(tuple, 0), this->Get(tuple, 1) }; }
+  template <typename ValueT = void>
+  glm::dvec2 Vec2(vtkIdType tuple) const
+  {
+    return { this->Get<ValueT>(tuple, 0), this->Get<ValueT>(tuple, 1) };
+  }
+  template <typename ValueT = void>
   glm::dvec3 Vec3(vtkIdType tuple) const
   {
-    return { this->Get(tuple, 0), this->Get(tuple, 1), this->Get(tuple, 2) };
+    return { this->Get<ValueT>(tuple, 0), this->Get<ValueT>(tuple, 1),
+      this->Get<ValueT>(tuple, 2) };
   }
 
 private:
@@ -252,22 +269,24 @@ struct WarpWork
   std::atomic<vtkIdType> NonFiniteCoordinates{ 0 };
   std::atomic<vtkIdType> NonFiniteHeights{ 0 };
 
-  // (h, h_u, h_v) of a point.
-  template <bool Texture>
+  // (h, h_u, h_v) of a point. Mode and WrapMode are the field's; ValueT is float when
+  // every input array read is float or absent.
+  template <bool Texture, detailmapping::Interpolation Mode, detailmapping::Wrap WrapMode,
+    typename ValueT>
   glm::dvec3 Height(vtkIdType id, vtkIdType& badCoordinates, vtkIdType& badHeights) const
   {
     if constexpr (Texture)
     {
-      const double u = this->TCoords.Get(id, 0);
-      const double v = this->TCoords.Get(id, 1);
+      const double u = this->TCoords.Get<ValueT>(id, 0);
+      const double v = this->TCoords.Get<ValueT>(id, 1);
       if (std::isfinite(u) && std::isfinite(v))
       {
-        return this->Field.SampleWithDerivatives(u, v);
+        return this->Field.SampleWithDerivatives<Mode, WrapMode>(u, v);
       }
       ++badCoordinates;
       return glm::dvec3(this->Mid, 0.0, 0.0);
     }
-    glm::dvec3 result(this->Scalars.Get(id, 0), 0.0, 0.0);
+    glm::dvec3 result(this->Scalars.Get<ValueT>(id, 0), 0.0, 0.0);
     if (!std::isfinite(result.x))
     {
       ++badHeights;
@@ -281,103 +300,227 @@ struct WarpWork
     return result;
   }
 
-  // The displaced normal (and frame) of a point with input normal N and heights hd.
+  // The normals (and frames) of up to Size consecutive points, computed a step at a time
+  // over all of them, in arrays of one value per point: the steps without branches are
+  // vectorized by the compiler, the others overlap the latencies of consecutive points.
   // With n = N / |N|, the displaced tangents are a = P + s h_u n and b = Q + s h_v n, where
   // P and Q are dP/du and dP/dv made tangent to n, and the normal is a x b normalized. That
   // is computed here scaled by |N|^4, with P' = |N|^2 P and Q' = |N|^2 Q:
   //   |N|^4 (a x b) = P' x Q' + |N| s (h_v P' x N - h_u Q' x N),
   // which needs one square root before the final normalization and no division. Where
   // the tangents are (nearly) parallel or zero in the tangent plane,
-  // |P' x Q'| <= 1e-12 |P'| |Q'|, the normal is n.
-  void Frame(vtkIdType id, const glm::dvec3& N, const glm::dvec3& hd) const
+  // |P' x Q'| <= 1e-12 |P'| |Q'|, the normal is n; where N is zero or not finite, it is N.
+  struct FrameBatch
   {
-    const double nn = glm::dot(N, N);
-    glm::dvec3 normal = N;
-    glm::dvec3 a(0.0), b(0.0);
-    double handedness = 1.0;
-    if (nn > 0.0 && std::isfinite(nn))
+    static constexpr int Size = 64;
+    // Input: the normal N, dP/du, dP/dv and (h_u, h_v) of each point.
+    double N[3][Size];
+    double U[3][Size];
+    double V[3][Size];
+    double Hu[Size];
+    double Hv[Size];
+    // Output: |N|^2 and |N|, P' and Q', the handedness (where the tangents give the
+    // normal, or else 1) and the unit normal, first as Handedness / sqrt(Radicand) * Normal.
+    double NN[Size];
+    double Length[Size];
+    double P[3][Size];
+    double Q[3][Size];
+    double Handedness[Size];
+    double Radicand[Size];
+    double Normal[3][Size];
+  };
+
+  // Fills the batch's input with the points first .. first + count - 1 (heights already in).
+  template <typename ValueT>
+  void GatherFrames(vtkIdType first, int count, FrameBatch& f) const
+  {
+    for (int k = 0; k < count; ++k)
     {
-      const double length = std::sqrt(nn);
-      const glm::dvec3 pu = this->DPdu ? this->DPdu.Vec3(id) : glm::dvec3(this->DU[id]);
-      const glm::dvec3 pv = this->DPdv ? this->DPdv.Vec3(id) : glm::dvec3(this->DV[id]);
-      const glm::dvec3 p = nn * pu - glm::dot(pu, N) * N;
-      const glm::dvec3 q = nn * pv - glm::dot(pv, N) * N;
-      const glm::dvec3 pq = glm::cross(p, q); // along N
-      const glm::dvec3 c =
-        pq + (length * this->Scale) * (hd.z * glm::cross(p, N) - hd.y * glm::cross(q, N));
-      const double cc = glm::dot(c, c);
-      normal = N * (1.0 / length);
-      if (glm::dot(pq, pq) > 1e-24 * glm::dot(p, p) * glm::dot(q, q) && std::isfinite(cc))
+      const vtkIdType id = first + k;
+      const glm::dvec3 pu = this->DPdu ? this->DPdu.Vec3<ValueT>(id) : glm::dvec3(this->DU[id]);
+      const glm::dvec3 pv = this->DPdv ? this->DPdv.Vec3<ValueT>(id) : glm::dvec3(this->DV[id]);
+      for (int i = 0; i < 3; ++i)
       {
-        handedness = glm::dot(pq, N) < 0.0 ? -1.0 : 1.0;
-        normal = (handedness / std::sqrt(cc)) * c;
-      }
-      if (this->Frames)
-      {
-        a = p * (1.0 / nn) + (this->Scale * hd.y / length) * N;
-        b = q * (1.0 / nn) + (this->Scale * hd.z / length) * N;
+        f.N[i][k] = this->Normals.Get<ValueT>(id, i);
+        f.U[i][k] = pu[i];
+        f.V[i][k] = pv[i];
       }
     }
-    float* on = this->OutNormals + 3 * id;
-    on[0] = static_cast<float>(normal.x);
-    on[1] = static_cast<float>(normal.y);
-    on[2] = static_cast<float>(normal.z);
+  }
+
+  // Loops without branches, so that they are vectorized (square roots too: this file is
+  // compiled without errno for math functions).
+  void ComputeFrames(int count, FrameBatch& f) const
+  {
+    for (int k = 0; k < count; ++k)
+    {
+      f.NN[k] = f.N[0][k] * f.N[0][k] + f.N[1][k] * f.N[1][k] + f.N[2][k] * f.N[2][k];
+      f.Length[k] = std::sqrt(f.NN[k]);
+    }
+    constexpr double huge = std::numeric_limits<double>::max();
+    for (int k = 0; k < count; ++k)
+    {
+      const double nx = f.N[0][k], ny = f.N[1][k], nz = f.N[2][k];
+      const double nn = f.NN[k];
+      const double length = f.Length[k];
+      const double un = f.U[0][k] * nx + f.U[1][k] * ny + f.U[2][k] * nz;
+      const double vn = f.V[0][k] * nx + f.V[1][k] * ny + f.V[2][k] * nz;
+      const double px = nn * f.U[0][k] - un * nx, py = nn * f.U[1][k] - un * ny,
+                   pz = nn * f.U[2][k] - un * nz;
+      const double qx = nn * f.V[0][k] - vn * nx, qy = nn * f.V[1][k] - vn * ny,
+                   qz = nn * f.V[2][k] - vn * nz;
+      // P' x Q' (along N), P' x N and Q' x N.
+      const double ax = py * qz - qy * pz, ay = pz * qx - qz * px, az = px * qy - qx * py;
+      const double bx = py * nz - ny * pz, by = pz * nx - nz * px, bz = px * ny - nx * py;
+      const double dx = qy * nz - ny * qz, dy = qz * nx - nz * qx, dz = qx * ny - nx * qy;
+      const double ls = length * this->Scale;
+      const double hu = f.Hu[k], hv = f.Hv[k];
+      const double cx = ax + ls * (hv * bx - hu * dx), cy = ay + ls * (hv * by - hu * dy),
+                   cz = az + ls * (hv * bz - hu * dz);
+      const double cc = cx * cx + cy * cy + cz * cz;
+      const double pp = px * px + py * py + pz * pz;
+      const double qq = qx * qx + qy * qy + qz * qz;
+      const double aa = ax * ax + ay * ay + az * az;
+      const bool valid = (nn > 0.0) & (nn <= huge);
+      const bool tilted = valid & (aa > 1e-24 * pp * qq) & (cc <= huge);
+      const double handedness = ax * nx + ay * ny + az * nz < 0.0 ? -1.0 : 1.0;
+      f.Normal[0][k] = tilted ? cx : nx;
+      f.Normal[1][k] = tilted ? cy : ny;
+      f.Normal[2][k] = tilted ? cz : nz;
+      f.Handedness[k] = tilted ? handedness : 1.0;
+      f.Radicand[k] = tilted ? cc : (valid ? nn : 1.0);
+      f.P[0][k] = px, f.P[1][k] = py, f.P[2][k] = pz;
+      f.Q[0][k] = qx, f.Q[1][k] = qy, f.Q[2][k] = qz;
+    }
+    for (int k = 0; k < count; ++k)
+    {
+      const double scale = f.Handedness[k] / std::sqrt(f.Radicand[k]);
+      for (int i = 0; i < 3; ++i)
+      {
+        f.Normal[i][k] *= scale;
+      }
+    }
+  }
+
+  // Writes the batch's normals (and frames) out.
+  void ScatterFrames(vtkIdType first, int count, const FrameBatch& f) const
+  {
+    for (int k = 0; k < count; ++k)
+    {
+      float* on = this->OutNormals + 3 * (first + k);
+      for (int i = 0; i < 3; ++i)
+      {
+        on[i] = static_cast<float>(f.Normal[i][k]);
+      }
+    }
     if (!this->Frames)
     {
       return;
     }
-    const glm::dvec3 flat = a - glm::dot(a, normal) * normal;
-    const double fl = glm::length(flat);
-    const glm::dvec3 t = fl > 0.0 && std::isfinite(fl) ? flat / fl : AnyPerpendicular(normal);
-    float* ot = this->OutTangents + 4 * id;
-    float* ou = this->OutDPdu + 3 * id;
-    float* ov = this->OutDPdv + 3 * id;
-    for (int k = 0; k < 3; ++k)
+    for (int k = 0; k < count; ++k)
     {
-      ot[k] = static_cast<float>(t[k]);
-      ou[k] = static_cast<float>(a[k]);
-      ov[k] = static_cast<float>(b[k]);
+      const vtkIdType id = first + k;
+      const glm::dvec3 N(f.N[0][k], f.N[1][k], f.N[2][k]);
+      const glm::dvec3 normal(f.Normal[0][k], f.Normal[1][k], f.Normal[2][k]);
+      const double nn = f.NN[k];
+      glm::dvec3 a(0.0), b(0.0);
+      if (nn > 0.0 && std::isfinite(nn))
+      {
+        const double length = f.Length[k];
+        a = glm::dvec3(f.P[0][k], f.P[1][k], f.P[2][k]) * (1.0 / nn) +
+          (this->Scale * f.Hu[k] / length) * N;
+        b = glm::dvec3(f.Q[0][k], f.Q[1][k], f.Q[2][k]) * (1.0 / nn) +
+          (this->Scale * f.Hv[k] / length) * N;
+      }
+      const glm::dvec3 flat = a - glm::dot(a, normal) * normal;
+      const double fl = glm::length(flat);
+      const glm::dvec3 t = fl > 0.0 && std::isfinite(fl) ? flat / fl : AnyPerpendicular(normal);
+      float* ot = this->OutTangents + 4 * id;
+      float* ou = this->OutDPdu + 3 * id;
+      float* ov = this->OutDPdv + 3 * id;
+      for (int i = 0; i < 3; ++i)
+      {
+        ot[i] = static_cast<float>(t[i]);
+        ou[i] = static_cast<float>(a[i]);
+        ov[i] = static_cast<float>(b[i]);
+      }
+      ot[3] = static_cast<float>(f.Handedness[k]);
     }
-    ot[3] = static_cast<float>(handedness);
   }
 
-  // The points begin .. end - 1, with a loop for each height source and normal mode.
+  // The points begin .. end - 1, with a loop compiled for each height source, normal mode,
+  // sampling mode and, for all-float input, the value type.
   template <typename PointT>
   void Run(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
   {
+    const bool allFloat = this->Normals.EmptyOrFloat() && this->TCoords.EmptyOrFloat() &&
+      this->Scalars.EmptyOrFloat() && this->DPdu.EmptyOrFloat() && this->DPdv.EmptyOrFloat();
+    auto loop = [&](auto texture, auto recompute) {
+      constexpr bool Texture = decltype(texture)::value;
+      constexpr bool Recompute = decltype(recompute)::value;
+      auto typed = [&](auto mode, auto wrap) {
+        constexpr auto Mode = decltype(mode)::value;
+        constexpr auto WrapMode = decltype(wrap)::value;
+        allFloat ? this->Loop<Texture, Recompute, Mode, WrapMode, float>(in, out, begin, end)
+                 : this->Loop<Texture, Recompute, Mode, WrapMode, void>(in, out, begin, end);
+      };
+      if constexpr (Texture)
+      {
+        this->Field.WithModes(typed);
+      }
+      else
+      {
+        typed(std::integral_constant<detailmapping::Interpolation,
+                detailmapping::Interpolation::Linear>(),
+          std::integral_constant<detailmapping::Wrap, detailmapping::Wrap::Repeat>());
+      }
+    };
+    using True = std::true_type;
+    using False = std::false_type;
     if (this->Texture)
     {
-      this->Recompute ? this->Loop<true, true>(in, out, begin, end)
-                      : this->Loop<true, false>(in, out, begin, end);
+      this->Recompute ? loop(True(), True()) : loop(True(), False());
     }
     else
     {
-      this->Recompute ? this->Loop<false, true>(in, out, begin, end)
-                      : this->Loop<false, false>(in, out, begin, end);
+      this->Recompute ? loop(False(), True()) : loop(False(), False());
     }
   }
 
-  template <bool Texture, bool Recompute, typename PointT>
+  // Points are done in batches: the heights and positions of the batch, then its normals.
+  template <bool Texture, bool Recompute, detailmapping::Interpolation Mode,
+    detailmapping::Wrap WrapMode, typename ValueT, typename PointT>
   void Loop(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
   {
+    FrameBatch frames;
     vtkIdType badCoordinates = 0;
     vtkIdType badHeights = 0;
-    for (vtkIdType id = begin; id < end; ++id)
+    for (vtkIdType first = begin; first < end; first += FrameBatch::Size)
     {
-      const glm::dvec3 N = this->Normals.Vec3(id);
-      const glm::dvec3 hd = this->Height<Texture>(id, badCoordinates, badHeights);
-      const double d = this->Scale * (hd.x - this->Mid);
-      for (int k = 0; k < 3; ++k)
+      const int count = static_cast<int>(std::min<vtkIdType>(end - first, FrameBatch::Size));
+      for (int k = 0; k < count; ++k)
       {
-        out[3 * id + k] = static_cast<PointT>(in[3 * id + k] + d * N[k]);
-      }
-      if (this->OutHeight)
-      {
-        this->OutHeight[id] = static_cast<float>(hd.x);
+        const vtkIdType id = first + k;
+        const glm::dvec3 N = this->Normals.Vec3<ValueT>(id);
+        const glm::dvec3 hd =
+          this->Height<Texture, Mode, WrapMode, ValueT>(id, badCoordinates, badHeights);
+        const double d = this->Scale * (hd.x - this->Mid);
+        for (int i = 0; i < 3; ++i)
+        {
+          out[3 * id + i] = static_cast<PointT>(in[3 * id + i] + d * N[i]);
+        }
+        if (this->OutHeight)
+        {
+          this->OutHeight[id] = static_cast<float>(hd.x);
+        }
+        frames.Hu[k] = hd.y;
+        frames.Hv[k] = hd.z;
       }
       if constexpr (Recompute)
       {
-        this->Frame(id, N, hd);
+        this->GatherFrames<ValueT>(first, count, frames);
+        this->ComputeFrames(count, frames);
+        this->ScatterFrames(first, count, frames);
       }
     }
     this->NonFiniteCoordinates += badCoordinates;
