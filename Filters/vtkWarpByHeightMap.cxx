@@ -269,40 +269,10 @@ struct WarpWork
   std::atomic<vtkIdType> NonFiniteCoordinates{ 0 };
   std::atomic<vtkIdType> NonFiniteHeights{ 0 };
 
-  // (h, h_u, h_v) of a point. Mode and WrapMode are the field's; ValueT is float when
-  // every input array read is float or absent.
-  template <bool Texture, detailmapping::Interpolation Mode, detailmapping::Wrap WrapMode,
-    typename ValueT>
-  glm::dvec3 Height(vtkIdType id, vtkIdType& badCoordinates, vtkIdType& badHeights) const
-  {
-    if constexpr (Texture)
-    {
-      const double u = this->TCoords.Get<ValueT>(id, 0);
-      const double v = this->TCoords.Get<ValueT>(id, 1);
-      if (std::isfinite(u) && std::isfinite(v))
-      {
-        return this->Field.SampleWithDerivatives<Mode, WrapMode>(u, v);
-      }
-      ++badCoordinates;
-      return glm::dvec3(this->Mid, 0.0, 0.0);
-    }
-    glm::dvec3 result(this->Scalars.Get<ValueT>(id, 0), 0.0, 0.0);
-    if (!std::isfinite(result.x))
-    {
-      ++badHeights;
-      result.x = this->Mid;
-    }
-    if (this->DU)
-    {
-      result.y = this->DU[id].w;
-      result.z = this->DV[id].w;
-    }
-    return result;
-  }
-
-  // The normals (and frames) of up to Size consecutive points, computed a step at a time
-  // over all of them, in arrays of one value per point: the steps without branches are
-  // vectorized by the compiler, the others overlap the latencies of consecutive points.
+  // The heights and normals (and frames) of up to Size consecutive points, computed a step
+  // at a time over all of them, in arrays of one value per point: the steps without
+  // branches are vectorized by the compiler, the others overlap the latencies of
+  // consecutive points.
   // With n = N / |N|, the displaced tangents are a = P + s h_u n and b = Q + s h_v n, where
   // P and Q are dP/du and dP/dv made tangent to n, and the normal is a x b normalized. That
   // is computed here scaled by |N|^4, with P' = |N|^2 P and Q' = |N|^2 Q:
@@ -312,11 +282,12 @@ struct WarpWork
   // |P' x Q'| <= 1e-12 |P'| |Q'|, the normal is n; where N is zero or not finite, it is N.
   struct FrameBatch
   {
-    static constexpr int Size = 64;
-    // Input: the normal N, dP/du, dP/dv and (h_u, h_v) of each point.
+    static constexpr int Size = detailmapping::HeightField::BatchSize;
+    // Input: the normal N, dP/du, dP/dv and (h, h_u, h_v) of each point.
     double N[3][Size];
     double U[3][Size];
     double V[3][Size];
+    double H[Size];
     double Hu[Size];
     double Hv[Size];
     // Output: |N|^2 and |N|, P' and Q', the handedness (where the tangents give the
@@ -329,6 +300,51 @@ struct WarpWork
     double Radicand[Size];
     double Normal[3][Size];
   };
+
+  // (h, h_u, h_v) of the points first .. first + count - 1 into the batch: from the map at
+  // the texture coordinates (Mode and WrapMode are the field's), or from the point scalars.
+  // ValueT is float when every input array read is float or absent.
+  template <bool Texture, detailmapping::Interpolation Mode, detailmapping::Wrap WrapMode,
+    typename ValueT>
+  void Heights(vtkIdType first, int count, FrameBatch& f, vtkIdType& badCoordinates,
+    vtkIdType& badHeights) const
+  {
+    if constexpr (Texture)
+    {
+      // U[0] and U[1] hold the coordinates, and finite ones for the bad ones.
+      bool bad[FrameBatch::Size];
+      for (int k = 0; k < count; ++k)
+      {
+        const double u = this->TCoords.Get<ValueT>(first + k, 0);
+        const double v = this->TCoords.Get<ValueT>(first + k, 1);
+        bad[k] = !(std::isfinite(u) && std::isfinite(v));
+        f.U[0][k] = bad[k] ? 0.0 : u;
+        f.U[1][k] = bad[k] ? 0.0 : v;
+      }
+      this->Field.SampleWithDerivatives<Mode, WrapMode>(count, f.U[0], f.U[1], f.H, f.Hu, f.Hv);
+      for (int k = 0; k < count; ++k)
+      {
+        if (bad[k])
+        {
+          ++badCoordinates;
+          f.H[k] = this->Mid, f.Hu[k] = f.Hv[k] = 0.0;
+        }
+      }
+      return;
+    }
+    for (int k = 0; k < count; ++k)
+    {
+      const vtkIdType id = first + k;
+      f.H[k] = this->Scalars.Get<ValueT>(id, 0);
+      if (!std::isfinite(f.H[k]))
+      {
+        ++badHeights;
+        f.H[k] = this->Mid;
+      }
+      f.Hu[k] = this->DU ? this->DU[id].w : 0.0;
+      f.Hv[k] = this->DU ? this->DV[id].w : 0.0;
+    }
+  }
 
   // Fills the batch's input with the points first .. first + count - 1 (heights already in).
   template <typename ValueT>
@@ -498,23 +514,21 @@ struct WarpWork
     for (vtkIdType first = begin; first < end; first += FrameBatch::Size)
     {
       const int count = static_cast<int>(std::min<vtkIdType>(end - first, FrameBatch::Size));
+      this->Heights<Texture, Mode, WrapMode, ValueT>(
+        first, count, frames, badCoordinates, badHeights);
       for (int k = 0; k < count; ++k)
       {
         const vtkIdType id = first + k;
         const glm::dvec3 N = this->Normals.Vec3<ValueT>(id);
-        const glm::dvec3 hd =
-          this->Height<Texture, Mode, WrapMode, ValueT>(id, badCoordinates, badHeights);
-        const double d = this->Scale * (hd.x - this->Mid);
+        const double d = this->Scale * (frames.H[k] - this->Mid);
         for (int i = 0; i < 3; ++i)
         {
           out[3 * id + i] = static_cast<PointT>(in[3 * id + i] + d * N[i]);
         }
         if (this->OutHeight)
         {
-          this->OutHeight[id] = static_cast<float>(hd.x);
+          this->OutHeight[id] = static_cast<float>(frames.H[k]);
         }
-        frames.Hu[k] = hd.y;
-        frames.Hv[k] = hd.z;
       }
       if constexpr (Recompute)
       {

@@ -154,6 +154,73 @@ struct HeightField
     return glm::dvec3(h, hx * this->Width, hy * this->Height);
   }
 
+  // The samples at count <= BatchSize texture coordinates (u[k], v[k]), which must be
+  // finite, the same as SampleWithDerivatives<Mode, WrapMode>(u[k], v[k]) gives, in h[k],
+  // hu[k] and hv[k]. Linear gathers the texels of all points first, then interpolates
+  // them in a loop that the compiler vectorizes.
+  static constexpr int BatchSize = 64;
+  template <Interpolation Mode, Wrap WrapMode>
+  void SampleWithDerivatives(
+    int count, const double* u, const double* v, double* h, double* hu, double* hv) const
+  {
+    if constexpr (Mode != Interpolation::Linear)
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        const glm::dvec3 s = this->SampleWithDerivatives<Mode, WrapMode>(u[k], v[k]);
+        h[k] = s.x, hu[k] = s.y, hv[k] = s.z;
+      }
+      return;
+    }
+    // The texels around each point: Inner[b][a] at column 1 + a of row b, and Outer[b][a]
+    // at column 3a of row b + 1 (the 4 x 4 block as in the point-wise Linear).
+    double tx[BatchSize], ty[BatchSize];
+    float inner[4][2][BatchSize], outer[2][2][BatchSize];
+    for (int k = 0; k < count; ++k)
+    {
+      const double x = ReduceCoordinate<WrapMode>(u[k]) * this->Width - 0.5;
+      const double y = ReduceCoordinate<WrapMode>(v[k]) * this->Height - 0.5;
+      const int i0 = Floor(x);
+      const int j0 = Floor(y);
+      tx[k] = x - i0;
+      ty[k] = y - j0;
+      int c[4], r[4];
+      WrapIndices<WrapMode>(i0 - 1, this->Width, c);
+      WrapIndices<WrapMode>(j0 - 1, this->Height, r);
+      for (int b = 0; b < 4; ++b)
+      {
+        const float* row = this->Texels + static_cast<size_t>(r[b]) * this->Width;
+        inner[b][0][k] = row[c[1]];
+        inner[b][1][k] = row[c[2]];
+      }
+      for (int b = 0; b < 2; ++b)
+      {
+        const float* row = this->Texels + static_cast<size_t>(r[b + 1]) * this->Width;
+        outer[b][0][k] = row[c[0]];
+        outer[b][1][k] = row[c[3]];
+      }
+    }
+    const double halfWidth = 0.5 * this->Width, halfHeight = 0.5 * this->Height;
+    for (int k = 0; k < count; ++k)
+    {
+      const double sx = 1.0 - tx[k], sy = 1.0 - ty[k];
+      double value[4]; // each row interpolated at x
+      for (int b = 0; b < 4; ++b)
+      {
+        value[b] = sx * inner[b][0][k] + tx[k] * inner[b][1][k];
+      }
+      double slope[2]; // d/dx of rows 1 and 2, times 2
+      for (int b = 0; b < 2; ++b)
+      {
+        slope[b] = sx * (inner[b + 1][1][k] - outer[b][0][k]) +
+          tx[k] * (outer[b][1][k] - inner[b + 1][0][k]);
+      }
+      h[k] = sy * value[1] + ty[k] * value[2];
+      hu[k] = halfWidth * (sy * slope[0] + ty[k] * slope[1]);
+      hv[k] = halfHeight * (sy * (value[2] - value[0]) + ty[k] * (value[3] - value[1]));
+    }
+  }
+
   double Texel(int i, int j) const
   {
     return this->Texels[static_cast<size_t>(j) * this->Width + i];
