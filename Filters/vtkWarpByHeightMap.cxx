@@ -366,7 +366,7 @@ struct WarpWork
 
   // Loops without branches, so that they are vectorized (square roots too: this file is
   // compiled without errno for math functions).
-  void ComputeFrames(int count, FrameBatch& f) const
+  DETAILMAPPING_VECTORIZED void ComputeFrames(int count, FrameBatch& f) const
   {
     for (int k = 0; k < count; ++k)
     {

@@ -25,6 +25,14 @@
 #include <cmath>
 #include <type_traits>
 
+// Marks a function whose loops are vectorized: on x86-64 Linux with GCC it is also
+// compiled for AVX2, picked at run time. Without FMA the results are the same.
+#if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__)
+#define DETAILMAPPING_VECTORIZED __attribute__((target_clones("avx2", "default")))
+#else
+#define DETAILMAPPING_VECTORIZED
+#endif
+
 namespace detailmapping
 {
 enum class Interpolation
@@ -160,7 +168,7 @@ struct HeightField
   // them in a loop that the compiler vectorizes.
   static constexpr int BatchSize = 64;
   template <Interpolation Mode, Wrap WrapMode>
-  void SampleWithDerivatives(
+  DETAILMAPPING_VECTORIZED void SampleWithDerivatives(
     int count, const double* u, const double* v, double* h, double* hu, double* hv) const
   {
     if constexpr (Mode != Interpolation::Linear)
