@@ -166,7 +166,7 @@ struct HeightField
   // finite, the same as SampleWithDerivatives<Mode, WrapMode>(u[k], v[k]) gives, in h[k],
   // hu[k] and hv[k]. Linear gathers the texels of all points first, then interpolates
   // them in a loop that the compiler vectorizes.
-  static constexpr int BatchSize = 64;
+  static constexpr int BatchSize = 32;
   template <Interpolation Mode, Wrap WrapMode>
   DETAILMAPPING_VECTORIZED void SampleWithDerivatives(
     int count, const double* u, const double* v, double* h, double* hu, double* hv) const
