@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Sets up what is missing, builds, installs into a fresh temporary prefix, builds Examples/
 # against that install as a downstream project would, and runs every test (main build and
-# examples) headless under Xvfb. Extra arguments go to ctest (for example: -L unit).
+# examples) headless under Xvfb; then the EGL lane: the C++ tests again against an EGL build
+# of VTK, with no X server (scripts/test-egl.sh; its VTK is built once, about 26 minutes,
+# then cached). Extra arguments go to ctest (for example: -L unit).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
@@ -26,3 +28,6 @@ xvfb-run -a -s "-screen 0 1280x1024x24" \
   bash -c 'ctest --test-dir "$1" --output-on-failure -j2 "${@:3}"; a=$?;
            ctest --test-dir "$2" --output-on-failure -j2 "${@:3}"; b=$?;
            exit $((a || b))' _ "$build" "$build/examples" "$@"
+
+# The EGL lane.
+"$root/scripts/test-egl.sh" "$@"
