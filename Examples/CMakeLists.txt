@@ -37,6 +37,19 @@ if (DETAILMAPPING_TESTING_DIR)
   set(temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
   file(MAKE_DIRECTORY "${temp}")
 
+  # Python/Testing/Test<name>.py, a vtkmodules.test.Testing image test of the <name> example,
+  # with the installed detailmapping package; extra arguments are extra labels.
+  function (detailmapping_add_python_example_test name)
+    add_test(NAME Example.Python.${name}
+      COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
+        "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/Test${name}.py"
+        -D "${data}" -B "${baselines}" -T "${temp}")
+    set(labels image example python ${ARGN})
+    set_tests_properties(Example.Python.${name} PROPERTIES
+      LABELS "${labels}"
+      ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  endfunction ()
+
   # <example> <texture> -V <baseline> -T <temp>: the C++ example compares its picture.
   add_test(NAME Example.Cxx.TexturedPlane
     COMMAND TexturedPlane "${data}/bricks-albedo.png"
@@ -56,43 +69,13 @@ if (DETAILMAPPING_TESTING_DIR)
   set_tests_properties(Example.Cxx.DetailViewer PROPERTIES LABELS "image;example")
 
   # The Python example renders the same scene, against the same baseline.
-  add_test(NAME Example.Python.TexturedPlane
-    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestTexturedPlane.py"
-      -D "${data}" -B "${baselines}" -T "${temp}")
-  set_tests_properties(Example.Python.TexturedPlane PROPERTIES
-    LABELS "image;example;python"
-    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  detailmapping_add_python_example_test(TexturedPlane)
 
-  add_test(NAME Example.Python.TangentFramesGlyphs
-    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestTangentFramesGlyphs.py"
-      -D "${data}" -B "${baselines}" -T "${temp}")
-  set_tests_properties(Example.Python.TangentFramesGlyphs PROPERTIES
-    LABELS "image;example;python;node"
-    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  detailmapping_add_python_example_test(TangentFramesGlyphs node)
 
-  add_test(NAME Example.Python.TechniqueGallery
-    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestTechniqueGallery.py"
-      -D "${data}" -B "${baselines}" -T "${temp}")
-  set_tests_properties(Example.Python.TechniqueGallery PROPERTIES
-    LABELS "image;example;python"
-    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  detailmapping_add_python_example_test(TechniqueGallery)
 
-  add_test(NAME Example.Python.BakePipeline
-    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestBakePipeline.py"
-      -D "${data}" -B "${baselines}" -T "${temp}")
-  set_tests_properties(Example.Python.BakePipeline PROPERTIES
-    LABELS "image;example;python"
-    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  detailmapping_add_python_example_test(BakePipeline)
 
-  add_test(NAME Example.Python.DisplacedSphere
-    COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}"
-      "${CMAKE_CURRENT_SOURCE_DIR}/Python/Testing/TestDisplacedSphere.py"
-      -D "${data}" -B "${baselines}" -T "${temp}")
-  set_tests_properties(Example.Python.DisplacedSphere PROPERTIES
-    LABELS "image;example;python"
-    ENVIRONMENT "PYTHONPATH=${DetailMapping_PYTHONPATH}:${CMAKE_CURRENT_SOURCE_DIR}/Python")
+  detailmapping_add_python_example_test(DisplacedSphere)
 endif ()

@@ -19,19 +19,17 @@ vtkOIIOImageReader reads works; 16-bit and float maps keep their precision.
 """
 import argparse
 import math
+import sys
 
 from vtkmodules.vtkCommonCore import VTK_FLOAT
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersCore import vtkTriangleFilter
 from vtkmodules.vtkFiltersModeling import vtkAdaptiveSubdivisionFilter, vtkLinearSubdivisionFilter
 from vtkmodules.vtkFiltersSources import vtkTexturedSphereSource
-from vtkmodules.vtkIOImage import vtkPNGWriter
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
-                                         vtkRenderWindowInteractor, vtkRenderer,
-                                         vtkWindowToImageFilter)
-import vtkmodules.vtkInteractionStyle  # noqa: F401
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
+from example_output import finish
 from detailmapping import vtkOIIOImageReader, vtkWarpByHeightMap
 
 
@@ -128,21 +126,10 @@ def main():
     window = vtkRenderWindow()
     window.SetSize(400, 400)
     window.AddRenderer(renderer)
-    if args.screenshot:
-        window.SetOffScreenRendering(1)
-        window.Render()
-        grab = vtkWindowToImageFilter()
-        grab.SetInput(window)
-        writer = vtkPNGWriter()
-        writer.SetFileName(args.screenshot)
-        writer.SetInputConnection(grab.GetOutputPort())
-        writer.Write()
-        return
-    interactor = vtkRenderWindowInteractor()
-    interactor.SetRenderWindow(window)
-    window.Render()
-    interactor.Start()
+    window.SetMultiSamples(0)  # identical pictures on every OpenGL
+    window.SetOffScreenRendering(1 if args.screenshot else 0)
+    return finish(window, args.screenshot)
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

@@ -23,13 +23,11 @@ from vtkmodules.vtkCommonDataModel import vtkCellArray, vtkPolyData
 from vtkmodules.vtkFiltersCore import vtkGlyph3D, vtkMaskPoints, vtkPolyDataNormals
 from vtkmodules.vtkFiltersSources import vtkArrowSource
 from vtkmodules.vtkFiltersTexture import vtkTextureMapToSphere
-from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
-                                         vtkRenderWindowInteractor, vtkRenderer,
-                                         vtkWindowToImageFilter)
-import vtkmodules.vtkInteractionStyle  # noqa: F401  (the default interactor style)
+from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from detailmapping import vtkOIIOImageWriter, vtkTangentFrames
+from example_output import finish
+from detailmapping import vtkTangentFrames
 
 NODE_SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "node")
 
@@ -148,17 +146,6 @@ def make_scene(mesh, offscreen=False):
     return window
 
 
-def write_png(window, file_name):
-    """Write what `window` shows to `file_name`; True on success."""
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    writer = vtkOIIOImageWriter()
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.SetFileName(file_name)
-    writer.Write()
-    return writer.GetErrorCode() == 0
-
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -169,14 +156,7 @@ def main(argv):
         print("TangentFramesGlyphs: node could not write the bunny (run scripts/setup.sh)", file=sys.stderr)
         return 1
     window = make_scene(mesh, offscreen=bool(args.output))
-    window.Render()
-    if args.output:
-        return 0 if write_png(window, args.output) else 1
-    interactor = vtkRenderWindowInteractor()
-    interactor.SetRenderWindow(window)
-    interactor.Initialize()
-    interactor.Start()
-    return 0
+    return finish(window, args.output)
 
 
 if __name__ == "__main__":

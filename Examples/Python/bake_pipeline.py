@@ -24,16 +24,15 @@ from vtkmodules.vtkFiltersModeling import vtkLinearSubdivisionFilter
 from vtkmodules.vtkFiltersSources import vtkTexturedSphereSource
 from vtkmodules.vtkImagingCore import vtkImageShiftScale
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkPolyDataMapper,
-                                         vtkRenderWindow, vtkRenderWindowInteractor,
+                                         vtkRenderWindow,
                                          vtkRenderer, vtkTextActor)
-import vtkmodules.vtkInteractionStyle  # noqa: F401  (the default interactor style)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (the labels)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
 from detailmapping import (vtkDetailMappingMapper, vtkNormalMapBaker, vtkOIIOImageWriter,
                            vtkSeamPreservingDecimation, vtkTangentFrames, vtkWarpByHeightMap)
 
-from textured_plane import write_png
+from example_output import finish
 
 
 def ridges(width=1024, height=512):
@@ -184,14 +183,7 @@ def main(argv):
     args = parser.parse_args(argv)
     window, _ = make_scene(args.triangles, args.width, offscreen=bool(args.output),
                            maps=args.maps)
-    window.Render()
-    if args.output:
-        return 0 if write_png(window, args.output) else 1
-    interactor = vtkRenderWindowInteractor()
-    interactor.SetRenderWindow(window)
-    interactor.Initialize()
-    interactor.Start()
-    return 0
+    return finish(window, args.output)
 
 
 if __name__ == "__main__":

@@ -14,16 +14,15 @@ import sys
 
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkLight, vtkRenderWindow,
-                                         vtkRenderWindowInteractor, vtkRenderer, vtkTextActor,
+                                         vtkRenderer, vtkTextActor,
                                          vtkTexture)
-import vtkmodules.vtkInteractionStyle  # noqa: F401  (the default interactor style)
 import vtkmodules.vtkRenderingFreeType  # noqa: F401  (the labels)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
 from detailmapping import (vtkDetailMappingMapper, vtkHeightMapToNormalMap,
                            vtkOIIOImageReader, vtkTangentFrames)
 
-from textured_plane import write_png
+from example_output import finish
 
 HEIGHT_SCALE = 0.05  # world height of h = 1 on the unit plane
 MID_LEVEL = 1.0      # the brick faces stay in the plane; mortar sinks
@@ -137,14 +136,7 @@ def main(argv):
     window = make_gallery(args.data, max(32, args.tile), offscreen=bool(args.output))
     if window is None:
         return 1
-    window.Render()
-    if args.output:
-        return 0 if write_png(window, args.output) else 1
-    interactor = vtkRenderWindowInteractor()
-    interactor.SetRenderWindow(window)
-    interactor.Initialize()
-    interactor.Start()
-    return 0
+    return finish(window, args.output)
 
 
 if __name__ == "__main__":

@@ -10,12 +10,11 @@ import sys
 
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderWindow,
-                                         vtkRenderWindowInteractor, vtkRenderer, vtkTexture,
-                                         vtkWindowToImageFilter)
-import vtkmodules.vtkInteractionStyle  # noqa: F401  (the default interactor style)
+                                         vtkRenderer, vtkTexture)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from detailmapping import vtkOIIOImageReader, vtkOIIOImageWriter
+from example_output import finish
+from detailmapping import vtkOIIOImageReader
 
 
 def make_scene(texture_file, offscreen=False):
@@ -64,17 +63,6 @@ def make_scene(texture_file, offscreen=False):
     return window
 
 
-def write_png(window, file_name):
-    """Write what `window` shows to `file_name`; True on success."""
-    grab = vtkWindowToImageFilter()
-    grab.SetInput(window)
-    grab.ReadFrontBufferOff()
-    writer = vtkOIIOImageWriter()
-    writer.SetInputConnection(grab.GetOutputPort())
-    writer.SetFileName(file_name)
-    writer.Write()
-    return writer.GetErrorCode() == 0
-
 
 def main(argv):
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
@@ -84,14 +72,7 @@ def main(argv):
     window = make_scene(args.texture, offscreen=bool(args.output))
     if window is None:
         return 1
-    window.Render()
-    if args.output:
-        return 0 if write_png(window, args.output) else 1
-    interactor = vtkRenderWindowInteractor()
-    interactor.SetRenderWindow(window)
-    interactor.Initialize()
-    interactor.Start()
-    return 0
+    return finish(window, args.output)
 
 
 if __name__ == "__main__":
