@@ -68,14 +68,12 @@ if (DETAILMAPPING_TESTING_DIR)
       -V "${baselines}/DetailViewer.png" -T "${temp}")
   set_tests_properties(Example.Cxx.DetailViewer PROPERTIES LABELS "image;example")
 
-  # The Python example renders the same scene, against the same baseline.
-  detailmapping_add_python_example_test(TexturedPlane)
-
-  detailmapping_add_python_example_test(TangentFramesGlyphs node)
-
-  detailmapping_add_python_example_test(TechniqueGallery)
-
-  detailmapping_add_python_example_test(BakePipeline)
-
-  detailmapping_add_python_example_test(DisplacedSphere)
+  # The Python examples, where DetailMapping has its Python package. The first renders the
+  # same scene as TexturedPlane, against the same baseline.
+  if (DetailMapping_WRAP_PYTHON)
+    foreach (example IN ITEMS TexturedPlane TechniqueGallery BakePipeline DisplacedSphere)
+      detailmapping_add_python_example_test(${example})
+    endforeach ()
+    detailmapping_add_python_example_test(TangentFramesGlyphs node)
+  endif ()
 endif ()

@@ -30,7 +30,8 @@ set(detailmapping_node_tests
   TestTangentFramesReference)
 
 set(test_sources)
-foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests detailmapping_node_tests)
+foreach (test IN LISTS detailmapping_unit_tests detailmapping_image_tests detailmapping_node_tests
+    ITEMS TestRenderWindowSystem)
   list(APPEND test_sources ${test}.cxx)
 endforeach ()
 create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
@@ -57,6 +58,18 @@ foreach (test IN LISTS detailmapping_image_tests)
       -V "${DETAILMAPPING_BASELINE_DIR}/${test}.png")
   set_tests_properties(Cxx.${test} PROPERTIES LABELS "image")
 endforeach ()
+
+# The render window class the tests must get (empty: any, and it is only printed); the EGL
+# lane (scripts/test-egl.sh) asks for vtkEGLRenderWindow.
+set(DETAILMAPPING_EXPECTED_RENDER_WINDOW "" CACHE STRING
+  "The render window class the tests must render through (empty: any)")
+set(window_check)
+if (DETAILMAPPING_EXPECTED_RENDER_WINDOW)
+  set(window_check -WINDOW "${DETAILMAPPING_EXPECTED_RENDER_WINDOW}")
+endif ()
+add_test(NAME Cxx.TestRenderWindowSystem
+  COMMAND DetailMappingCxxTests TestRenderWindowSystem ${window_check})
+set_tests_properties(Cxx.TestRenderWindowSystem PROPERTIES LABELS "unit")
 
 find_program(DETAILMAPPING_NODE node REQUIRED)
 foreach (test IN LISTS detailmapping_node_tests)
