@@ -663,8 +663,8 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
         (this->State.SelfShadowing ? vtkDetailMappingSelfShadowFS : ""));
     if (this->State.SelfShadowing && !this->AddSelfShadowing(fs))
     {
-      this->WarnOnce("SelfShadowing works with VTK's Phong, Gouraud and flat lighting; this "
-                     "actor's lighting is another: it is drawn without self-shadowing");
+      this->WarnOnce("SelfShadowing found no light terms in this actor's lighting code: it "
+                     "is drawn without self-shadowing");
     }
     vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::UniformFlow",
       std::string(vtkDetailMappingUniformFlowFS) +
@@ -699,18 +699,26 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
 //------------------------------------------------------------------------------
 bool vtkDetailMappingMapper::AddSelfShadowing(std::string& fs) const
 {
-  // Each light's diffuse term in VTK 9.1's lighting code: the headlight alone
+  // Each light's diffuse term in VTK 9.1's Phong lighting code: the headlight alone
   // ("df = max(0.0,normalVCVSOutput.z)"), directional lights ("dot(normalVCVSOutput,
   // -lightDirectionVC<i>)") and positional ones ("attenuation*dot(normalVCVSOutput,
   // -vertLightDirectionVC)"). Each is scaled by the light's self-shadowing.
   const std::regex headlight(R"(df = max\(0\.0, ?normalVCVSOutput\.z\);)");
   const std::regex light(
     R"(df = max\(0\.0, ?(attenuation ?\* ?)?dot\(normalVCVSOutput, ?-(\w+)\)\);)");
+  // In its PBR lighting code, each light's radiance ("radiance = lightColor<i>", times the
+  // attenuation for positional lights), which scales both its diffuse and its specular
+  // term. L, the unit vector to light i, is set just before; the headlight alone sets no L,
+  // for there L = V.
+  const std::regex radiance(R"(radiance = (lightColor\d+))");
   const std::string before = fs;
   fs = std::regex_replace(
     fs, headlight, "df = dmSelfShadow(vec3(0.0, 0.0, 1.0)) * max(0.0, normalVCVSOutput.z);");
   fs = std::regex_replace(
     fs, light, "df = dmSelfShadow(-$2) * max(0.0, $1dot(normalVCVSOutput, -$2));");
+  const bool pbrHeadlight = !std::regex_search(fs, std::regex(R"(\bL = )"));
+  fs = std::regex_replace(fs, radiance,
+    std::string("radiance = dmSelfShadow(") + (pbrHeadlight ? "V" : "L") + ") * $1");
   return fs != before;
 }
 

@@ -177,9 +177,10 @@ public:
 
   ///@{
   /**
-   * Soft self-shadowing: each light of VTK's Phong, Gouraud or flat lighting is darkened
-   * where the relief rises between the visible point and the light (a march of MinSteps to
-   * MaxSteps steps). Needs a height map. Default off.
+   * Soft self-shadowing: each light of VTK's Phong, Gouraud, flat or PBR lighting is
+   * darkened where the relief rises between the visible point and the light (a march of
+   * MinSteps to MaxSteps steps); under PBR the shadow scales the light's radiance, so its
+   * diffuse and specular terms alike. Needs a height map. Default off.
    */
   vtkSetMacro(SelfShadowing, bool);
   vtkGetMacro(SelfShadowing, bool);

@@ -345,46 +345,79 @@ int TestDetailMappingConsistency(int, char*[])
 
   // Self-shadowing only darkens, and only where a light can be blocked: under a light at 25
   // degrees, joints beside the bricks go dark; under a light along the normal nothing does.
+  // So under Phong and under PBR, where the same shadow scales each light's radiance: the
+  // two darken the same pixels.
   {
-    double darker[2];
-    double brighter[2];
-    const double elevations[2] = { 25.0, 90.0 };
-    for (int e = 0; e < 2; ++e)
+    const char* names[2] = { "Phong", "PBR" };
+    std::vector<bool> shadowMasks[2];
+    for (int interpolation = 0; interpolation < 2; ++interpolation)
     {
-      Pixels images[2];
-      for (int shadowed = 0; shadowed < 2; ++shadowed)
+      double darker[2];
+      double brighter[2];
+      const double elevations[2] = { 25.0, 90.0 };
+      for (int e = 0; e < 2; ++e)
       {
-        Scene scene;
-        scene.Renderer->RemoveAllLights();
-        vtkNew<vtkLight> light;
-        light->SetLightTypeToSceneLight();
-        light->SetPositional(false);
-        const double elevation = vtkMath::RadiansFromDegrees(elevations[e]);
-        light->SetPosition(-std::cos(elevation), 0.0, std::sin(elevation));
-        light->SetFocalPoint(0.0, 0.0, 0.0);
-        scene.Renderer->AddLight(light);
-        auto mapper =
-          MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
-        mapper->SetSelfShadowing(shadowed == 1);
-        scene.Add(mapper);
-        images[shadowed] = scene.Render();
-        check(scene.Messages->Warnings.empty(), "self-shadowing: no warning");
+        Pixels images[2];
+        for (int shadowed = 0; shadowed < 2; ++shadowed)
+        {
+          Scene scene;
+          scene.Renderer->RemoveAllLights();
+          vtkNew<vtkLight> light;
+          light->SetLightTypeToSceneLight();
+          light->SetPositional(false);
+          const double elevation = vtkMath::RadiansFromDegrees(elevations[e]);
+          light->SetPosition(-std::cos(elevation), 0.0, std::sin(elevation));
+          light->SetFocalPoint(0.0, 0.0, 0.0);
+          scene.Renderer->AddLight(light);
+          auto mapper =
+            MakeMapper(plane, height, nullptr, vtkDetailMappingMapper::PARALLAX_OCCLUSION);
+          mapper->SetSelfShadowing(shadowed == 1);
+          vtkProperty* property = scene.Add(mapper)->GetProperty();
+          if (interpolation == 1)
+          {
+            property->SetInterpolationToPBR();
+            property->SetRoughness(0.4);
+          }
+          images[shadowed] = scene.Render();
+          check(scene.Messages->Warnings.empty(),
+            std::string(names[interpolation]) + " self-shadowing: no warning");
+        }
+        long dark = 0;
+        long bright = 0;
+        std::vector<bool> mask(images[0].size() / 3, false);
+        for (size_t p = 0; p < images[0].size(); ++p)
+        {
+          const bool isDarker = images[1][p] + 10 < images[0][p];
+          dark += isDarker;
+          bright += images[1][p] > images[0][p] + 2;
+          mask[p / 3] = mask[p / 3] || isDarker;
+        }
+        darker[e] = static_cast<double>(dark) / images[0].size();
+        brighter[e] = static_cast<double>(bright) / images[0].size();
+        if (e == 0)
+        {
+          shadowMasks[interpolation] = mask;
+        }
       }
-      long dark = 0;
-      long bright = 0;
-      for (size_t p = 0; p < images[0].size(); ++p)
-      {
-        dark += images[1][p] + 10 < images[0][p];
-        bright += images[1][p] > images[0][p] + 2;
-      }
-      darker[e] = static_cast<double>(dark) / images[0].size();
-      brighter[e] = static_cast<double>(bright) / images[0].size();
+      std::cout << names[interpolation] << " self-shadowing: darker " << darker[0]
+                << " at 25 degrees, " << darker[1] << " at 90; brighter " << brighter[0] << ", "
+                << brighter[1] << "\n";
+      const std::string name = names[interpolation];
+      check(darker[0] > 0.015, name + " self-shadowing: shadows under a low light");
+      check(darker[1] < 0.001,
+        name + " self-shadowing: no shadows under a light along the normal");
+      check(brighter[0] < 0.001 && brighter[1] < 0.001, name + " self-shadowing: never brightens");
     }
-    std::cout << "self-shadowing: darker " << darker[0] << " at 25 degrees, " << darker[1]
-              << " at 90; brighter " << brighter[0] << ", " << brighter[1] << "\n";
-    check(darker[0] > 0.015, "self-shadowing: shadows under a low light");
-    check(darker[1] < 0.001, "self-shadowing: no shadows under a light along the normal");
-    check(brighter[0] < 0.001 && brighter[1] < 0.001, "self-shadowing: never brightens");
+    long both = 0;
+    long either = 0;
+    for (size_t p = 0; p < shadowMasks[0].size(); ++p)
+    {
+      both += shadowMasks[0][p] && shadowMasks[1][p];
+      either += shadowMasks[0][p] || shadowMasks[1][p];
+    }
+    const double overlap = static_cast<double>(both) / std::max(either, 1L);
+    std::cout << "self-shadowing: Phong and PBR shadow masks overlap " << overlap << "\n";
+    check(overlap > 0.7, "self-shadowing: Phong and PBR shadow the same pixels");
   }
 
   // The same normals, encoded five ways: tangent space (OpenGL green), tangent space with

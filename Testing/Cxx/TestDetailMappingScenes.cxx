@@ -1,12 +1,15 @@
-// vtkDetailMappingMapper inside the rest of VTK, in a 3 x 3 grid:
+// vtkDetailMappingMapper inside the rest of VTK, in a 4 x 3 grid:
 //   a sphere with parallax-occlusion mapping under an actor texture (the brick colours,
 //   which must stay on the displaced bricks);  a sphere with normal mapping and scalar
-//   colouring;  a sphere with bump mapping under two coloured lights;
-//   a plane with POM and PBR interpolation, the brick colours as albedoTex;  a plane with relief
-//   mapping under a positional light and a parallel camera;  a plane with an object-space normal
-//   map, seen from below; POM under a grazing light without and with self-shadowing;  POM with
-//   depth correction and a box that crosses the relief (its top hides in the joints, not under the
-//   bricks).
+//   colouring;  a sphere with bump mapping under two coloured lights;  a plane with POM and
+//   PBR interpolation, the brick colours as albedoTex;
+//   a plane with relief mapping under a positional light and a parallel camera;  a plane with
+//   an object-space normal map, seen from below;  POM under a grazing light without and with
+//   self-shadowing;
+//   POM with depth correction and a box that crosses the relief (its top hides in the joints,
+//   not under the bricks);  POM under PBR and a grazing light without and with
+//   self-shadowing;  a PBR sphere with relief mapping and self-shadowing under a directional
+//   and a positional light.
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -26,15 +29,18 @@
 
 namespace
 {
-constexpr int Tile = 130;
+constexpr int Tile = 100;
+constexpr int Columns = 4;
+constexpr int Rows = 3;
 constexpr double HeightScale = 0.05;
 
 vtkSmartPointer<vtkRenderer> AddView(vtkRenderWindow* window, int index)
 {
   auto renderer = vtkSmartPointer<vtkRenderer>::New();
-  const int column = index % 3;
-  const int row = 2 - index / 3;
-  renderer->SetViewport(column / 3.0, row / 3.0, (column + 1) / 3.0, (row + 1) / 3.0);
+  const int column = index % Columns;
+  const int row = Rows - 1 - index / Columns;
+  renderer->SetViewport(static_cast<double>(column) / Columns, static_cast<double>(row) / Rows,
+    static_cast<double>(column + 1) / Columns, static_cast<double>(row + 1) / Rows);
   renderer->SetBackground(0.1, 0.1, 0.15);
   window->AddRenderer(renderer);
   return renderer;
@@ -93,7 +99,7 @@ int TestDetailMappingScenes(int argc, char* argv[])
   albedo->MipmapOn();
 
   vtkNew<vtkRenderWindow> window;
-  window->SetSize(3 * Tile, 3 * Tile);
+  window->SetSize(Columns * Tile, Rows * Tile);
   window->SetMultiSamples(0);
   vtkNew<dmtest::MessageCatcher> messages;
   std::vector<vtkSmartPointer<vtkDetailMappingMapper>> mappers;
@@ -208,6 +214,30 @@ int TestDetailMappingScenes(int argc, char* argv[])
     renderer->AddActor(boxActor);
     AddLight(renderer, -1.0, -0.5, 0.3, 1.0, 1.0, 1.0);
     LookAt(renderer, 0.0, -1.3, 0.9);
+  }
+  // POM under PBR and a grazing light, without and with self-shadowing.
+  for (int shadowed = 0; shadowed < 2; ++shadowed)
+  {
+    auto renderer = AddView(window, 9 + shadowed);
+    auto added = add(renderer, plane, vtkDetailMappingMapper::PARALLAX_OCCLUSION, HeightScale);
+    added.first->SetSelfShadowing(shadowed == 1);
+    added.second->GetProperty()->SetInterpolationToPBR();
+    added.second->GetProperty()->SetMetallic(0.0);
+    added.second->GetProperty()->SetRoughness(0.45);
+    AddLight(renderer, -1.0, 0.25, 0.3, 1.0, 1.0, 1.0);
+    LookAt(renderer, 0.0, -1.3, 0.9);
+  }
+  // A PBR sphere, relief mapping and self-shadowing, a directional and a positional light.
+  {
+    auto renderer = AddView(window, 11);
+    auto added = add(renderer, sphere, vtkDetailMappingMapper::RELIEF, 0.03);
+    added.first->SelfShadowingOn();
+    added.second->GetProperty()->SetInterpolationToPBR();
+    added.second->GetProperty()->SetMetallic(0.0);
+    added.second->GetProperty()->SetRoughness(0.45);
+    AddLight(renderer, -1.0, -0.6, 0.4, 1.0, 0.75, 0.55);
+    AddLight(renderer, 0.8, -0.9, 0.2, 0.55, 0.7, 1.0, true);
+    LookAt(renderer, 0.0, -2.2, 0.5);
   }
   window->Render();
 
