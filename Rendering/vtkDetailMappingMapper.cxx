@@ -578,8 +578,17 @@ void vtkDetailMappingMapper::ReplaceShaderValues(
       fs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
     vtkShaderProgram::Substitute(fs, "//VTK::UniformFlow::Impl",
       "//VTK::UniformFlow::Impl\n  //VTK::DetailMapping::UniformFlow", false);
+    // Depth peeling (vtkDualDepthPeelingPass) compares gl_FragDepth with its peels in
+    // //VTK::DepthPeeling::PreColor, before VTK's normal: with depth correction it must
+    // compare the corrected depth, so it moves after the detail.
+    std::string afterDetail = "//VTK::Light::Impl";
+    if (this->State.DepthCorrection)
+    {
+      vtkShaderProgram::Substitute(fs, "//VTK::DepthPeeling::PreColor", "", false);
+      afterDetail = "//VTK::DepthPeeling::PreColor\n  " + afterDetail;
+    }
     vtkShaderProgram::Substitute(
-      fs, "//VTK::Light::Impl", "//VTK::DetailMapping::Impl\n  //VTK::Light::Impl", false);
+      fs, "//VTK::Light::Impl", "//VTK::DetailMapping::Impl\n  " + afterDetail, false);
     shaders[vtkShader::Vertex]->SetSource(vs);
     shaders[vtkShader::Fragment]->SetSource(fs);
   }

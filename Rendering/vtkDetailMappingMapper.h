@@ -204,8 +204,8 @@ public:
   ///@{
   /**
    * Write gl_FragDepth at the visible point of the relief rather than at the polygon, so
-   * that geometry crossing the relief is hidden where it should be. Needs a height map.
-   * Default off.
+   * that geometry crossing the relief is hidden where it should be, opaque or translucent
+   * (depth peeling compares the corrected depth). Needs a height map. Default off.
    */
   vtkSetMacro(DepthCorrection, bool);
   vtkGetMacro(DepthCorrection, bool);

@@ -23,7 +23,8 @@ set(detailmapping_image_tests
   TestHeightMapToNormalMap
   TestWarpByHeightMapImage
   TestDetailMappingTechniques
-  TestDetailMappingScenes)
+  TestDetailMappingScenes
+  TestDetailMappingDepthPeeling)
 # Tests against reference implementations run on node (Testing/node, see scripts/setup.sh):
 #   <driver> <Name> -D <data> -T <temp> -NODE <node> -JS <Testing/node>
 set(detailmapping_node_tests

@@ -4,6 +4,8 @@
 #ifndef DetailMappingSceneUtilities_h
 #define DetailMappingSceneUtilities_h
 
+#include "vtkActor.h"
+#include "vtkCubeSource.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
 #include "vtkMath.h"
@@ -12,6 +14,7 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
 #include "vtkSmartPointer.h"
 #include "vtkTexturedSphereSource.h"
@@ -253,6 +256,19 @@ inline vtkSmartPointer<vtkPolyData> Sphere(
     tcoords->SetTuple2(i, repeatU * uv[0], repeatV * uv[1]);
   }
   return sphere;
+}
+
+// A box over the middle of Plane() (|x|, |y| <= 0.25) from z = -0.1 up to half the height
+// of a relief HeightScale deep: its top is above the joints and below the bricks' faces.
+inline vtkSmartPointer<vtkActor> CrossingBox(double heightScale)
+{
+  vtkNew<vtkCubeSource> box;
+  box->SetBounds(-0.25, 0.25, -0.25, 0.25, -0.1, 0.5 * heightScale);
+  vtkNew<vtkPolyDataMapper> mapper;
+  mapper->SetInputConnection(box->GetOutputPort());
+  auto actor = vtkSmartPointer<vtkActor>::New();
+  actor->SetMapper(mapper);
+  return actor;
 }
 }
 

@@ -140,6 +140,20 @@ private:
   int Checks = 0;
   int Failures = 0;
 };
+
+// Checks that `messages` caught no warning or error, and prints what it caught.
+inline void CheckNoMessages(Checker& check, const MessageCatcher& messages)
+{
+  check(messages.Warnings.empty() && messages.Errors.empty(), "no warnings or errors");
+  for (const auto& text : messages.Warnings)
+  {
+    std::cerr << "warning: " << text << "\n";
+  }
+  for (const auto& text : messages.Errors)
+  {
+    std::cerr << "error: " << text << "\n";
+  }
+}
 }
 
 #endif

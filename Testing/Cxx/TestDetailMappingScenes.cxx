@@ -16,11 +16,9 @@
 #include "vtkActor.h"
 #include "vtkCamera.h"
 #include "vtkDetailMappingMapper.h"
-#include "vtkCubeSource.h"
 #include "vtkElevationFilter.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
-#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRegressionTestImage.h"
 #include "vtkRenderWindow.h"
@@ -204,12 +202,7 @@ int TestDetailMappingScenes(int argc, char* argv[])
     auto renderer = AddView(window, 8);
     auto added = add(renderer, plane, vtkDetailMappingMapper::PARALLAX_OCCLUSION, HeightScale);
     added.first->DepthCorrectionOn();
-    vtkNew<vtkCubeSource> box;
-    box->SetBounds(-0.25, 0.25, -0.25, 0.25, -0.1, 0.5 * HeightScale);
-    vtkNew<vtkPolyDataMapper> boxMapper;
-    boxMapper->SetInputConnection(box->GetOutputPort());
-    vtkNew<vtkActor> boxActor;
-    boxActor->SetMapper(boxMapper);
+    vtkSmartPointer<vtkActor> boxActor = dmscene::CrossingBox(HeightScale);
     boxActor->GetProperty()->SetColor(0.3, 0.5, 0.9);
     renderer->AddActor(boxActor);
     AddLight(renderer, -1.0, -0.5, 0.3, 1.0, 1.0, 1.0);
@@ -247,11 +240,7 @@ int TestDetailMappingScenes(int argc, char* argv[])
       std::string(vtkDetailMappingMapper::GetTechniqueAsString(mapper->GetTechnique())) +
         " rendered as itself");
   }
-  check(messages->Warnings.empty() && messages->Errors.empty(), "no warnings or errors");
-  for (const auto& text : messages->Warnings)
-  {
-    std::cerr << "warning: " << text << "\n";
-  }
+  dmtest::CheckNoMessages(check, *messages);
   const int image = vtkRegressionTestImage(window);
   check(image != vtkRegressionTester::FAILED, "the image matches its baseline");
   return check.Result();

@@ -114,11 +114,7 @@ int TestDetailMappingTechniques(int argc, char* argv[])
     check(mappers[i]->GetRenderedTechnique() == i,
       std::string(vtkDetailMappingMapper::GetTechniqueAsString(i)) + " rendered as itself");
   }
-  check(messages->Warnings.empty() && messages->Errors.empty(), "no warnings or errors");
-  for (const auto& text : messages->Warnings)
-  {
-    std::cerr << "warning: " << text << "\n";
-  }
+  dmtest::CheckNoMessages(check, *messages);
 
   vtkNew<vtkUnsignedCharArray> pixels;
   window->GetPixelData(0, 0, 3 * Tile - 1, 3 * Tile - 1, 1, pixels);
