@@ -41,8 +41,10 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <regex>
 #include <sstream>
+#include <type_traits>
 #include <vector>
 
 vtkStandardNewMacro(vtkDetailMappingMapper);
@@ -152,6 +154,27 @@ std::string vtkDetailMappingMapper::CheckMap(vtkImageData* image, bool heightMap
 }
 
 //------------------------------------------------------------------------------
+bool vtkDetailMappingMapper::IsContextFeatureSupported(vtkOpenGLRenderWindow* window, int feature)
+{
+  switch (feature)
+  {
+    case FLOAT_TEXTURES:
+      return window->GetDefaultTextureInternalFormat(VTK_FLOAT, 1, false, true, false) != 0;
+    case NORMALIZED_16_BIT_TEXTURES:
+      return window->GetDefaultTextureInternalFormat(VTK_UNSIGNED_SHORT, 1, false, false, false) !=
+        0;
+    case VERTEX_TEXTURE_FETCH:
+    {
+      GLint units = 0;
+      glGetIntegerv(GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, &units);
+      return units > 0;
+    }
+    default:
+      return false;
+  }
+}
+
+//------------------------------------------------------------------------------
 std::string vtkDetailMappingMapper::UploadMap(
   vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map)
 {
@@ -167,21 +190,35 @@ std::string vtkDetailMappingMapper::UploadMap(
     return problem;
   }
   const std::string what = heightMap ? "height map" : "normal map";
-  if (!window->GetDefaultTextureInternalFormat(VTK_FLOAT, heightMap ? 1 : 3, false, true, false))
+  // The texels this context can hold: 32-bit floats, else 16-bit normalized integers, else
+  // (a normal map only: a height map must keep more than 8 bits) 8-bit ones.
+  int texelType = VTK_FLOAT;
+  if (!this->IsContextFeatureSupported(window, FLOAT_TEXTURES))
   {
-    return "this OpenGL context has no float textures for the " + what;
+    if (this->IsContextFeatureSupported(window, NORMALIZED_16_BIT_TEXTURES))
+    {
+      texelType = VTK_UNSIGNED_SHORT;
+    }
+    else if (heightMap)
+    {
+      return "this OpenGL context has neither float nor 16-bit textures to keep the height "
+             "map's precision";
+    }
+    else
+    {
+      texelType = VTK_UNSIGNED_CHAR;
+    }
   }
 
-  // Every map goes up as 32-bit float: a 16-bit height keeps all its steps, and integer
-  // maps are normalized to [0, 1] as OpenGL would.
+  // Integer maps are normalized to [0, 1] as OpenGL would; the texels are floats first.
   int dims[3];
   image->GetDimensions(dims);
   vtkDataArray* scalars = image->GetPointData()->GetScalars();
   const int components = scalars->GetNumberOfComponents();
   const int uploaded = heightMap ? 1 : (components == 2 ? 2 : 3);
   const int type = scalars->GetDataType();
-  const double scale =
-    (type == VTK_FLOAT || type == VTK_DOUBLE) ? 1.0 : 1.0 / scalars->GetDataTypeMax();
+  const bool real = type == VTK_FLOAT || type == VTK_DOUBLE;
+  const double scale = real ? 1.0 : 1.0 / scalars->GetDataTypeMax();
   const vtkIdType count = scalars->GetNumberOfTuples();
   std::vector<float> texels(static_cast<size_t>(count) * uploaded);
   double range[2] = { VTK_DOUBLE_MAX, VTK_DOUBLE_MIN };
@@ -195,6 +232,47 @@ std::string vtkDetailMappingMapper::UploadMap(
     range[1] = std::max(range[1], static_cast<double>(texels[i * uploaded]));
   }
 
+  // Integer texels hold t = (h - Decode[0]) / Decode[1] in [0, 1]: a height map's spread
+  // over its range, a normal map's c = 0.5 n + 0.5 as they are.
+  double decode[2] = { 0.0, 1.0 };
+  std::vector<unsigned short> wide;
+  std::vector<unsigned char> narrow;
+  void* data = texels.data();
+  if (texelType != VTK_FLOAT)
+  {
+    const int bits = texelType == VTK_UNSIGNED_SHORT ? 16 : 8;
+    if (real || 8 * scalars->GetDataTypeSize() > bits)
+    {
+      this->WarnOnce("this OpenGL context has no float" +
+        std::string(bits == 8 ? " or 16-bit" : "") + " textures: the " + what + " goes up as " +
+        std::to_string(bits) + "-bit integers");
+    }
+    if (heightMap && range[1] > range[0])
+    {
+      decode[0] = range[0];
+      decode[1] = range[1] - range[0];
+    }
+    auto quantize = [&](auto& out) {
+      using Texel = typename std::decay_t<decltype(out)>::value_type;
+      const double maximum = std::numeric_limits<Texel>::max();
+      out.resize(texels.size());
+      for (size_t i = 0; i < texels.size(); ++i)
+      {
+        const double t = (texels[i] - decode[0]) / decode[1];
+        out[i] = static_cast<Texel>(std::round(maximum * std::min(1.0, std::max(0.0, t))));
+      }
+      data = out.data();
+    };
+    if (bits == 16)
+    {
+      quantize(wide);
+    }
+    else
+    {
+      quantize(narrow);
+    }
+  }
+
   if (!map.Texture)
   {
     map.Texture = vtkSmartPointer<vtkTextureObject>::New();
@@ -204,7 +282,7 @@ std::string vtkDetailMappingMapper::UploadMap(
   map.Texture->SetWrapT(vtkTextureObject::Repeat);
   map.Texture->SetMinificationFilter(vtkTextureObject::LinearMipmapLinear);
   map.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
-  if (!map.Texture->Create2DFromRaw(dims[0], dims[1], uploaded, VTK_FLOAT, texels.data()))
+  if (!map.Texture->Create2DFromRaw(dims[0], dims[1], uploaded, texelType, data))
   {
     return "the " + what + " could not be uploaded to the GPU";
   }
@@ -216,6 +294,8 @@ std::string vtkDetailMappingMapper::UploadMap(
   map.Components = uploaded;
   map.Range[0] = range[0];
   map.Range[1] = range[1];
+  map.Decode[0] = decode[0];
+  map.Decode[1] = decode[1];
   return problem;
 }
 
@@ -292,6 +372,11 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
     else if (!height)
     {
       problem = heightProblem;
+    }
+    else if (!this->IsContextFeatureSupported(
+               static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), VERTEX_TEXTURE_FETCH))
+    {
+      problem = "this OpenGL context has no texture lookups in the vertex shader";
     }
     else if (!pd->GetNormals())
     {
@@ -800,6 +885,9 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
     const float range[2] = { static_cast<float>(this->HeightTexture.Range[0]),
       static_cast<float>(this->HeightTexture.Range[1]) };
     program->SetUniform2f("dmHeightRange", range);
+    const float decode[2] = { static_cast<float>(this->HeightTexture.Decode[0]),
+      static_cast<float>(this->HeightTexture.Decode[1]) };
+    program->SetUniform2f("dmHeightDecode", decode);
   }
   if (s.VertexDisplacement)
   {

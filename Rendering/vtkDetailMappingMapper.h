@@ -33,7 +33,8 @@
  * array, "Tangents" by default: xyz unit tangent, w = +-1, bitangent = w cross(N, T)) for
  * tangent-space work; a height map (one channel, uploaded as 32-bit float; 8- and 16-bit
  * integer maps are normalized to [0, 1]) and/or a normal map (2, 3 or 4 channels, linear,
- * c = 0.5 n + 0.5). Both maps are sampled with repeat wrapping and mipmaps, and neither
+ * c = 0.5 n + 0.5). Where the OpenGL context lacks what that needs, the mapper says so and
+ * does what it still can (see IsContextFeatureSupported()). Both maps are sampled with repeat wrapping and mipmaps, and neither
  * enters VTK's colour-texture path. Where an input is missing or wrong the mapper warns once
  * and renders the best technique still possible (see GetRenderedTechnique()); without
  * tangents it builds frames from screen-space derivatives.
@@ -50,6 +51,7 @@
 #include <string> // For std::string
 
 class vtkImageData;
+class vtkOpenGLRenderWindow;
 class vtkTextureObject;
 
 class DETAILMAPPINGRENDERING_EXPORT vtkDetailMappingMapper : public vtkOpenGLPolyDataMapper
@@ -83,6 +85,17 @@ public:
   {
     OPENGL = 0, // green is +Y (bitangent)
     DIRECTX     // green is -Y
+  };
+
+  /**
+   * What the mapper needs of the OpenGL context beyond what VTK itself needs (see
+   * IsContextFeatureSupported()).
+   */
+  enum ContextFeatureType
+  {
+    FLOAT_TEXTURES = 0,         // 32-bit float textures (R32F, RG32F, RGB32F)
+    NORMALIZED_16_BIT_TEXTURES, // 16-bit normalized integer textures (R16, RG16, RGB16)
+    VERTEX_TEXTURE_FETCH        // texture lookups in the vertex shader
   };
 
   ///@{
@@ -254,6 +267,17 @@ protected:
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
 
+  /**
+   * Whether the OpenGL context of `window` (current) supports `feature`, a
+   * ContextFeatureType. The mapper asks before it uploads its maps and before it displaces
+   * vertices; where the answer is no it warns once and renders the best it still can. Without
+   * FLOAT_TEXTURES the maps go up as 16-bit integers (the heights spread over their range);
+   * without NORMALIZED_16_BIT_TEXTURES as well, the height map cannot keep its precision, so
+   * the techniques that need it fall back (to NORMAL_MAP where a normal map is set, which
+   * then goes up in 8 bits); without VERTEX_TEXTURE_FETCH, VertexDisplacement is off.
+   */
+  virtual bool IsContextFeatureSupported(vtkOpenGLRenderWindow* window, int feature);
+
   int Technique = NONE;
   int RenderedTechnique = NONE;
   vtkImageData* HeightMap = nullptr;
@@ -299,6 +323,8 @@ private:
     vtkMTimeType SourceTime = 0;
     int Components = 0;
     double Range[2] = { 0.0, 1.0 };
+    // h = Decode[0] + Decode[1] * texel: the texels of a 16-bit height map span its range.
+    double Decode[2] = { 0.0, 1.0 };
   };
 
   void ResolveRenderState(vtkRenderer* ren);

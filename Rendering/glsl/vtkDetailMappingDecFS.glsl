@@ -18,6 +18,7 @@ uniform vec2 dmHeightTexelSize;
 uniform float dmHeightScale;
 uniform float dmMidLevel;
 uniform vec2 dmHeightRange; // the smallest and largest h of the map
+uniform vec2 dmHeightDecode; // h = dmHeightDecode.x + dmHeightDecode.y * texel
 #endif
 #ifdef DM_NORMAL_MAP
 uniform sampler2D detailNormalTex; // linear, c = 0.5 n + 0.5
@@ -61,7 +62,7 @@ float dmSurfaceHeight = 0.0;
 // The displacement of the surface at uv, in mesh units, along the seen side's normal.
 float dmDisplacement(vec2 uv, dmFrame f)
 {
-  float h = textureGrad(heightTex, uv, dmUVdx, dmUVdy).r;
+  float h = dmHeightDecode.x + dmHeightDecode.y * textureGrad(heightTex, uv, dmUVdx, dmUVdy).r;
   return f.Side * dmHeightScale * (h - dmMidLevel);
 }
 #endif

@@ -16,6 +16,12 @@ uniform float dmVertexHeightScale; // HeightScale, in the mesh's units
 uniform float dmMidLevel;
 uniform vec3 dmVBOScale; // VTK's VBO coordinate scale
 vec4 dmVertexMC;
+uniform vec2 dmHeightDecode; // h = dmHeightDecode.x + dmHeightDecode.y * texel
+// The height h at uv, from the finest level.
+float dmHeight(vec2 uv)
+{
+  return dmHeightDecode.x + dmHeightDecode.y * textureLod(heightTex, uv, 0.0).r;
+}
 #endif
 #ifdef DM_DERIVATIVES
 in vec3 dPduMC;

@@ -5,10 +5,10 @@
     vec3 n = normalize(normalMC);
     vec2 du = vec2(dmHeightTexelSize.x, 0.0);
     vec2 dv = vec2(0.0, dmHeightTexelSize.y);
-    float d = dmVertexHeightScale * (textureLod(heightTex, dmTCoordMC, 0.0).r - dmMidLevel);
+    float d = dmVertexHeightScale * (dmHeight(dmTCoordMC) - dmMidLevel);
     vec2 gradient = dmVertexHeightScale *
-      vec2(textureLod(heightTex, dmTCoordMC + du, 0.0).r - textureLod(heightTex, dmTCoordMC - du, 0.0).r,
-        textureLod(heightTex, dmTCoordMC + dv, 0.0).r - textureLod(heightTex, dmTCoordMC - dv, 0.0).r) /
+      vec2(dmHeight(dmTCoordMC + du) - dmHeight(dmTCoordMC - du),
+        dmHeight(dmTCoordMC + dv) - dmHeight(dmTCoordMC - dv)) /
       (2.0 * dmHeightTexelSize);
     vec3 displaced = cross(dPduMC + gradient.x * n, dPdvMC + gradient.y * n);
     displaced *= dot(displaced, n) < 0.0 ? -1.0 : 1.0;

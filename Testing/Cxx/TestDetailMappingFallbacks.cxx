@@ -1,7 +1,8 @@
 // Missing and bad input to vtkDetailMappingMapper: each case warns once, names what is
 // wrong, renders the best technique still possible (GetRenderedTechnique), and gives a lit
 // image, never a black one. A shader that does not compile gives an error naming the
-// technique, and VTK's shader log names it too.
+// technique, and VTK's shader log names it too. An OpenGL context without a feature the
+// mapper needs is played by a mapper that reports it missing.
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -9,6 +10,7 @@
 #include "vtkCamera.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkNew.h"
+#include "vtkObjectFactory.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -17,21 +19,42 @@
 #include "vtkUnsignedCharArray.h"
 
 #include <functional>
+#include <set>
 
 namespace
 {
 using Technique = vtkDetailMappingMapper::TechniqueType;
+using Feature = vtkDetailMappingMapper::ContextFeatureType;
+
+// A mapper whose OpenGL context lacks the features in Missing.
+class vtkFeatureLackingMapper : public vtkDetailMappingMapper
+{
+public:
+  static vtkFeatureLackingMapper* New();
+  vtkTypeMacro(vtkFeatureLackingMapper, vtkDetailMappingMapper);
+  std::set<int> Missing;
+
+protected:
+  vtkFeatureLackingMapper() = default;
+  bool IsContextFeatureSupported(vtkOpenGLRenderWindow* window, int feature) override
+  {
+    return !this->Missing.count(feature) &&
+      this->Superclass::IsContextFeatureSupported(window, feature);
+  }
+};
+vtkStandardNewMacro(vtkFeatureLackingMapper);
 
 struct Scene
 {
   vtkRenderWindow* Window = dmscene::SharedWindow();
   vtkNew<vtkRenderer> Renderer;
   vtkNew<vtkActor> Actor;
-  vtkNew<vtkDetailMappingMapper> Mapper;
+  vtkNew<vtkFeatureLackingMapper> Mapper;
   vtkNew<dmtest::MessageCatcher> Messages;
 
-  Scene(vtkPolyData* mesh)
+  Scene(vtkPolyData* mesh, const std::set<int>& missing = {})
   {
+    this->Mapper->Missing = missing;
     this->Window->SetSize(48, 48);
     this->Window->SetMultiSamples(0);
     this->Window->AddRenderer(this->Renderer);
@@ -46,18 +69,23 @@ struct Scene
   }
   ~Scene() { this->Window->RemoveRenderer(this->Renderer); }
 
+  // The window's pixels.
+  dmscene::Pixels Grab()
+  {
+    this->Window->Render();
+    return dmscene::Grab(this->Window);
+  }
+
   // The mean brightness (0..255) of the window's pixels.
   double Render()
   {
-    this->Window->Render();
-    vtkNew<vtkUnsignedCharArray> pixels;
-    this->Window->GetPixelData(0, 0, 47, 47, 1, pixels);
+    const dmscene::Pixels pixels = this->Grab();
     double sum = 0.0;
-    for (vtkIdType i = 0; i < pixels->GetNumberOfValues(); ++i)
+    for (unsigned char value : pixels)
     {
-      sum += pixels->GetValue(i);
+      sum += value;
     }
-    return sum / pixels->GetNumberOfValues();
+    return sum / pixels.size();
   }
 };
 }
@@ -70,12 +98,13 @@ int TestDetailMappingFallbacks(int, char*[])
   auto normal = dmscene::NormalMap(bricks, 64, 0.05, 1.0, 1.0);
   auto plane = dmscene::Plane(1);
 
-  // One case: a mesh, a configuration, the technique that must render, and the words the
-  // single warning must contain (none: no warning at all).
+  // One case: a mesh, a configuration, the technique that must render, the words the
+  // single warning must contain (none: no warning at all) and
+  // the features the OpenGL context lacks.
   auto run = [&](const std::string& what, vtkPolyData* mesh,
                const std::function<void(vtkDetailMappingMapper*)>& configure, int expected,
-               const std::vector<std::string>& words) {
-    Scene scene(mesh);
+               const std::vector<std::string>& words, const std::set<int>& missing = {}) {
+    Scene scene(mesh, missing);
     scene.Mapper->SetHeightMap(height);
     scene.Mapper->SetNormalMap(normal);
     scene.Mapper->SetHeightScale(0.05);
@@ -235,6 +264,85 @@ int TestDetailMappingFallbacks(int, char*[])
       m->SelfShadowingOn();
     },
     Technique::NORMAL_MAP, { "SelfShadowing needs a height map", "NormalMap" });
+
+  // An OpenGL context without float textures, then without 16-bit ones too, then without
+  // vertex texture fetch.
+  run("no float textures", plane, [](vtkDetailMappingMapper* m) { m->SetTechniqueToRelief(); },
+    Technique::RELIEF, { "no float textures", "height map", "16-bit" },
+    { Feature::FLOAT_TEXTURES });
+  run("no float or 16-bit textures", plane,
+    [](vtkDetailMappingMapper* m) { m->SetTechniqueToParallax(); }, Technique::NORMAL_MAP,
+    { "Parallax", "neither float nor 16-bit textures", "height map", "NormalMap" },
+    { Feature::FLOAT_TEXTURES, Feature::NORMALIZED_16_BIT_TEXTURES });
+  run("no float or 16-bit textures, no normal map", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToBump();
+      m->SetNormalMap(nullptr);
+    },
+    Technique::NONE, { "Bump", "neither float nor 16-bit textures", "None" },
+    { Feature::FLOAT_TEXTURES, Feature::NORMALIZED_16_BIT_TEXTURES });
+  run("no vertex texture fetch", plane,
+    [](vtkDetailMappingMapper* m) {
+      m->SetTechniqueToBump();
+      m->VertexDisplacementOn();
+    },
+    Technique::BUMP, { "VertexDisplacement", "texture lookups in the vertex shader", "off" },
+    { Feature::VERTEX_TEXTURE_FETCH });
+
+  // The maps a context without float textures holds in 16 bits, and in 8 bits without
+  // 16-bit textures either, render as the float ones (the heights spread over their range:
+  // here a relief of heights 0.25 to 0.75); an 8-bit height map would not.
+  {
+    auto narrowHeight = vtkSmartPointer<vtkImageData>::New();
+    narrowHeight->DeepCopy(height);
+    vtkDataArray* heights = narrowHeight->GetPointData()->GetScalars();
+    for (vtkIdType i = 0; i < heights->GetNumberOfTuples(); ++i)
+    {
+      heights->SetComponent(i, 0, 0.25 + 0.5 * heights->GetComponent(i, 0));
+    }
+    auto bytes = vtkSmartPointer<vtkImageData>::New();
+    bytes->SetDimensions(narrowHeight->GetDimensions());
+    bytes->AllocateScalars(VTK_UNSIGNED_CHAR, 1);
+    for (vtkIdType i = 0; i < heights->GetNumberOfTuples(); ++i)
+    {
+      bytes->GetPointData()->GetScalars()->SetComponent(
+        i, 0, std::round(255.0 * heights->GetComponent(i, 0)));
+    }
+    auto render = [&](vtkImageData* heightMap, vtkImageData* normalMap, int technique,
+                    const std::set<int>& missing) {
+      Scene scene(plane, missing);
+      scene.Mapper->SetTechnique(technique);
+      scene.Mapper->SetHeightMap(heightMap);
+      scene.Mapper->SetNormalMap(normalMap);
+      scene.Mapper->SetHeightScale(0.2);
+      scene.Mapper->SetMidLevel(0.5);
+      const dmscene::Pixels pixels = scene.Grab();
+      check(scene.Mapper->GetRenderedTechnique() == technique, "map precision: no fallback");
+      return pixels;
+    };
+    auto difference = [](const dmscene::Pixels& a, const dmscene::Pixels& b) {
+      double sum = 0.0;
+      for (size_t i = 0; i < a.size(); ++i)
+      {
+        sum += std::abs(a[i] - b[i]);
+      }
+      return sum / a.size();
+    };
+    const int relief = Technique::RELIEF;
+    const dmscene::Pixels floats = render(narrowHeight, nullptr, relief, {});
+    const double sixteen =
+      difference(floats, render(narrowHeight, nullptr, relief, { Feature::FLOAT_TEXTURES }));
+    const double eight = difference(floats, render(bytes, nullptr, relief, {}));
+    const int normalMap = Technique::NORMAL_MAP;
+    const dmscene::Pixels floatNormals = render(nullptr, normal, normalMap, {});
+    const double eightNormals = difference(floatNormals,
+      render(nullptr, normal, normalMap,
+        { Feature::FLOAT_TEXTURES, Feature::NORMALIZED_16_BIT_TEXTURES }));
+    std::cout << "against float maps: 16-bit heights " << sixteen << ", 8-bit heights " << eight
+              << ", 8-bit normals " << eightNormals << "\n";
+    check(sixteen < 0.25 * eight, "map precision: 16-bit heights keep the float image");
+    check(eightNormals < 0.5, "map precision: an 8-bit normal map in 8 bits");
+  }
 
   // An unlit actor has no normal to perturb: warned, drawn in its colour.
   {
