@@ -303,8 +303,8 @@ int TestDetailMappingConsistency(int, char*[])
     check(mirror[1] > 4.0 * (mirror[0] + 0.5), "mirrored UVs: wrong handedness would show");
   }
 
-  // Run-time changes: technique, property and HeightScale, on one mapper; two actors
-  // sharing it.
+  // Run-time changes: technique, property (flat, PBR with and without self-shadowing,
+  // colour) and HeightScale, on one mapper; two actors sharing it.
   {
     Scene scene;
     auto mapper = MakeMapper(plane, height, normal, vtkDetailMappingMapper::NONE);
@@ -319,6 +319,16 @@ int TestDetailMappingConsistency(int, char*[])
     actor->GetProperty()->SetInterpolationToFlat();
     const Pixels flat = scene.Render();
     check(Difference(deeper, flat) < 1e-9, "run time: flat interpolation keeps the detail");
+    actor->GetProperty()->SetInterpolationToPBR();
+    mapper->SelfShadowingOn();
+    const Pixels pbr = scene.Render();
+    mapper->SelfShadowingOff();
+    const Pixels pbrUnshadowed = scene.Render();
+    check(Difference(flat, pbr) > 3.0 && Difference(pbr, pbrUnshadowed) > 0.2 &&
+        mapper->GetRenderedTechnique() == vtkDetailMappingMapper::PARALLAX_OCCLUSION,
+      "run time: PBR, and self-shadowing under it, are followed");
+    actor->GetProperty()->SetInterpolationToFlat();
+    check(Difference(flat, scene.Render()) < 1e-9, "run time: back to flat interpolation");
 
     actor->GetProperty()->SetColor(0.3, 0.7, 0.9);
     const Pixels blue = scene.Render();

@@ -99,8 +99,8 @@ int TestDetailMappingFallbacks(int, char*[])
   auto plane = dmscene::Plane(1);
 
   // One case: a mesh, a configuration, the technique that must render, the words the
-  // single warning must contain (none: no warning at all) and
-  // the features the OpenGL context lacks.
+  // single warning must contain (none: no warning at all) and the features the OpenGL
+  // context lacks.
   auto run = [&](const std::string& what, vtkPolyData* mesh,
                const std::function<void(vtkDetailMappingMapper*)>& configure, int expected,
                const std::vector<std::string>& words, const std::set<int>& missing = {}) {
