@@ -79,7 +79,7 @@ glm::vec3 SafeNormalize(const glm::vec3& v)
 // acos(x) for x in [-1, 1] (NaN stays NaN), within 5e-7 rad of the exact value (std::acos on
 // floats is within 2e-7): Abramowitz and Stegun's 4.4.46, in a fraction of std::acos's time.
 // The frames move by as little, far below what matching the reference asks.
-float Acos(float x)
+inline float Acos(float x)
 {
   const float a = std::fabs(x);
   float p = -0.0012624911f;
@@ -164,6 +164,13 @@ TriangleTangent ComputeTriangleTangent(const glm::vec3& v1, const glm::vec3& v2,
   }
   return r;
 }
+
+// A triangle's unit tangent and bitangent directions (TriangleTangent's Os and Ot).
+struct Directions
+{
+  glm::vec3 Os;
+  glm::vec3 Ot;
+};
 
 //------------------------------------------------------------------------------
 // Uninitialized memory for `bytes`, released with std::free. Blocks of several megabytes
@@ -383,17 +390,19 @@ public:
 private:
   LargeArray<Index> Canonical;       // point -> welded representative point
   std::vector<std::uint8_t> Flags;   // per triangle
-  LargeArray<glm::vec3> Os;          // per triangle: unit tangent direction (sign folded in)
-  LargeArray<glm::vec3> Ot;          // per triangle: unit bitangent direction
+  bool Welded = false;               // some point's representative is another point
+  LargeArray<Directions> Frames;     // per triangle
   LargeArray<Index> FanOffsets;      // per representative point, into FanCorners
   LargeArray<Index> FanCorners;      // corner ids (3 * triangle + corner), by triangle
   bool AnyGroupWithAny = false;
   std::vector<std::uint8_t> HasAny;  // per vertex: its fan has a GroupWithAny triangle
   std::vector<Index> Assigned;       // per fan slot: group, for the HasAny fans
   vtkSMPThreadLocal<Scratch> Scratches;
+  static constexpr Index SimpleFanSize = 16; // the largest fan SimpleFan takes
 
   Index PointOf(vtkIdType corner) const { return static_cast<Index>(this->Connectivity[corner]); }
-  Index VertexOf(vtkIdType corner) const { return this->Canonical[this->PointOf(corner)]; }
+  Index Representative(Index point) const { return this->Welded ? this->Canonical[point] : point; }
+  Index VertexOf(vtkIdType corner) const { return this->Representative(this->PointOf(corner)); }
 
   // Welds points with identical position, normal and texture coordinate (as floats, so
   // -0 and +0 are the same and NaN is like nothing), with a concurrent hash table whose
@@ -440,53 +449,63 @@ private:
       }
       return h ^ (h >> 31);
     };
-    constexpr vtkIdType Ahead = 8; // hash ahead and prefetch the slot: the table is large
+    constexpr vtkIdType Batch = 16; // hash a batch and prefetch its slots first: the table is large
     vtkSMPThreadLocal<vtkIdType> nonFinite(0);
+    vtkSMPThreadLocal<vtkIdType> welded(0);
     vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       vtkIdType& bad = nonFinite.Local();
-      for (vtkIdType i = begin; i < end; ++i)
+      vtkIdType& merged = welded.Local();
+      for (vtkIdType first = begin; first < end; first += Batch)
       {
+        const vtkIdType size = std::min(Batch, end - first);
+        float keys[Batch][8];
+        std::uint64_t hashes[Batch];
+        bool finite[Batch];
+        for (vtkIdType b = 0; b < size; ++b)
+        {
+          bool infinite;
+          hashes[b] = hash(first + b, keys[b], finite[b], infinite);
+          bad += !finite[b] || infinite;
 #if defined(__GNUC__)
-        if (i + Ahead < end)
-        {
-          float ahead[8];
-          bool f, inf;
-          __builtin_prefetch(&table[hash(i + Ahead, ahead, f, inf) & mask]);
-        }
+          __builtin_prefetch(&table[hashes[b] & mask]);
 #endif
-        float k[8];
-        bool finite, infinite;
-        const std::uint64_t h = hash(i, k, finite, infinite);
-        bad += !finite || infinite;
-        this->Canonical[i] = static_cast<Index>(i);
-        if (!finite)
-        {
-          continue; // its own class
         }
-        const std::uint64_t tag = h >> 32;
-        const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
-        for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
+        for (vtkIdType b = 0; b < size; ++b)
         {
-          std::uint64_t current = table[slot].load(std::memory_order_acquire);
-          if (current == Empty && table[slot].compare_exchange_strong(current, mine))
+          const vtkIdType i = first + b;
+          const float* k = keys[b];
+          const std::uint64_t h = hashes[b];
+          this->Canonical[i] = static_cast<Index>(i);
+          if (!finite[b])
           {
-            break;
+            continue; // its own class
           }
-          // The slot is taken (perhaps just now): is it this point's class?
-          if ((current >> 32) == tag)
+          const std::uint64_t tag = h >> 32;
+          const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
+          for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
           {
-            const Index other = static_cast<Index>(current & 0xffffffffu);
-            float o[8];
-            key(other, o);
-            bool same = true;
-            for (int c = 0; c < 8; ++c)
+            std::uint64_t current = table[slot].load(std::memory_order_acquire);
+            if (current == Empty && table[slot].compare_exchange_strong(current, mine))
             {
-              same = same && o[c] == k[c];
-            }
-            if (same)
-            {
-              this->Canonical[i] = other;
               break;
+            }
+            // The slot is taken (perhaps just now): is it this point's class?
+            if ((current >> 32) == tag)
+            {
+              const Index other = static_cast<Index>(current & 0xffffffffu);
+              float o[8];
+              key(other, o);
+              bool same = true;
+              for (int c = 0; c < 8; ++c)
+              {
+                same = same && o[c] == k[c];
+              }
+              if (same)
+              {
+                this->Canonical[i] = other;
+                ++merged;
+                break;
+              }
             }
           }
         }
@@ -495,6 +514,10 @@ private:
     for (vtkIdType bad : nonFinite)
     {
       this->NonFinitePoints += bad;
+    }
+    for (vtkIdType merged : welded)
+    {
+      this->Welded = this->Welded || merged > 0;
     }
   }
 
@@ -509,8 +532,7 @@ private:
   void ClassifyTriangles()
   {
     this->Flags.resize(this->NumberOfTriangles);
-    this->Os = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
-    this->Ot = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
+    this->Frames = NewLargeArray<Directions>(this->NumberOfTriangles);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
@@ -530,8 +552,7 @@ private:
         }
         const TriangleTangent tangent = this->Tangent(t);
         this->Flags[t] = tangent.Flags;
-        this->Os[t] = tangent.Os;
-        this->Ot[t] = tangent.Ot;
+        this->Frames[t] = { tangent.Os, tangent.Ot };
         good += !(this->Flags[t] & GroupWithAny);
       }
     });
@@ -969,8 +990,8 @@ private:
     {
       Slot& slot = s.Slots[k];
       const bool good = !(slot.Flags & (Degenerate | GroupWithAny));
-      put(k, good ? this->Os[slot.Triangle] : glm::vec3(0.0f));
-      put(count + k, good ? this->Ot[slot.Triangle] : glm::vec3(0.0f));
+      put(k, good ? this->Frames[slot.Triangle].Os : glm::vec3(0.0f));
+      put(count + k, good ? this->Frames[slot.Triangle].Ot : glm::vec3(0.0f));
       const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
       put(2 * count + k,
         (slot.Flags & Degenerate) ? glm::vec3(0.0f)
@@ -984,9 +1005,20 @@ private:
     float* x = s.X.data();
     float* y = s.Y.data();
     float* z = s.Z.data();
+    ProjectOntoPlane(n, x, y, z, size);
+    for (Index k = 0; k < count; ++k)
+    {
+      s.Slots[k].Os = glm::vec3(x[k], y[k], z[k]);
+      s.Slots[k].Ot = glm::vec3(x[count + k], y[count + k], z[count + k]);
+    }
+  }
+
+  // Projects the vectors (x[i], y[i], z[i]) onto the plane of normal n and normalizes them
+  // (MikkTSpace's ProjectNormalized, without branches, in a loop the compiler vectorizes).
+  static void ProjectOntoPlane(const glm::vec3& n, float* x, float* y, float* z, Index size)
+  {
     for (Index i = 0; i < size; ++i)
     {
-      // ProjectNormalized, without branches.
       const float d = n.x * x[i] + n.y * y[i] + n.z * z[i];
       const float px = x[i] - d * n.x;
       const float py = y[i] - d * n.y;
@@ -996,11 +1028,6 @@ private:
       x[i] = notZero ? px * scale : px;
       y[i] = notZero ? py * scale : py;
       z[i] = notZero ? pz * scale : pz;
-    }
-    for (Index k = 0; k < count; ++k)
-    {
-      s.Slots[k].Os = glm::vec3(x[k], y[k], z[k]);
-      s.Slots[k].Ot = glm::vec3(x[count + k], y[count + k], z[count + k]);
     }
   }
 
@@ -1090,26 +1117,16 @@ private:
         }
         if (this->Derivatives && !(slot.Flags & (Degenerate | GroupWithAny)))
         {
-          this->AddDerivatives(slot, s.Classes[c]);
+          this->AddDerivatives(slot.Triangle, slot.Angle, s.Classes[c]);
         }
       }
       for (Index c = 0; c < static_cast<Index>(s.Classes.size()) && (c == 0 || this->Split); ++c)
       {
         PointClass& pc = s.Classes[c];
-        pc.Frame.w *= this->Handedness;
-        if (pc.Weight > 0)
-        {
-          pc.Du /= pc.Weight;
-          pc.Dv /= pc.Weight;
-        }
+        this->Finish(pc);
         if (c == 0)
         {
-          std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
-          if (this->Derivatives)
-          {
-            std::memcpy(this->Du + 3 * static_cast<vtkIdType>(p), &pc.Du[0], 3 * sizeof(float));
-            std::memcpy(this->Dv + 3 * static_cast<vtkIdType>(p), &pc.Dv[0], 3 * sizeof(float));
-          }
+          this->WritePoint(p, pc);
         }
         else
         {
@@ -1119,19 +1136,210 @@ private:
     }
   }
 
-  void AddDerivatives(const Slot& slot, PointClass& pc) const
+  void AddDerivatives(Index triangle, float angle, PointClass& pc) const
   {
-    const IdT* c = this->Connectivity + 3 * static_cast<vtkIdType>(slot.Triangle);
+    const IdT* c = this->Connectivity + 3 * static_cast<vtkIdType>(triangle);
     glm::vec3 du, dv;
     if (detailmapping::TriangleDerivatives(this->Points->Vec3(c[0]), this->Points->Vec3(c[1]),
           this->Points->Vec3(c[2]), this->TCoords->Vec2(c[0]), this->TCoords->Vec2(c[1]),
           this->TCoords->Vec2(c[2]), du, dv) &&
-      Finite(du) && Finite(dv) && std::isfinite(slot.Angle))
+      Finite(du) && Finite(dv) && std::isfinite(angle))
     {
-      pc.Du += slot.Angle * du;
-      pc.Dv += slot.Angle * dv;
-      pc.Weight += slot.Angle;
+      pc.Du += angle * du;
+      pc.Dv += angle * dv;
+      pc.Weight += angle;
     }
+  }
+
+  // A point class's final values: handedness applied, derivatives averaged.
+  void Finish(PointClass& pc) const
+  {
+    pc.Frame.w *= this->Handedness;
+    if (pc.Weight > 0)
+    {
+      pc.Du /= pc.Weight;
+      pc.Dv /= pc.Weight;
+    }
+  }
+
+  void WritePoint(Index p, const PointClass& pc) const
+  {
+    std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
+    if (this->Derivatives)
+    {
+      std::memcpy(this->Du + 3 * static_cast<vtkIdType>(p), &pc.Du[0], 3 * sizeof(float));
+      std::memcpy(this->Dv + 3 * static_cast<vtkIdType>(p), &pc.Dv[0], 3 * sizeof(float));
+    }
+  }
+
+  // The common case, in one pass over the fan of welded vertex v: all its corners belong to
+  // point v itself, to triangles of one handedness that have an area and a texture mapping,
+  // joined across their edges into one manifold fan (a cycle or a single chain), and no two
+  // tangents are nearly opposite. Then the fan is one group and one point class, and the
+  // frame is the angle-weighted average of its corners' tangents, as FanFrames would find.
+  // Returns false, having written nothing, for any other fan.
+  bool SimpleFan(Index v) const
+  {
+    const Index begin = this->FanOffsets[v];
+    const Index count = this->FanOffsets[v + 1] - begin;
+    if (count > SimpleFanSize)
+    {
+      return false;
+    }
+    Index triangles[SimpleFanSize];
+    Index nextPoint[SimpleFanSize];
+    Index prevPoint[SimpleFanSize];
+    Index nextVertex[SimpleFanSize];
+    Index prevVertex[SimpleFanSize];
+    std::uint8_t orientation = 0;
+    for (Index k = 0; k < count; ++k)
+    {
+      const Index c = this->FanCorners[begin + k];
+      const Index t = c / 3;
+      const int corner = c - 3 * t;
+      const IdT* ids = this->Connectivity + 3 * static_cast<vtkIdType>(t);
+      const std::uint8_t flags = this->Flags[t];
+      if (static_cast<Index>(ids[corner]) != v || (flags & (Degenerate | GroupWithAny)) ||
+        (k > 0 && (flags & OrientPreserving) != orientation))
+      {
+        return false;
+      }
+      orientation = flags & OrientPreserving;
+      triangles[k] = t;
+      nextPoint[k] = static_cast<Index>(ids[corner == 2 ? 0 : corner + 1]);
+      prevPoint[k] = static_cast<Index>(ids[corner == 0 ? 2 : corner - 1]);
+      nextVertex[k] = this->Representative(nextPoint[k]);
+      prevVertex[k] = this->Representative(prevPoint[k]);
+    }
+
+    // The slots across each corner's edges: left[k] across (v, next), right[k] across
+    // (prev, v); -1 where no slot is, -2 where several are (then the fan is not simple).
+    // The searches run over whole vectors of 4, the ends padded with ids that match nothing.
+    const Index padded = (count + 3) & ~3;
+    std::fill(nextVertex + count, nextVertex + padded, -2);
+    std::fill(prevVertex + count, prevVertex + padded, -1);
+    auto across = [padded](const Index* values, Index value) {
+      Index matches = 0;
+      Index at = 0;
+      for (Index b = 0; b < padded; ++b)
+      {
+        const Index hit = values[b] == value;
+        matches += hit;
+        at += hit * b;
+      }
+      return matches == 1 ? at : -1 - (matches > 1);
+    };
+    Index left[SimpleFanSize];
+    Index right[SimpleFanSize];
+    Index several = 0;
+    for (Index k = 0; k < count; ++k)
+    {
+      left[k] = across(prevVertex, nextVertex[k]);
+      right[k] = across(nextVertex, prevVertex[k]);
+      several += (left[k] == -2) | (right[k] == -2);
+    }
+    if (several)
+    {
+      return false;
+    }
+    // With one slot at most across each edge, left and right are one-to-one, so their walks
+    // from slot 0 end back there (a cycle) or at a border. The fan is one group when they
+    // reach all of it; each corner's edges are then nowhere else in the fan, so the reference
+    // pairs its triangles the same way.
+    Index reached = 1;
+    Index walk = left[0];
+    for (; walk > 0; walk = left[walk])
+    {
+      ++reached;
+    }
+    Index start = 0; // the chain's first slot (whose edge (prev, v) is a border), if any
+    for (; walk < 0 && right[start] >= 0; start = right[start])
+    {
+      ++reached;
+    }
+    if (reached != count)
+    {
+      return false;
+    }
+
+    // Tangents (at k), bitangents (count + k), edges after the corners (2 count + k) and
+    // the edge before the chain's start, projected onto the tangent plane.
+    float x[3 * SimpleFanSize + 1];
+    float y[3 * SimpleFanSize + 1];
+    float z[3 * SimpleFanSize + 1];
+    const glm::vec3 center = this->Points->Vec3(v);
+    auto put = [&](Index i, const glm::vec3& value) {
+      x[i] = value.x;
+      y[i] = value.y;
+      z[i] = value.z;
+    };
+    for (Index k = 0; k < count; ++k)
+    {
+      const Directions& frame = this->Frames[triangles[k]];
+      put(k, frame.Os);
+      put(count + k, frame.Ot);
+      put(2 * count + k, this->Points->Vec3(nextPoint[k]) - center);
+    }
+    const bool open = right[start] < 0;
+    if (open)
+    {
+      put(3 * count, this->Points->Vec3(prevPoint[start]) - center);
+    }
+    const glm::vec3 n = this->Normals->Vec3(v);
+    ProjectOntoPlane(n, x, y, z, 3 * count + open);
+
+    // No two tangents (nor bitangents) nearly opposite: all within 85 degrees of the first.
+    Index incompatible = 0;
+    for (Index k = 0; k < count; ++k)
+    {
+      const float dots = x[k] * x[0] + y[k] * y[0] + z[k] * z[0];
+      const Index b = count + k;
+      const float dott = x[b] * x[count] + y[b] * y[count] + z[b] * z[count];
+      incompatible += !(dots > 0.1f && dott > 0.1f);
+    }
+    if (incompatible)
+    {
+      return false; // FanFrames splits the group where tangents are opposite
+    }
+    // The corners' angles, between the edges before and after them, in vectorized loops.
+    float ex[SimpleFanSize];
+    float ey[SimpleFanSize];
+    float ez[SimpleFanSize];
+    for (Index k = 0; k < count; ++k)
+    {
+      const Index previous = right[k] >= 0 ? 2 * count + right[k] : 3 * count;
+      ex[k] = x[previous];
+      ey[k] = y[previous];
+      ez[k] = z[previous];
+    }
+    float angles[SimpleFanSize];
+    const float* nx = x + 2 * count;
+    const float* ny = y + 2 * count;
+    const float* nz = z + 2 * count;
+    for (Index k = 0; k < count; ++k)
+    {
+      angles[k] = Acos(std::min(std::max(ex[k] * nx[k] + ey[k] * ny[k] + ez[k] * nz[k], -1.0f), 1.0f));
+    }
+    glm::vec3 sum(0.0f);
+    PointClass pc{ glm::vec4(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
+    for (Index k = 0; k < count; ++k)
+    {
+      const glm::vec3 os(x[k], y[k], z[k]);
+      const float angle = angles[k];
+      if (std::isfinite(angle) && Finite(os))
+      {
+        sum = sum + angle * os;
+      }
+      if (this->Derivatives)
+      {
+        this->AddDerivatives(triangles[k], angle, pc);
+      }
+    }
+    const glm::vec3 frame = SafeNormalize(sum);
+    pc.Frame = glm::vec4(Finite(frame) ? frame : AnyTangent(n), orientation ? 1.0f : -1.0f);
+    this->Finish(pc);
+    this->WritePoint(v, pc);
+    return true;
   }
 
   void EvaluateFans()
@@ -1140,7 +1348,7 @@ private:
       Scratch& s = this->Scratches.Local();
       for (vtkIdType v = begin; v < end; ++v)
       {
-        if (this->FanOffsets[v] == this->FanOffsets[v + 1])
+        if (this->FanOffsets[v] == this->FanOffsets[v + 1] || this->SimpleFan(static_cast<Index>(v)))
         {
           continue;
         }
