@@ -1213,31 +1213,34 @@ private:
     }
 
     // The slots across each corner's edges: left[k] across (v, next), right[k] across
-    // (prev, v); -1 where no slot is, -2 where several are (then the fan is not simple).
+    // (prev, v), -1 where none is. The fan is not simple where several are.
     // The searches run over whole vectors of 4, the ends padded with ids that match nothing.
     const Index padded = (count + 3) & ~3;
-    std::fill(nextVertex + count, nextVertex + padded, -2);
     std::fill(prevVertex + count, prevVertex + padded, -1);
-    auto across = [padded](const Index* values, Index value) {
+    Index left[SimpleFanSize];
+    Index several = 0;
+    for (Index k = 0; k < count; ++k)
+    {
       Index matches = 0;
       Index at = 0;
       for (Index b = 0; b < padded; ++b)
       {
-        const Index hit = values[b] == value;
+        const Index hit = prevVertex[b] == nextVertex[k];
         matches += hit;
         at += hit * b;
       }
-      return matches == 1 ? at : -1 - (matches > 1);
-    };
-    Index left[SimpleFanSize];
-    Index right[SimpleFanSize];
-    Index several = 0;
+      left[k] = matches == 1 ? at : -1;
+      several += matches > 1;
+    }
+    Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1; borders (left -1) at 0
+    std::fill(rightOf, rightOf + count + 1, -1);
     for (Index k = 0; k < count; ++k)
     {
-      left[k] = across(prevVertex, nextVertex[k]);
-      right[k] = across(nextVertex, prevVertex[k]);
-      several += (left[k] == -2) | (right[k] == -2);
+      Index& r = rightOf[left[k] + 1];
+      several += left[k] >= 0 && r >= 0;
+      r = k;
     }
+    const Index* right = rightOf + 1;
     if (several)
     {
       return false;
@@ -1262,40 +1265,57 @@ private:
       return false;
     }
 
-    // Tangents (at k), bitangents (count + k), edges after the corners (2 count + k) and
-    // the edge before the chain's start, projected onto the tangent plane.
-    float x[3 * SimpleFanSize + 1];
-    float y[3 * SimpleFanSize + 1];
-    float z[3 * SimpleFanSize + 1];
+    // Tangents (at k), edges after the corners (count + k) and the edge before the chain's
+    // start, projected onto the tangent plane; bitangents projected but not normalized.
+    float x[2 * SimpleFanSize + 1];
+    float y[2 * SimpleFanSize + 1];
+    float z[2 * SimpleFanSize + 1];
+    float bx[SimpleFanSize];
+    float by[SimpleFanSize];
+    float bz[SimpleFanSize];
     const glm::vec3 center = this->Points->Vec3(v);
-    auto put = [&](Index i, const glm::vec3& value) {
-      x[i] = value.x;
-      y[i] = value.y;
-      z[i] = value.z;
-    };
     for (Index k = 0; k < count; ++k)
     {
       const Directions& frame = this->Frames[triangles[k]];
-      put(k, frame.Os);
-      put(count + k, frame.Ot);
-      put(2 * count + k, this->Points->Vec3(nextPoint[k]) - center);
+      const glm::vec3 edge = this->Points->Vec3(nextPoint[k]) - center;
+      x[k] = frame.Os.x;
+      y[k] = frame.Os.y;
+      z[k] = frame.Os.z;
+      x[count + k] = edge.x;
+      y[count + k] = edge.y;
+      z[count + k] = edge.z;
+      bx[k] = frame.Ot.x;
+      by[k] = frame.Ot.y;
+      bz[k] = frame.Ot.z;
     }
     const bool open = right[start] < 0;
     if (open)
     {
-      put(3 * count, this->Points->Vec3(prevPoint[start]) - center);
+      const glm::vec3 edge = this->Points->Vec3(prevPoint[start]) - center;
+      x[2 * count] = edge.x;
+      y[2 * count] = edge.y;
+      z[2 * count] = edge.z;
     }
     const glm::vec3 n = this->Normals->Vec3(v);
-    ProjectOntoPlane(n, x, y, z, 3 * count + open);
+    ProjectOntoPlane(n, x, y, z, 2 * count + open);
+    for (Index k = 0; k < count; ++k)
+    {
+      const float d = n.x * bx[k] + n.y * by[k] + n.z * bz[k];
+      bx[k] -= d * n.x;
+      by[k] -= d * n.y;
+      bz[k] -= d * n.z;
+    }
 
-    // No two tangents (nor bitangents) nearly opposite: all within 85 degrees of the first.
+    // No two tangents (nor bitangents) nearly opposite: all within 84 degrees of the first
+    // (cos > 0.1, for the bitangents without normalizing them).
     Index incompatible = 0;
+    const float bb0 = bx[0] * bx[0] + by[0] * by[0] + bz[0] * bz[0];
     for (Index k = 0; k < count; ++k)
     {
       const float dots = x[k] * x[0] + y[k] * y[0] + z[k] * z[0];
-      const Index b = count + k;
-      const float dott = x[b] * x[count] + y[b] * y[count] + z[b] * z[count];
-      incompatible += !(dots > 0.1f && dott > 0.1f);
+      const float dotb = bx[k] * bx[0] + by[k] * by[0] + bz[k] * bz[0];
+      const float bb = bx[k] * bx[k] + by[k] * by[k] + bz[k] * bz[k];
+      incompatible += !(dots > 0.1f && dotb > 0 && dotb * dotb > 0.01f * bb * bb0);
     }
     if (incompatible)
     {
@@ -1307,15 +1327,15 @@ private:
     float ez[SimpleFanSize];
     for (Index k = 0; k < count; ++k)
     {
-      const Index previous = right[k] >= 0 ? 2 * count + right[k] : 3 * count;
+      const Index previous = right[k] >= 0 ? count + right[k] : 2 * count;
       ex[k] = x[previous];
       ey[k] = y[previous];
       ez[k] = z[previous];
     }
     float angles[SimpleFanSize];
-    const float* nx = x + 2 * count;
-    const float* ny = y + 2 * count;
-    const float* nz = z + 2 * count;
+    const float* nx = x + count;
+    const float* ny = y + count;
+    const float* nz = z + count;
     for (Index k = 0; k < count; ++k)
     {
       angles[k] = Acos(std::min(std::max(ex[k] * nx[k] + ey[k] * ny[k] + ez[k] * nz[k], -1.0f), 1.0f));
