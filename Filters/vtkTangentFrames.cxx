@@ -318,6 +318,46 @@ struct SplitCorner
   Index Class;
 };
 
+// Simple fans (see MikkTSpace::AddSimpleFan) of several vertices, finished together so
+// that their arithmetic runs in vectorized loops over all their corners and the vertices'
+// independent work overlaps.
+constexpr Index SimpleFanSize = 16; // the largest fan that may be simple
+struct FanBatch
+{
+  static constexpr Index Vertices = 16;
+  static constexpr Index Corners = Vertices * SimpleFanSize;
+  static constexpr Index Edges = Corners + Vertices; // each corner's next edge, then borders'
+  Index Size = 0;                                    // vertices in the batch
+  Index CornerCount = 0;
+  // Per vertex.
+  Index Vertex[Vertices];
+  Index First[Vertices]; // its first corner in the batch
+  Index Count[Vertices];
+  float W[Vertices];     // the frame's w, before FlipHandedness
+  glm::vec3 Normal[Vertices];
+  float SX[Vertices];    // the angle-weighted sum of tangents, then the frame
+  float SY[Vertices];
+  float SZ[Vertices];
+  // Per corner: its triangle, the edge before it, its tangent and bitangent, with its
+  // vertex's normal; per edge: the edge, with the normal.
+  Index Triangle[Corners];
+  Index Previous[Corners];
+  float TX[Corners], TY[Corners], TZ[Corners];
+  float BX[Corners], BY[Corners], BZ[Corners];
+  float EX[Edges], EY[Edges], EZ[Edges];
+  float NX[Edges], NY[Edges], NZ[Edges];
+  float PX[Corners], PY[Corners], PZ[Corners]; // the edge before each corner
+  float Angle[Corners];
+
+  // Sets vector i of the set (x, y, z).
+  static void Put(float* x, float* y, float* z, Index i, const glm::vec3& value)
+  {
+    x[i] = value.x;
+    y[i] = value.y;
+    z[i] = value.z;
+  }
+};
+
 struct Scratch
 {
   std::vector<Slot> Slots;
@@ -325,6 +365,10 @@ struct Scratch
   std::vector<float> X; // vectors projected onto the tangent plane (ProjectFan)
   std::vector<float> Y;
   std::vector<float> Z;
+  std::vector<float> NX; // the normal, for each of them
+  std::vector<float> NY;
+  std::vector<float> NZ;
+  FanBatch Batch;
   std::vector<Index> SubMembers;
   std::vector<std::vector<Index>> SubGroups;
   std::vector<glm::vec3> SubFrames;
@@ -398,7 +442,6 @@ private:
   std::vector<std::uint8_t> HasAny;  // per vertex: its fan has a GroupWithAny triangle
   std::vector<Index> Assigned;       // per fan slot: group, for the HasAny fans
   vtkSMPThreadLocal<Scratch> Scratches;
-  static constexpr Index SimpleFanSize = 16; // the largest fan SimpleFan takes
 
   Index PointOf(vtkIdType corner) const { return static_cast<Index>(this->Connectivity[corner]); }
   Index Representative(Index point) const { return this->Welded ? this->Canonical[point] : point; }
@@ -1002,10 +1045,13 @@ private:
         put(extra++, this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3)) - center);
       }
     }
+    s.NX.assign(size, n.x);
+    s.NY.assign(size, n.y);
+    s.NZ.assign(size, n.z);
     float* x = s.X.data();
     float* y = s.Y.data();
     float* z = s.Z.data();
-    ProjectOntoPlane(n, x, y, z, size);
+    ProjectOntoPlane(s.NX.data(), s.NY.data(), s.NZ.data(), x, y, z, size);
     for (Index k = 0; k < count; ++k)
     {
       s.Slots[k].Os = glm::vec3(x[k], y[k], z[k]);
@@ -1013,16 +1059,18 @@ private:
     }
   }
 
-  // Projects the vectors (x[i], y[i], z[i]) onto the plane of normal n and normalizes them
-  // (MikkTSpace's ProjectNormalized, without branches, in a loop the compiler vectorizes).
-  static void ProjectOntoPlane(const glm::vec3& n, float* x, float* y, float* z, Index size)
+  // Projects the vectors (x[i], y[i], z[i]) onto the planes of normals (nx[i], ny[i], nz[i])
+  // and normalizes them (MikkTSpace's ProjectNormalized, without branches, in a loop the
+  // compiler vectorizes).
+  static void ProjectOntoPlane(const float* nx, const float* ny, const float* nz, float* x, float* y,
+    float* z, Index size)
   {
     for (Index i = 0; i < size; ++i)
     {
-      const float d = n.x * x[i] + n.y * y[i] + n.z * z[i];
-      const float px = x[i] - d * n.x;
-      const float py = y[i] - d * n.y;
-      const float pz = z[i] - d * n.z;
+      const float d = nx[i] * x[i] + ny[i] * y[i] + nz[i] * z[i];
+      const float px = x[i] - d * nx[i];
+      const float py = y[i] - d * ny[i];
+      const float pz = z[i] - d * nz[i];
       const bool notZero = NotZero(px) | NotZero(py) | NotZero(pz);
       const float scale = 1.0f / std::sqrt(px * px + py * py + pz * pz);
       x[i] = notZero ? px * scale : px;
@@ -1172,13 +1220,14 @@ private:
     }
   }
 
-  // The common case, in one pass over the fan of welded vertex v: all its corners belong to
+  // The common case: the fan of welded vertex v is simple when all its corners belong to
   // point v itself, to triangles of one handedness that have an area and a texture mapping,
   // joined across their edges into one manifold fan (a cycle or a single chain), and no two
   // tangents are nearly opposite. Then the fan is one group and one point class, and the
   // frame is the angle-weighted average of its corners' tangents, as FanFrames would find.
-  // Returns false, having written nothing, for any other fan.
-  bool SimpleFan(Index v) const
+  // Adds the fan to the batch if it may be simple (FinishBatch checks the tangents); returns
+  // false, having added nothing, otherwise.
+  bool AddSimpleFan(Index v, FanBatch& batch) const
   {
     const Index begin = this->FanOffsets[v];
     const Index count = this->FanOffsets[v + 1] - begin;
@@ -1265,101 +1314,134 @@ private:
       return false;
     }
 
-    // Tangents (at k), edges after the corners (count + k) and the edge before the chain's
-    // start, projected onto the tangent plane; bitangents projected but not normalized.
-    float x[2 * SimpleFanSize + 1];
-    float y[2 * SimpleFanSize + 1];
-    float z[2 * SimpleFanSize + 1];
-    float bx[SimpleFanSize];
-    float by[SimpleFanSize];
-    float bz[SimpleFanSize];
+    // The corners' tangents, bitangents and edges after them, the edge before the chain's
+    // start (zero for a cycle), and the normal for each.
+    const Index first = batch.CornerCount;
+    const Index border = FanBatch::Corners + batch.Size;
     const glm::vec3 center = this->Points->Vec3(v);
+    const glm::vec3 n = this->Normals->Vec3(v);
     for (Index k = 0; k < count; ++k)
     {
+      const Index i = first + k;
       const Directions& frame = this->Frames[triangles[k]];
       const glm::vec3 edge = this->Points->Vec3(nextPoint[k]) - center;
-      x[k] = frame.Os.x;
-      y[k] = frame.Os.y;
-      z[k] = frame.Os.z;
-      x[count + k] = edge.x;
-      y[count + k] = edge.y;
-      z[count + k] = edge.z;
-      bx[k] = frame.Ot.x;
-      by[k] = frame.Ot.y;
-      bz[k] = frame.Ot.z;
+      batch.Triangle[i] = triangles[k];
+      batch.Previous[i] = right[k] >= 0 ? first + right[k] : border;
+      FanBatch::Put(batch.TX, batch.TY, batch.TZ, i, frame.Os);
+      FanBatch::Put(batch.BX, batch.BY, batch.BZ, i, frame.Ot);
+      FanBatch::Put(batch.EX, batch.EY, batch.EZ, i, edge);
+      FanBatch::Put(batch.NX, batch.NY, batch.NZ, i, n);
     }
-    const bool open = right[start] < 0;
-    if (open)
+    FanBatch::Put(batch.EX, batch.EY, batch.EZ, border,
+      right[start] < 0 ? this->Points->Vec3(prevPoint[start]) - center : glm::vec3(0.0f));
+    FanBatch::Put(batch.NX, batch.NY, batch.NZ, border, n);
+    batch.Vertex[batch.Size] = v;
+    batch.First[batch.Size] = first;
+    batch.Count[batch.Size] = count;
+    batch.W[batch.Size] = orientation ? 1.0f : -1.0f;
+    batch.Normal[batch.Size] = n;
+    ++batch.Size;
+    batch.CornerCount += count;
+    return true;
+  }
+
+  // Computes and writes the frames of the batch's fans, and empties it. Fans whose
+  // tangents turn out nearly opposite go to FanFrames.
+  void FinishBatch(FanBatch& b, Scratch& s) const
+  {
+    const Index corners = b.CornerCount;
+    // Tangents and edges projected onto the tangent planes, bitangents too but not
+    // normalized.
+    ProjectOntoPlane(b.NX, b.NY, b.NZ, b.TX, b.TY, b.TZ, corners);
+    ProjectOntoPlane(b.NX, b.NY, b.NZ, b.EX, b.EY, b.EZ, corners);
+    ProjectOntoPlane(b.NX + FanBatch::Corners, b.NY + FanBatch::Corners, b.NZ + FanBatch::Corners,
+      b.EX + FanBatch::Corners, b.EY + FanBatch::Corners, b.EZ + FanBatch::Corners, b.Size);
+    for (Index i = 0; i < corners; ++i)
     {
-      const glm::vec3 edge = this->Points->Vec3(prevPoint[start]) - center;
-      x[2 * count] = edge.x;
-      y[2 * count] = edge.y;
-      z[2 * count] = edge.z;
+      const float d = b.NX[i] * b.BX[i] + b.NY[i] * b.BY[i] + b.NZ[i] * b.BZ[i];
+      b.BX[i] -= d * b.NX[i];
+      b.BY[i] -= d * b.NY[i];
+      b.BZ[i] -= d * b.NZ[i];
     }
-    const glm::vec3 n = this->Normals->Vec3(v);
-    ProjectOntoPlane(n, x, y, z, 2 * count + open);
-    for (Index k = 0; k < count; ++k)
+    // The corners' angles, between the edges before and after them.
+    for (Index i = 0; i < corners; ++i)
     {
-      const float d = n.x * bx[k] + n.y * by[k] + n.z * bz[k];
-      bx[k] -= d * n.x;
-      by[k] -= d * n.y;
-      bz[k] -= d * n.z;
+      b.PX[i] = b.EX[b.Previous[i]];
+      b.PY[i] = b.EY[b.Previous[i]];
+      b.PZ[i] = b.EZ[b.Previous[i]];
+    }
+    for (Index i = 0; i < corners; ++i)
+    {
+      const float d = b.PX[i] * b.EX[i] + b.PY[i] * b.EY[i] + b.PZ[i] * b.EZ[i];
+      b.Angle[i] = Acos(std::min(std::max(d, -1.0f), 1.0f));
     }
 
-    // No two tangents (nor bitangents) nearly opposite: all within 84 degrees of the first
-    // (cos > 0.1, for the bitangents without normalizing them).
-    Index incompatible = 0;
-    const float bb0 = bx[0] * bx[0] + by[0] * by[0] + bz[0] * bz[0];
-    for (Index k = 0; k < count; ++k)
+    // Per fan: no two tangents (nor bitangents) nearly opposite, all within 84 degrees of
+    // the first (cos > 0.1, for the bitangents without normalizing them); then the
+    // angle-weighted sum of the tangents (derivatives too).
+    std::uint32_t simple = 0;
+    PointClass classes[FanBatch::Vertices];
+    for (Index f = 0; f < b.Size; ++f)
     {
-      const float dots = x[k] * x[0] + y[k] * y[0] + z[k] * z[0];
-      const float dotb = bx[k] * bx[0] + by[k] * by[0] + bz[k] * bz[0];
-      const float bb = bx[k] * bx[k] + by[k] * by[k] + bz[k] * bz[k];
-      incompatible += !(dots > 0.1f && dotb > 0 && dotb * dotb > 0.01f * bb * bb0);
-    }
-    if (incompatible)
-    {
-      return false; // FanFrames splits the group where tangents are opposite
-    }
-    // The corners' angles, between the edges before and after them, in vectorized loops.
-    float ex[SimpleFanSize];
-    float ey[SimpleFanSize];
-    float ez[SimpleFanSize];
-    for (Index k = 0; k < count; ++k)
-    {
-      const Index previous = right[k] >= 0 ? count + right[k] : 2 * count;
-      ex[k] = x[previous];
-      ey[k] = y[previous];
-      ez[k] = z[previous];
-    }
-    float angles[SimpleFanSize];
-    const float* nx = x + count;
-    const float* ny = y + count;
-    const float* nz = z + count;
-    for (Index k = 0; k < count; ++k)
-    {
-      angles[k] = Acos(std::min(std::max(ex[k] * nx[k] + ey[k] * ny[k] + ez[k] * nz[k], -1.0f), 1.0f));
-    }
-    glm::vec3 sum(0.0f);
-    PointClass pc{ glm::vec4(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
-    for (Index k = 0; k < count; ++k)
-    {
-      const glm::vec3 os(x[k], y[k], z[k]);
-      const float angle = angles[k];
-      if (std::isfinite(angle) && Finite(os))
+      const Index first = b.First[f];
+      const Index last = first + b.Count[f];
+      const float bb0 = b.BX[first] * b.BX[first] + b.BY[first] * b.BY[first] + b.BZ[first] * b.BZ[first];
+      Index incompatible = 0;
+      for (Index i = first; i < last; ++i)
       {
-        sum = sum + angle * os;
+        const float dots = b.TX[i] * b.TX[first] + b.TY[i] * b.TY[first] + b.TZ[i] * b.TZ[first];
+        const float dotb = b.BX[i] * b.BX[first] + b.BY[i] * b.BY[first] + b.BZ[i] * b.BZ[first];
+        const float bb = b.BX[i] * b.BX[i] + b.BY[i] * b.BY[i] + b.BZ[i] * b.BZ[i];
+        incompatible += !(dots > 0.1f && dotb > 0 && dotb * dotb > 0.01f * bb * bb0);
       }
-      if (this->Derivatives)
+      simple |= std::uint32_t(incompatible == 0) << f;
+      glm::vec3 sum(0.0f);
+      PointClass& pc = classes[f];
+      pc = { glm::vec4(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
+      for (Index i = first; i < last; ++i)
       {
-        this->AddDerivatives(triangles[k], angle, pc);
+        const glm::vec3 os(b.TX[i], b.TY[i], b.TZ[i]);
+        if (std::isfinite(b.Angle[i]) && Finite(os))
+        {
+          sum = sum + b.Angle[i] * os;
+        }
+        if (this->Derivatives)
+        {
+          this->AddDerivatives(b.Triangle[i], b.Angle[i], pc);
+        }
       }
+      b.SX[f] = sum.x;
+      b.SY[f] = sum.y;
+      b.SZ[f] = sum.z;
     }
-    const glm::vec3 frame = SafeNormalize(sum);
-    pc.Frame = glm::vec4(Finite(frame) ? frame : AnyTangent(n), orientation ? 1.0f : -1.0f);
-    this->Finish(pc);
-    this->WritePoint(v, pc);
-    return true;
+    // The frames: the sums normalized (SafeNormalize, without branches).
+    for (Index f = 0; f < b.Size; ++f)
+    {
+      const float x = b.SX[f];
+      const float y = b.SY[f];
+      const float z = b.SZ[f];
+      const bool notZero = NotZero(x) | NotZero(y) | NotZero(z);
+      const float scale = 1.0f / std::sqrt(x * x + y * y + z * z);
+      b.SX[f] = notZero ? x * scale : x;
+      b.SY[f] = notZero ? y * scale : y;
+      b.SZ[f] = notZero ? z * scale : z;
+    }
+    for (Index f = 0; f < b.Size; ++f)
+    {
+      if (!(simple & (std::uint32_t(1) << f)))
+      {
+        this->FanFrames(b.Vertex[f], s);
+        this->WriteFan(s);
+        continue;
+      }
+      PointClass& pc = classes[f];
+      const glm::vec3 frame(b.SX[f], b.SY[f], b.SZ[f]);
+      pc.Frame = glm::vec4(Finite(frame) ? frame : AnyTangent(b.Normal[f]), b.W[f]);
+      this->Finish(pc);
+      this->WritePoint(b.Vertex[f], pc);
+    }
+    b.Size = 0;
+    b.CornerCount = 0;
   }
 
   void EvaluateFans()
@@ -1368,13 +1450,21 @@ private:
       Scratch& s = this->Scratches.Local();
       for (vtkIdType v = begin; v < end; ++v)
       {
-        if (this->FanOffsets[v] == this->FanOffsets[v + 1] || this->SimpleFan(static_cast<Index>(v)))
+        if (this->FanOffsets[v] == this->FanOffsets[v + 1])
         {
           continue;
         }
-        this->FanFrames(static_cast<Index>(v), s);
-        this->WriteFan(s);
+        if (!this->AddSimpleFan(static_cast<Index>(v), s.Batch))
+        {
+          this->FanFrames(static_cast<Index>(v), s);
+          this->WriteFan(s);
+        }
+        else if (s.Batch.Size == FanBatch::Vertices)
+        {
+          this->FinishBatch(s.Batch, s);
+        }
       }
+      this->FinishBatch(s.Batch, s);
     });
     for (Scratch& s : this->Scratches)
     {
