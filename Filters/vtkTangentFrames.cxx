@@ -57,11 +57,6 @@ bool NotZero(float x)
   return std::fabs(x) > std::numeric_limits<float>::min();
 }
 
-bool Equal(const glm::vec3& a, const glm::vec3& b)
-{
-  return a.x == b.x && a.y == b.y && a.z == b.z;
-}
-
 float Dot(const glm::vec3& a, const glm::vec3& b)
 {
   return a.x * b.x + a.y * b.y + a.z * b.z;
@@ -119,53 +114,64 @@ glm::vec3 AnyTangent(const glm::vec3& n)
   return glm::normalize(axis - Dot(axis, unit) * unit);
 }
 
-// The per-triangle part of MikkTSpace: the unit tangent and bitangent directions (sign
-// folded in), the flags for handedness and for a missing texture mapping.
-struct TriangleTangent
+// The per-triangle part of MikkTSpace, for a batch of triangles at once in vectorized
+// loops: the unit tangent and bitangent directions (sign folded in), the flags for
+// handedness, for a missing texture mapping and for two corners at the same position.
+struct TriangleBatch
 {
-  glm::vec3 Os{ 0.0f };
-  glm::vec3 Ot{ 0.0f };
-  std::uint8_t Flags = GroupWithAny;
+  static constexpr Index Triangles = 32;
+  // Input: the corners' positions and texture coordinates.
+  float X[3][Triangles], Y[3][Triangles], Z[3][Triangles];
+  float U[3][Triangles], V[3][Triangles];
+  // Output.
+  float OsX[Triangles], OsY[Triangles], OsZ[Triangles];
+  float OtX[Triangles], OtY[Triangles], OtZ[Triangles];
+  std::int32_t Flags[Triangles];
+
+  void Compute(Index size)
+  {
+    for (Index i = 0; i < size; ++i)
+    {
+      const float t21x = U[1][i] - U[0][i];
+      const float t21y = V[1][i] - V[0][i];
+      const float t31x = U[2][i] - U[0][i];
+      const float t31y = V[2][i] - V[0][i];
+      const float d1x = X[1][i] - X[0][i];
+      const float d1y = Y[1][i] - Y[0][i];
+      const float d1z = Z[1][i] - Z[0][i];
+      const float d2x = X[2][i] - X[0][i];
+      const float d2y = Y[2][i] - Y[0][i];
+      const float d2z = Z[2][i] - Z[0][i];
+      const float osx = t31y * d1x - t21y * d2x;
+      const float osy = t31y * d1y - t21y * d2y;
+      const float osz = t31y * d1z - t21y * d2z;
+      const float otx = -t31x * d1x + t21x * d2x;
+      const float oty = -t31x * d1y + t21x * d2y;
+      const float otz = -t31x * d1z + t21x * d2z;
+      const float signedArea = t21x * t31y - t21y * t31x;
+      const bool orientPreserving = signedArea > 0;
+      const bool hasArea = NotZero(signedArea);
+      const float absArea = std::fabs(signedArea);
+      const float lengthOs = std::sqrt(osx * osx + osy * osy + osz * osz);
+      const float lengthOt = std::sqrt(otx * otx + oty * oty + otz * otz);
+      const float sign = orientPreserving ? 1.0f : -1.0f;
+      const float scaleOs = hasArea & NotZero(lengthOs) ? sign / lengthOs : 0.0f;
+      const float scaleOt = hasArea & NotZero(lengthOt) ? sign / lengthOt : 0.0f;
+      OsX[i] = scaleOs * osx;
+      OsY[i] = scaleOs * osy;
+      OsZ[i] = scaleOs * osz;
+      OtX[i] = scaleOt * otx;
+      OtY[i] = scaleOt * oty;
+      OtZ[i] = scaleOt * otz;
+      const bool textured = hasArea & NotZero(lengthOs / absArea) & NotZero(lengthOt / absArea);
+      auto same = [&](int a, int b) { return (X[a][i] == X[b][i]) & (Y[a][i] == Y[b][i]) & (Z[a][i] == Z[b][i]); };
+      const bool degenerate = same(0, 1) | same(0, 2) | same(1, 2);
+      Flags[i] = degenerate ? Degenerate : (orientPreserving ? OrientPreserving : 0) | (textured ? 0 : GroupWithAny);
+    }
+  }
 };
 
-TriangleTangent ComputeTriangleTangent(const glm::vec3& v1, const glm::vec3& v2,
-  const glm::vec3& v3, const glm::vec2& t1, const glm::vec2& t2, const glm::vec2& t3)
-{
-  TriangleTangent r;
-  const glm::vec2 t21 = t2 - t1;
-  const glm::vec2 t31 = t3 - t1;
-  const glm::vec3 d1 = v2 - v1;
-  const glm::vec3 d2 = v3 - v1;
-  const glm::vec3 os = t31.y * d1 - t21.y * d2;
-  const glm::vec3 ot = -t31.x * d1 + t21.x * d2;
-  const float signedArea = t21.x * t31.y - t21.y * t31.x;
-  if (signedArea > 0)
-  {
-    r.Flags |= OrientPreserving;
-  }
-  if (NotZero(signedArea))
-  {
-    const float absArea = std::fabs(signedArea);
-    const float lengthOs = std::sqrt(Dot(os, os));
-    const float lengthOt = std::sqrt(Dot(ot, ot));
-    const float s = (r.Flags & OrientPreserving) ? 1.0f : -1.0f;
-    if (NotZero(lengthOs))
-    {
-      r.Os = (s / lengthOs) * os;
-    }
-    if (NotZero(lengthOt))
-    {
-      r.Ot = (s / lengthOt) * ot;
-    }
-    if (NotZero(lengthOs / absArea) && NotZero(lengthOt / absArea))
-    {
-      r.Flags &= static_cast<std::uint8_t>(~GroupWithAny);
-    }
-  }
-  return r;
-}
-
-// A triangle's unit tangent and bitangent directions (TriangleTangent's Os and Ot).
+// A triangle's unit tangent and bitangent directions.
 struct Directions
 {
   glm::vec3 Os;
@@ -564,14 +570,6 @@ private:
     }
   }
 
-  TriangleTangent Tangent(vtkIdType t) const
-  {
-    const IdT* c = this->Connectivity + 3 * t;
-    return ComputeTriangleTangent(this->Points->Vec3(c[0]), this->Points->Vec3(c[1]),
-      this->Points->Vec3(c[2]), this->TCoords->Vec2(c[0]), this->TCoords->Vec2(c[1]),
-      this->TCoords->Vec2(c[2]));
-  }
-
   void ClassifyTriangles()
   {
     this->Flags.resize(this->NumberOfTriangles);
@@ -581,22 +579,34 @@ private:
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
       vtkIdType& good = textured.Local();
       vtkIdType& bad = degenerate.Local();
-      for (vtkIdType t = begin; t < end; ++t)
+      TriangleBatch batch;
+      for (vtkIdType first = begin; first < end; first += TriangleBatch::Triangles)
       {
-        const IdT* c = this->Connectivity + 3 * t;
-        const glm::vec3 p0 = this->Points->Vec3(c[0]);
-        const glm::vec3 p1 = this->Points->Vec3(c[1]);
-        const glm::vec3 p2 = this->Points->Vec3(c[2]);
-        if (Equal(p0, p1) || Equal(p0, p2) || Equal(p1, p2))
+        const Index size = static_cast<Index>(std::min<vtkIdType>(TriangleBatch::Triangles, end - first));
+        for (Index i = 0; i < size; ++i)
         {
-          this->Flags[t] = Degenerate;
-          ++bad;
-          continue;
+          const IdT* c = this->Connectivity + 3 * (first + i);
+          for (int k = 0; k < 3; ++k)
+          {
+            const float* p = this->Points->Pointer(c[k]);
+            const float* uv = this->TCoords->Pointer(c[k]);
+            batch.X[k][i] = p[0];
+            batch.Y[k][i] = p[1];
+            batch.Z[k][i] = p[2];
+            batch.U[k][i] = uv[0];
+            batch.V[k][i] = uv[1];
+          }
         }
-        const TriangleTangent tangent = this->Tangent(t);
-        this->Flags[t] = tangent.Flags;
-        this->Frames[t] = { tangent.Os, tangent.Ot };
-        good += !(this->Flags[t] & GroupWithAny);
+        batch.Compute(size);
+        for (Index i = 0; i < size; ++i)
+        {
+          const std::uint8_t flags = static_cast<std::uint8_t>(batch.Flags[i]);
+          this->Flags[first + i] = flags;
+          this->Frames[first + i] = { glm::vec3(batch.OsX[i], batch.OsY[i], batch.OsZ[i]),
+            glm::vec3(batch.OtX[i], batch.OtY[i], batch.OtZ[i]) };
+          bad += flags == Degenerate;
+          good += !(flags & (Degenerate | GroupWithAny));
+        }
       }
     });
     vtkIdType degenerateTriangles = 0;
