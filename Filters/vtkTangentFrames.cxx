@@ -1,6 +1,7 @@
 #include "vtkTangentFrames.h"
 
 #include "DetailMappingTangentSpace.h"
+#include "DetailMappingVectorized.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -128,7 +129,7 @@ struct TriangleBatch
   float OtX[Triangles], OtY[Triangles], OtZ[Triangles];
   std::int32_t Flags[Triangles];
 
-  void Compute(Index size)
+  DETAILMAPPING_VECTORIZED void Compute(Index size)
   {
     for (Index i = 0; i < size; ++i)
     {
@@ -1072,7 +1073,7 @@ private:
   // Projects the vectors (x[i], y[i], z[i]) onto the planes of normals (nx[i], ny[i], nz[i])
   // and normalizes them (MikkTSpace's ProjectNormalized, without branches, in a loop the
   // compiler vectorizes).
-  static void ProjectOntoPlane(const float* nx, const float* ny, const float* nz, float* x, float* y,
+  DETAILMAPPING_VECTORIZED_INLINE static void ProjectOntoPlane(const float* nx, const float* ny, const float* nz, float* x, float* y,
     float* z, Index size)
   {
     for (Index i = 0; i < size; ++i)
@@ -1357,7 +1358,7 @@ private:
 
   // Computes and writes the frames of the batch's fans, and empties it. Fans whose
   // tangents turn out nearly opposite go to FanFrames.
-  void FinishBatch(FanBatch& b, Scratch& s) const
+  DETAILMAPPING_VECTORIZED void FinishBatch(FanBatch& b, Scratch& s) const
   {
     const Index corners = b.CornerCount;
     // Tangents and edges projected onto the tangent planes, bitangents too but not

@@ -9,7 +9,8 @@ vtk_module_find_package(PACKAGE glm)
 # Header-only GLM helpers: used from C++, not wrapped.
 set(nowrap_headers
   DetailMappingHeightField.h
-  DetailMappingTangentSpace.h)
+  DetailMappingTangentSpace.h
+  DetailMappingVectorized.h)
 
 vtk_module_add_module(DetailMapping::Core
   CLASSES ${classes}

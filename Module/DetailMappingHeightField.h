@@ -19,19 +19,13 @@
 #ifndef DetailMappingHeightField_h
 #define DetailMappingHeightField_h
 
+#include "DetailMappingVectorized.h"
+
 #include <glm/glm.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <type_traits>
-
-// Marks a function whose loops are vectorized: on x86-64 Linux with GCC it is also
-// compiled for AVX2, picked at run time. Without FMA the results are the same.
-#if defined(__x86_64__) && defined(__linux__) && defined(__GNUC__) && !defined(__clang__)
-#define DETAILMAPPING_VECTORIZED __attribute__((target_clones("avx2", "default")))
-#else
-#define DETAILMAPPING_VECTORIZED
-#endif
 
 namespace detailmapping
 {
