@@ -1,6 +1,7 @@
 #include "vtkTangentFrames.h"
 
 #include "DetailMappingTangentSpace.h"
+#include "DetailMappingVectorized.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -57,11 +58,6 @@ bool NotZero(float x)
   return std::fabs(x) > std::numeric_limits<float>::min();
 }
 
-bool Equal(const glm::vec3& a, const glm::vec3& b)
-{
-  return a.x == b.x && a.y == b.y && a.z == b.z;
-}
-
 float Dot(const glm::vec3& a, const glm::vec3& b)
 {
   return a.x * b.x + a.y * b.y + a.z * b.z;
@@ -79,7 +75,7 @@ glm::vec3 SafeNormalize(const glm::vec3& v)
 // acos(x) for x in [-1, 1] (NaN stays NaN), within 5e-7 rad of the exact value (std::acos on
 // floats is within 2e-7): Abramowitz and Stegun's 4.4.46, in a fraction of std::acos's time.
 // The frames move by as little, far below what matching the reference asks.
-float Acos(float x)
+inline float Acos(float x)
 {
   const float a = std::fabs(x);
   float p = -0.0012624911f;
@@ -119,51 +115,69 @@ glm::vec3 AnyTangent(const glm::vec3& n)
   return glm::normalize(axis - Dot(axis, unit) * unit);
 }
 
-// The per-triangle part of MikkTSpace: the unit tangent and bitangent directions (sign
-// folded in), the flags for handedness and for a missing texture mapping.
-struct TriangleTangent
+// The per-triangle part of MikkTSpace, for a batch of triangles at once in vectorized
+// loops: the unit tangent and bitangent directions (sign folded in), the flags for
+// handedness, for a missing texture mapping and for two corners at the same position.
+struct TriangleBatch
 {
-  glm::vec3 Os{ 0.0f };
-  glm::vec3 Ot{ 0.0f };
-  std::uint8_t Flags = GroupWithAny;
+  static constexpr Index Triangles = 32;
+  // Input: the corners' positions and texture coordinates.
+  float X[3][Triangles], Y[3][Triangles], Z[3][Triangles];
+  float U[3][Triangles], V[3][Triangles];
+  // Output.
+  float OsX[Triangles], OsY[Triangles], OsZ[Triangles];
+  float OtX[Triangles], OtY[Triangles], OtZ[Triangles];
+  std::int32_t Flags[Triangles];
+
+  DETAILMAPPING_VECTORIZED void Compute(Index size)
+  {
+    for (Index i = 0; i < size; ++i)
+    {
+      const float t21x = U[1][i] - U[0][i];
+      const float t21y = V[1][i] - V[0][i];
+      const float t31x = U[2][i] - U[0][i];
+      const float t31y = V[2][i] - V[0][i];
+      const float d1x = X[1][i] - X[0][i];
+      const float d1y = Y[1][i] - Y[0][i];
+      const float d1z = Z[1][i] - Z[0][i];
+      const float d2x = X[2][i] - X[0][i];
+      const float d2y = Y[2][i] - Y[0][i];
+      const float d2z = Z[2][i] - Z[0][i];
+      const float osx = t31y * d1x - t21y * d2x;
+      const float osy = t31y * d1y - t21y * d2y;
+      const float osz = t31y * d1z - t21y * d2z;
+      const float otx = -t31x * d1x + t21x * d2x;
+      const float oty = -t31x * d1y + t21x * d2y;
+      const float otz = -t31x * d1z + t21x * d2z;
+      const float signedArea = t21x * t31y - t21y * t31x;
+      const bool orientPreserving = signedArea > 0;
+      const bool hasArea = NotZero(signedArea);
+      const float absArea = std::fabs(signedArea);
+      const float lengthOs = std::sqrt(osx * osx + osy * osy + osz * osz);
+      const float lengthOt = std::sqrt(otx * otx + oty * oty + otz * otz);
+      const float sign = orientPreserving ? 1.0f : -1.0f;
+      const float scaleOs = hasArea & NotZero(lengthOs) ? sign / lengthOs : 0.0f;
+      const float scaleOt = hasArea & NotZero(lengthOt) ? sign / lengthOt : 0.0f;
+      OsX[i] = scaleOs * osx;
+      OsY[i] = scaleOs * osy;
+      OsZ[i] = scaleOs * osz;
+      OtX[i] = scaleOt * otx;
+      OtY[i] = scaleOt * oty;
+      OtZ[i] = scaleOt * otz;
+      const bool textured = hasArea & NotZero(lengthOs / absArea) & NotZero(lengthOt / absArea);
+      auto same = [&](int a, int b) { return (X[a][i] == X[b][i]) & (Y[a][i] == Y[b][i]) & (Z[a][i] == Z[b][i]); };
+      const bool degenerate = same(0, 1) | same(0, 2) | same(1, 2);
+      Flags[i] = degenerate ? Degenerate : (orientPreserving ? OrientPreserving : 0) | (textured ? 0 : GroupWithAny);
+    }
+  }
 };
 
-TriangleTangent ComputeTriangleTangent(const glm::vec3& v1, const glm::vec3& v2,
-  const glm::vec3& v3, const glm::vec2& t1, const glm::vec2& t2, const glm::vec2& t3)
+// A triangle's unit tangent and bitangent directions.
+struct Directions
 {
-  TriangleTangent r;
-  const glm::vec2 t21 = t2 - t1;
-  const glm::vec2 t31 = t3 - t1;
-  const glm::vec3 d1 = v2 - v1;
-  const glm::vec3 d2 = v3 - v1;
-  const glm::vec3 os = t31.y * d1 - t21.y * d2;
-  const glm::vec3 ot = -t31.x * d1 + t21.x * d2;
-  const float signedArea = t21.x * t31.y - t21.y * t31.x;
-  if (signedArea > 0)
-  {
-    r.Flags |= OrientPreserving;
-  }
-  if (NotZero(signedArea))
-  {
-    const float absArea = std::fabs(signedArea);
-    const float lengthOs = std::sqrt(Dot(os, os));
-    const float lengthOt = std::sqrt(Dot(ot, ot));
-    const float s = (r.Flags & OrientPreserving) ? 1.0f : -1.0f;
-    if (NotZero(lengthOs))
-    {
-      r.Os = (s / lengthOs) * os;
-    }
-    if (NotZero(lengthOt))
-    {
-      r.Ot = (s / lengthOt) * ot;
-    }
-    if (NotZero(lengthOs / absArea) && NotZero(lengthOt / absArea))
-    {
-      r.Flags &= static_cast<std::uint8_t>(~GroupWithAny);
-    }
-  }
-  return r;
-}
+  glm::vec3 Os;
+  glm::vec3 Ot;
+};
 
 //------------------------------------------------------------------------------
 // Uninitialized memory for `bytes`, released with std::free. Blocks of several megabytes
@@ -311,6 +325,46 @@ struct SplitCorner
   Index Class;
 };
 
+// Simple fans (see MikkTSpace::AddSimpleFan) of several vertices, finished together so
+// that their arithmetic runs in vectorized loops over all their corners and the vertices'
+// independent work overlaps.
+constexpr Index SimpleFanSize = 16; // the largest fan that may be simple
+struct FanBatch
+{
+  static constexpr Index Vertices = 16;
+  static constexpr Index Corners = Vertices * SimpleFanSize;
+  static constexpr Index Edges = Corners + Vertices; // each corner's next edge, then borders'
+  Index Size = 0;                                    // vertices in the batch
+  Index CornerCount = 0;
+  // Per vertex.
+  Index Vertex[Vertices];
+  Index First[Vertices]; // its first corner in the batch
+  Index Count[Vertices];
+  float W[Vertices];     // the frame's w, before FlipHandedness
+  glm::vec3 Normal[Vertices];
+  float SX[Vertices];    // the angle-weighted sum of tangents, then the frame
+  float SY[Vertices];
+  float SZ[Vertices];
+  // Per corner: its triangle, the edge before it, its tangent and bitangent, with its
+  // vertex's normal; per edge: the edge, with the normal.
+  Index Triangle[Corners];
+  Index Previous[Corners];
+  float TX[Corners], TY[Corners], TZ[Corners];
+  float BX[Corners], BY[Corners], BZ[Corners];
+  float EX[Edges], EY[Edges], EZ[Edges];
+  float NX[Edges], NY[Edges], NZ[Edges];
+  float PX[Corners], PY[Corners], PZ[Corners]; // the edge before each corner
+  float Angle[Corners];
+
+  // Sets vector i of the set (x, y, z).
+  static void Put(float* x, float* y, float* z, Index i, const glm::vec3& value)
+  {
+    x[i] = value.x;
+    y[i] = value.y;
+    z[i] = value.z;
+  }
+};
+
 struct Scratch
 {
   std::vector<Slot> Slots;
@@ -318,6 +372,10 @@ struct Scratch
   std::vector<float> X; // vectors projected onto the tangent plane (ProjectFan)
   std::vector<float> Y;
   std::vector<float> Z;
+  std::vector<float> NX; // the normal, for each of them
+  std::vector<float> NY;
+  std::vector<float> NZ;
+  FanBatch Batch;
   std::vector<Index> SubMembers;
   std::vector<std::vector<Index>> SubGroups;
   std::vector<glm::vec3> SubFrames;
@@ -383,8 +441,8 @@ public:
 private:
   LargeArray<Index> Canonical;       // point -> welded representative point
   std::vector<std::uint8_t> Flags;   // per triangle
-  LargeArray<glm::vec3> Os;          // per triangle: unit tangent direction (sign folded in)
-  LargeArray<glm::vec3> Ot;          // per triangle: unit bitangent direction
+  bool Welded = false;               // some point's representative is another point
+  LargeArray<Directions> Frames;     // per triangle
   LargeArray<Index> FanOffsets;      // per representative point, into FanCorners
   LargeArray<Index> FanCorners;      // corner ids (3 * triangle + corner), by triangle
   bool AnyGroupWithAny = false;
@@ -393,7 +451,8 @@ private:
   vtkSMPThreadLocal<Scratch> Scratches;
 
   Index PointOf(vtkIdType corner) const { return static_cast<Index>(this->Connectivity[corner]); }
-  Index VertexOf(vtkIdType corner) const { return this->Canonical[this->PointOf(corner)]; }
+  Index Representative(Index point) const { return this->Welded ? this->Canonical[point] : point; }
+  Index VertexOf(vtkIdType corner) const { return this->Representative(this->PointOf(corner)); }
 
   // Welds points with identical position, normal and texture coordinate (as floats, so
   // -0 and +0 are the same and NaN is like nothing), with a concurrent hash table whose
@@ -440,53 +499,63 @@ private:
       }
       return h ^ (h >> 31);
     };
-    constexpr vtkIdType Ahead = 8; // hash ahead and prefetch the slot: the table is large
+    constexpr vtkIdType Batch = 16; // hash a batch and prefetch its slots first: the table is large
     vtkSMPThreadLocal<vtkIdType> nonFinite(0);
+    vtkSMPThreadLocal<vtkIdType> welded(0);
     vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
       vtkIdType& bad = nonFinite.Local();
-      for (vtkIdType i = begin; i < end; ++i)
+      vtkIdType& merged = welded.Local();
+      for (vtkIdType first = begin; first < end; first += Batch)
       {
+        const vtkIdType size = std::min(Batch, end - first);
+        float keys[Batch][8];
+        std::uint64_t hashes[Batch];
+        bool finite[Batch];
+        for (vtkIdType b = 0; b < size; ++b)
+        {
+          bool infinite;
+          hashes[b] = hash(first + b, keys[b], finite[b], infinite);
+          bad += !finite[b] || infinite;
 #if defined(__GNUC__)
-        if (i + Ahead < end)
-        {
-          float ahead[8];
-          bool f, inf;
-          __builtin_prefetch(&table[hash(i + Ahead, ahead, f, inf) & mask]);
-        }
+          __builtin_prefetch(&table[hashes[b] & mask]);
 #endif
-        float k[8];
-        bool finite, infinite;
-        const std::uint64_t h = hash(i, k, finite, infinite);
-        bad += !finite || infinite;
-        this->Canonical[i] = static_cast<Index>(i);
-        if (!finite)
-        {
-          continue; // its own class
         }
-        const std::uint64_t tag = h >> 32;
-        const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
-        for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
+        for (vtkIdType b = 0; b < size; ++b)
         {
-          std::uint64_t current = table[slot].load(std::memory_order_acquire);
-          if (current == Empty && table[slot].compare_exchange_strong(current, mine))
+          const vtkIdType i = first + b;
+          const float* k = keys[b];
+          const std::uint64_t h = hashes[b];
+          this->Canonical[i] = static_cast<Index>(i);
+          if (!finite[b])
           {
-            break;
+            continue; // its own class
           }
-          // The slot is taken (perhaps just now): is it this point's class?
-          if ((current >> 32) == tag)
+          const std::uint64_t tag = h >> 32;
+          const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
+          for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
           {
-            const Index other = static_cast<Index>(current & 0xffffffffu);
-            float o[8];
-            key(other, o);
-            bool same = true;
-            for (int c = 0; c < 8; ++c)
+            std::uint64_t current = table[slot].load(std::memory_order_acquire);
+            if (current == Empty && table[slot].compare_exchange_strong(current, mine))
             {
-              same = same && o[c] == k[c];
-            }
-            if (same)
-            {
-              this->Canonical[i] = other;
               break;
+            }
+            // The slot is taken (perhaps just now): is it this point's class?
+            if ((current >> 32) == tag)
+            {
+              const Index other = static_cast<Index>(current & 0xffffffffu);
+              float o[8];
+              key(other, o);
+              bool same = true;
+              for (int c = 0; c < 8; ++c)
+              {
+                same = same && o[c] == k[c];
+              }
+              if (same)
+              {
+                this->Canonical[i] = other;
+                ++merged;
+                break;
+              }
             }
           }
         }
@@ -496,43 +565,49 @@ private:
     {
       this->NonFinitePoints += bad;
     }
-  }
-
-  TriangleTangent Tangent(vtkIdType t) const
-  {
-    const IdT* c = this->Connectivity + 3 * t;
-    return ComputeTriangleTangent(this->Points->Vec3(c[0]), this->Points->Vec3(c[1]),
-      this->Points->Vec3(c[2]), this->TCoords->Vec2(c[0]), this->TCoords->Vec2(c[1]),
-      this->TCoords->Vec2(c[2]));
+    for (vtkIdType merged : welded)
+    {
+      this->Welded = this->Welded || merged > 0;
+    }
   }
 
   void ClassifyTriangles()
   {
     this->Flags.resize(this->NumberOfTriangles);
-    this->Os = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
-    this->Ot = NewLargeArray<glm::vec3>(this->NumberOfTriangles);
+    this->Frames = NewLargeArray<Directions>(this->NumberOfTriangles);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
     vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
       vtkIdType& good = textured.Local();
       vtkIdType& bad = degenerate.Local();
-      for (vtkIdType t = begin; t < end; ++t)
+      TriangleBatch batch;
+      for (vtkIdType first = begin; first < end; first += TriangleBatch::Triangles)
       {
-        const IdT* c = this->Connectivity + 3 * t;
-        const glm::vec3 p0 = this->Points->Vec3(c[0]);
-        const glm::vec3 p1 = this->Points->Vec3(c[1]);
-        const glm::vec3 p2 = this->Points->Vec3(c[2]);
-        if (Equal(p0, p1) || Equal(p0, p2) || Equal(p1, p2))
+        const Index size = static_cast<Index>(std::min<vtkIdType>(TriangleBatch::Triangles, end - first));
+        for (Index i = 0; i < size; ++i)
         {
-          this->Flags[t] = Degenerate;
-          ++bad;
-          continue;
+          const IdT* c = this->Connectivity + 3 * (first + i);
+          for (int k = 0; k < 3; ++k)
+          {
+            const float* p = this->Points->Pointer(c[k]);
+            const float* uv = this->TCoords->Pointer(c[k]);
+            batch.X[k][i] = p[0];
+            batch.Y[k][i] = p[1];
+            batch.Z[k][i] = p[2];
+            batch.U[k][i] = uv[0];
+            batch.V[k][i] = uv[1];
+          }
         }
-        const TriangleTangent tangent = this->Tangent(t);
-        this->Flags[t] = tangent.Flags;
-        this->Os[t] = tangent.Os;
-        this->Ot[t] = tangent.Ot;
-        good += !(this->Flags[t] & GroupWithAny);
+        batch.Compute(size);
+        for (Index i = 0; i < size; ++i)
+        {
+          const std::uint8_t flags = static_cast<std::uint8_t>(batch.Flags[i]);
+          this->Flags[first + i] = flags;
+          this->Frames[first + i] = { glm::vec3(batch.OsX[i], batch.OsY[i], batch.OsZ[i]),
+            glm::vec3(batch.OtX[i], batch.OtY[i], batch.OtZ[i]) };
+          bad += flags == Degenerate;
+          good += !(flags & (Degenerate | GroupWithAny));
+        }
       }
     });
     vtkIdType degenerateTriangles = 0;
@@ -969,8 +1044,8 @@ private:
     {
       Slot& slot = s.Slots[k];
       const bool good = !(slot.Flags & (Degenerate | GroupWithAny));
-      put(k, good ? this->Os[slot.Triangle] : glm::vec3(0.0f));
-      put(count + k, good ? this->Ot[slot.Triangle] : glm::vec3(0.0f));
+      put(k, good ? this->Frames[slot.Triangle].Os : glm::vec3(0.0f));
+      put(count + k, good ? this->Frames[slot.Triangle].Ot : glm::vec3(0.0f));
       const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
       put(2 * count + k,
         (slot.Flags & Degenerate) ? glm::vec3(0.0f)
@@ -981,26 +1056,37 @@ private:
         put(extra++, this->Points->Vec3(this->PointOf(base + (slot.Corner + 2) % 3)) - center);
       }
     }
+    s.NX.assign(size, n.x);
+    s.NY.assign(size, n.y);
+    s.NZ.assign(size, n.z);
     float* x = s.X.data();
     float* y = s.Y.data();
     float* z = s.Z.data();
+    ProjectOntoPlane(s.NX.data(), s.NY.data(), s.NZ.data(), x, y, z, size);
+    for (Index k = 0; k < count; ++k)
+    {
+      s.Slots[k].Os = glm::vec3(x[k], y[k], z[k]);
+      s.Slots[k].Ot = glm::vec3(x[count + k], y[count + k], z[count + k]);
+    }
+  }
+
+  // Projects the vectors (x[i], y[i], z[i]) onto the planes of normals (nx[i], ny[i], nz[i])
+  // and normalizes them (MikkTSpace's ProjectNormalized, without branches, in a loop the
+  // compiler vectorizes).
+  DETAILMAPPING_VECTORIZED_INLINE static void ProjectOntoPlane(const float* nx, const float* ny, const float* nz, float* x, float* y,
+    float* z, Index size)
+  {
     for (Index i = 0; i < size; ++i)
     {
-      // ProjectNormalized, without branches.
-      const float d = n.x * x[i] + n.y * y[i] + n.z * z[i];
-      const float px = x[i] - d * n.x;
-      const float py = y[i] - d * n.y;
-      const float pz = z[i] - d * n.z;
+      const float d = nx[i] * x[i] + ny[i] * y[i] + nz[i] * z[i];
+      const float px = x[i] - d * nx[i];
+      const float py = y[i] - d * ny[i];
+      const float pz = z[i] - d * nz[i];
       const bool notZero = NotZero(px) | NotZero(py) | NotZero(pz);
       const float scale = 1.0f / std::sqrt(px * px + py * py + pz * pz);
       x[i] = notZero ? px * scale : px;
       y[i] = notZero ? py * scale : py;
       z[i] = notZero ? pz * scale : pz;
-    }
-    for (Index k = 0; k < count; ++k)
-    {
-      s.Slots[k].Os = glm::vec3(x[k], y[k], z[k]);
-      s.Slots[k].Ot = glm::vec3(x[count + k], y[count + k], z[count + k]);
     }
   }
 
@@ -1090,26 +1176,16 @@ private:
         }
         if (this->Derivatives && !(slot.Flags & (Degenerate | GroupWithAny)))
         {
-          this->AddDerivatives(slot, s.Classes[c]);
+          this->AddDerivatives(slot.Triangle, slot.Angle, s.Classes[c]);
         }
       }
       for (Index c = 0; c < static_cast<Index>(s.Classes.size()) && (c == 0 || this->Split); ++c)
       {
         PointClass& pc = s.Classes[c];
-        pc.Frame.w *= this->Handedness;
-        if (pc.Weight > 0)
-        {
-          pc.Du /= pc.Weight;
-          pc.Dv /= pc.Weight;
-        }
+        this->Finish(pc);
         if (c == 0)
         {
-          std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
-          if (this->Derivatives)
-          {
-            std::memcpy(this->Du + 3 * static_cast<vtkIdType>(p), &pc.Du[0], 3 * sizeof(float));
-            std::memcpy(this->Dv + 3 * static_cast<vtkIdType>(p), &pc.Dv[0], 3 * sizeof(float));
-          }
+          this->WritePoint(p, pc);
         }
         else
         {
@@ -1119,19 +1195,264 @@ private:
     }
   }
 
-  void AddDerivatives(const Slot& slot, PointClass& pc) const
+  void AddDerivatives(Index triangle, float angle, PointClass& pc) const
   {
-    const IdT* c = this->Connectivity + 3 * static_cast<vtkIdType>(slot.Triangle);
+    const IdT* c = this->Connectivity + 3 * static_cast<vtkIdType>(triangle);
     glm::vec3 du, dv;
     if (detailmapping::TriangleDerivatives(this->Points->Vec3(c[0]), this->Points->Vec3(c[1]),
           this->Points->Vec3(c[2]), this->TCoords->Vec2(c[0]), this->TCoords->Vec2(c[1]),
           this->TCoords->Vec2(c[2]), du, dv) &&
-      Finite(du) && Finite(dv) && std::isfinite(slot.Angle))
+      Finite(du) && Finite(dv) && std::isfinite(angle))
     {
-      pc.Du += slot.Angle * du;
-      pc.Dv += slot.Angle * dv;
-      pc.Weight += slot.Angle;
+      pc.Du += angle * du;
+      pc.Dv += angle * dv;
+      pc.Weight += angle;
     }
+  }
+
+  // A point class's final values: handedness applied, derivatives averaged.
+  void Finish(PointClass& pc) const
+  {
+    pc.Frame.w *= this->Handedness;
+    if (pc.Weight > 0)
+    {
+      pc.Du /= pc.Weight;
+      pc.Dv /= pc.Weight;
+    }
+  }
+
+  void WritePoint(Index p, const PointClass& pc) const
+  {
+    std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
+    if (this->Derivatives)
+    {
+      std::memcpy(this->Du + 3 * static_cast<vtkIdType>(p), &pc.Du[0], 3 * sizeof(float));
+      std::memcpy(this->Dv + 3 * static_cast<vtkIdType>(p), &pc.Dv[0], 3 * sizeof(float));
+    }
+  }
+
+  // The common case: the fan of welded vertex v is simple when all its corners belong to
+  // point v itself, to triangles of one handedness that have an area and a texture mapping,
+  // joined across their edges into one manifold fan (a cycle or a single chain), and no two
+  // tangents are nearly opposite. Then the fan is one group and one point class, and the
+  // frame is the angle-weighted average of its corners' tangents, as FanFrames would find.
+  // Adds the fan to the batch if it may be simple (FinishBatch checks the tangents); returns
+  // false, having added nothing, otherwise.
+  bool AddSimpleFan(Index v, FanBatch& batch) const
+  {
+    const Index begin = this->FanOffsets[v];
+    const Index count = this->FanOffsets[v + 1] - begin;
+    if (count > SimpleFanSize)
+    {
+      return false;
+    }
+    Index triangles[SimpleFanSize];
+    Index nextPoint[SimpleFanSize];
+    Index prevPoint[SimpleFanSize];
+    Index nextVertex[SimpleFanSize];
+    Index prevVertex[SimpleFanSize];
+    std::uint8_t orientation = 0;
+    for (Index k = 0; k < count; ++k)
+    {
+      const Index c = this->FanCorners[begin + k];
+      const Index t = c / 3;
+      const int corner = c - 3 * t;
+      const IdT* ids = this->Connectivity + 3 * static_cast<vtkIdType>(t);
+      const std::uint8_t flags = this->Flags[t];
+      if (static_cast<Index>(ids[corner]) != v || (flags & (Degenerate | GroupWithAny)) ||
+        (k > 0 && (flags & OrientPreserving) != orientation))
+      {
+        return false;
+      }
+      orientation = flags & OrientPreserving;
+      triangles[k] = t;
+      nextPoint[k] = static_cast<Index>(ids[corner == 2 ? 0 : corner + 1]);
+      prevPoint[k] = static_cast<Index>(ids[corner == 0 ? 2 : corner - 1]);
+      nextVertex[k] = this->Representative(nextPoint[k]);
+      prevVertex[k] = this->Representative(prevPoint[k]);
+    }
+
+    // The slots across each corner's edges: left[k] across (v, next), right[k] across
+    // (prev, v), -1 where none is. The fan is not simple where several are.
+    // The searches run over whole vectors of 4, the ends padded with ids that match nothing.
+    const Index padded = (count + 3) & ~3;
+    std::fill(prevVertex + count, prevVertex + padded, -1);
+    Index left[SimpleFanSize];
+    Index several = 0;
+    for (Index k = 0; k < count; ++k)
+    {
+      Index matches = 0;
+      Index at = 0;
+      for (Index b = 0; b < padded; ++b)
+      {
+        const Index hit = prevVertex[b] == nextVertex[k];
+        matches += hit;
+        at += hit * b;
+      }
+      left[k] = matches == 1 ? at : -1;
+      several += matches > 1;
+    }
+    Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1; borders (left -1) at 0
+    std::fill(rightOf, rightOf + count + 1, -1);
+    for (Index k = 0; k < count; ++k)
+    {
+      Index& r = rightOf[left[k] + 1];
+      several += left[k] >= 0 && r >= 0;
+      r = k;
+    }
+    const Index* right = rightOf + 1;
+    if (several)
+    {
+      return false;
+    }
+    // With one slot at most across each edge, left and right are one-to-one, so their walks
+    // from slot 0 end back there (a cycle) or at a border. The fan is one group when they
+    // reach all of it; each corner's edges are then nowhere else in the fan, so the reference
+    // pairs its triangles the same way.
+    Index reached = 1;
+    Index walk = left[0];
+    for (; walk > 0; walk = left[walk])
+    {
+      ++reached;
+    }
+    Index start = 0; // the chain's first slot (whose edge (prev, v) is a border), if any
+    for (; walk < 0 && right[start] >= 0; start = right[start])
+    {
+      ++reached;
+    }
+    if (reached != count)
+    {
+      return false;
+    }
+
+    // The corners' tangents, bitangents and edges after them, the edge before the chain's
+    // start (zero for a cycle), and the normal for each.
+    const Index first = batch.CornerCount;
+    const Index border = FanBatch::Corners + batch.Size;
+    const glm::vec3 center = this->Points->Vec3(v);
+    const glm::vec3 n = this->Normals->Vec3(v);
+    for (Index k = 0; k < count; ++k)
+    {
+      const Index i = first + k;
+      const Directions& frame = this->Frames[triangles[k]];
+      const glm::vec3 edge = this->Points->Vec3(nextPoint[k]) - center;
+      batch.Triangle[i] = triangles[k];
+      batch.Previous[i] = right[k] >= 0 ? first + right[k] : border;
+      FanBatch::Put(batch.TX, batch.TY, batch.TZ, i, frame.Os);
+      FanBatch::Put(batch.BX, batch.BY, batch.BZ, i, frame.Ot);
+      FanBatch::Put(batch.EX, batch.EY, batch.EZ, i, edge);
+      FanBatch::Put(batch.NX, batch.NY, batch.NZ, i, n);
+    }
+    FanBatch::Put(batch.EX, batch.EY, batch.EZ, border,
+      right[start] < 0 ? this->Points->Vec3(prevPoint[start]) - center : glm::vec3(0.0f));
+    FanBatch::Put(batch.NX, batch.NY, batch.NZ, border, n);
+    batch.Vertex[batch.Size] = v;
+    batch.First[batch.Size] = first;
+    batch.Count[batch.Size] = count;
+    batch.W[batch.Size] = orientation ? 1.0f : -1.0f;
+    batch.Normal[batch.Size] = n;
+    ++batch.Size;
+    batch.CornerCount += count;
+    return true;
+  }
+
+  // Computes and writes the frames of the batch's fans, and empties it. Fans whose
+  // tangents turn out nearly opposite go to FanFrames.
+  DETAILMAPPING_VECTORIZED void FinishBatch(FanBatch& b, Scratch& s) const
+  {
+    const Index corners = b.CornerCount;
+    // Tangents and edges projected onto the tangent planes, bitangents too but not
+    // normalized.
+    ProjectOntoPlane(b.NX, b.NY, b.NZ, b.TX, b.TY, b.TZ, corners);
+    ProjectOntoPlane(b.NX, b.NY, b.NZ, b.EX, b.EY, b.EZ, corners);
+    ProjectOntoPlane(b.NX + FanBatch::Corners, b.NY + FanBatch::Corners, b.NZ + FanBatch::Corners,
+      b.EX + FanBatch::Corners, b.EY + FanBatch::Corners, b.EZ + FanBatch::Corners, b.Size);
+    for (Index i = 0; i < corners; ++i)
+    {
+      const float d = b.NX[i] * b.BX[i] + b.NY[i] * b.BY[i] + b.NZ[i] * b.BZ[i];
+      b.BX[i] -= d * b.NX[i];
+      b.BY[i] -= d * b.NY[i];
+      b.BZ[i] -= d * b.NZ[i];
+    }
+    // The corners' angles, between the edges before and after them.
+    for (Index i = 0; i < corners; ++i)
+    {
+      b.PX[i] = b.EX[b.Previous[i]];
+      b.PY[i] = b.EY[b.Previous[i]];
+      b.PZ[i] = b.EZ[b.Previous[i]];
+    }
+    for (Index i = 0; i < corners; ++i)
+    {
+      const float d = b.PX[i] * b.EX[i] + b.PY[i] * b.EY[i] + b.PZ[i] * b.EZ[i];
+      b.Angle[i] = Acos(std::min(std::max(d, -1.0f), 1.0f));
+    }
+
+    // Per fan: no two tangents (nor bitangents) nearly opposite, all within 84 degrees of
+    // the first (cos > 0.1, for the bitangents without normalizing them); then the
+    // angle-weighted sum of the tangents (derivatives too).
+    std::uint32_t simple = 0;
+    PointClass classes[FanBatch::Vertices];
+    for (Index f = 0; f < b.Size; ++f)
+    {
+      const Index first = b.First[f];
+      const Index last = first + b.Count[f];
+      const float bb0 = b.BX[first] * b.BX[first] + b.BY[first] * b.BY[first] + b.BZ[first] * b.BZ[first];
+      Index incompatible = 0;
+      for (Index i = first; i < last; ++i)
+      {
+        const float dots = b.TX[i] * b.TX[first] + b.TY[i] * b.TY[first] + b.TZ[i] * b.TZ[first];
+        const float dotb = b.BX[i] * b.BX[first] + b.BY[i] * b.BY[first] + b.BZ[i] * b.BZ[first];
+        const float bb = b.BX[i] * b.BX[i] + b.BY[i] * b.BY[i] + b.BZ[i] * b.BZ[i];
+        incompatible += !(dots > 0.1f && dotb > 0 && dotb * dotb > 0.01f * bb * bb0);
+      }
+      simple |= std::uint32_t(incompatible == 0) << f;
+      glm::vec3 sum(0.0f);
+      PointClass& pc = classes[f];
+      pc = { glm::vec4(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
+      for (Index i = first; i < last; ++i)
+      {
+        const glm::vec3 os(b.TX[i], b.TY[i], b.TZ[i]);
+        if (std::isfinite(b.Angle[i]) && Finite(os))
+        {
+          sum = sum + b.Angle[i] * os;
+        }
+        if (this->Derivatives)
+        {
+          this->AddDerivatives(b.Triangle[i], b.Angle[i], pc);
+        }
+      }
+      b.SX[f] = sum.x;
+      b.SY[f] = sum.y;
+      b.SZ[f] = sum.z;
+    }
+    // The frames: the sums normalized (SafeNormalize, without branches).
+    for (Index f = 0; f < b.Size; ++f)
+    {
+      const float x = b.SX[f];
+      const float y = b.SY[f];
+      const float z = b.SZ[f];
+      const bool notZero = NotZero(x) | NotZero(y) | NotZero(z);
+      const float scale = 1.0f / std::sqrt(x * x + y * y + z * z);
+      b.SX[f] = notZero ? x * scale : x;
+      b.SY[f] = notZero ? y * scale : y;
+      b.SZ[f] = notZero ? z * scale : z;
+    }
+    for (Index f = 0; f < b.Size; ++f)
+    {
+      if (!(simple & (std::uint32_t(1) << f)))
+      {
+        this->FanFrames(b.Vertex[f], s);
+        this->WriteFan(s);
+        continue;
+      }
+      PointClass& pc = classes[f];
+      const glm::vec3 frame(b.SX[f], b.SY[f], b.SZ[f]);
+      pc.Frame = glm::vec4(Finite(frame) ? frame : AnyTangent(b.Normal[f]), b.W[f]);
+      this->Finish(pc);
+      this->WritePoint(b.Vertex[f], pc);
+    }
+    b.Size = 0;
+    b.CornerCount = 0;
   }
 
   void EvaluateFans()
@@ -1144,9 +1465,17 @@ private:
         {
           continue;
         }
-        this->FanFrames(static_cast<Index>(v), s);
-        this->WriteFan(s);
+        if (!this->AddSimpleFan(static_cast<Index>(v), s.Batch))
+        {
+          this->FanFrames(static_cast<Index>(v), s);
+          this->WriteFan(s);
+        }
+        else if (s.Batch.Size == FanBatch::Vertices)
+        {
+          this->FinishBatch(s.Batch, s);
+        }
       }
+      this->FinishBatch(s.Batch, s);
     });
     for (Scratch& s : this->Scratches)
     {
