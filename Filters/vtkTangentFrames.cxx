@@ -355,6 +355,7 @@ struct FanBatch
   float NX[Edges], NY[Edges], NZ[Edges];
   float PX[Corners], PY[Corners], PZ[Corners]; // the edge before each corner
   float Angle[Corners];
+  float WX[Corners], WY[Corners], WZ[Corners]; // the tangent times the angle, or zero
 
   // Sets vector i of the set (x, y, z).
   static void Put(float* x, float* y, float* z, Index i, const glm::vec3& value)
@@ -1386,6 +1387,18 @@ private:
       const float d = b.PX[i] * b.EX[i] + b.PY[i] * b.EY[i] + b.PZ[i] * b.EZ[i];
       b.Angle[i] = Acos(std::min(std::max(d, -1.0f), 1.0f));
     }
+    // The corners' angle-weighted tangents, zero for those the sums leave out (where the
+    // angle or the tangent is not finite). A sum starts at +0 and so is never -0: adding +0
+    // to it leaves it as it is.
+    for (Index i = 0; i < corners; ++i)
+    {
+      const float a = b.Angle[i];
+      const bool finite =
+        std::isfinite(a) & std::isfinite(b.TX[i]) & std::isfinite(b.TY[i]) & std::isfinite(b.TZ[i]);
+      b.WX[i] = finite ? a * b.TX[i] : 0.0f;
+      b.WY[i] = finite ? a * b.TY[i] : 0.0f;
+      b.WZ[i] = finite ? a * b.TZ[i] : 0.0f;
+    }
 
     // Per fan: no two tangents (nor bitangents) nearly opposite, all within 84 degrees of
     // the first (cos > 0.1, for the bitangents without normalizing them); then the
@@ -1406,24 +1419,27 @@ private:
         incompatible += !(dots > 0.1f && dotb > 0 && dotb * dotb > 0.01f * bb * bb0);
       }
       simple |= std::uint32_t(incompatible == 0) << f;
-      glm::vec3 sum(0.0f);
-      PointClass& pc = classes[f];
-      pc = { glm::vec4(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
+      float x = 0.0f;
+      float y = 0.0f;
+      float z = 0.0f;
       for (Index i = first; i < last; ++i)
       {
-        const glm::vec3 os(b.TX[i], b.TY[i], b.TZ[i]);
-        if (std::isfinite(b.Angle[i]) && Finite(os))
-        {
-          sum = sum + b.Angle[i] * os;
-        }
-        if (this->Derivatives)
+        x += b.WX[i];
+        y += b.WY[i];
+        z += b.WZ[i];
+      }
+      b.SX[f] = x;
+      b.SY[f] = y;
+      b.SZ[f] = z;
+      PointClass& pc = classes[f];
+      pc = { glm::vec4(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
+      if (this->Derivatives)
+      {
+        for (Index i = first; i < last; ++i)
         {
           this->AddDerivatives(b.Triangle[i], b.Angle[i], pc);
         }
       }
-      b.SX[f] = sum.x;
-      b.SY[f] = sum.y;
-      b.SZ[f] = sum.z;
     }
     // The frames: the sums normalized (SafeNormalize, without branches).
     for (Index f = 0; f < b.Size; ++f)
