@@ -491,8 +491,8 @@ private:
       std::uint64_t h = 1469598103934665603ull;
       for (int c = 0; c < 8; ++c)
       {
-        finite = finite && !std::isnan(k[c]);
-        infinite = infinite || std::isinf(k[c]);
+        finite &= !std::isnan(k[c]);
+        infinite |= std::isinf(k[c]);
         k[c] += 0.0f;
         std::uint32_t bits;
         std::memcpy(&bits, &k[c], sizeof bits);
