@@ -1,5 +1,6 @@
 #include "vtkTangentFrames.h"
 
+#include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingVectorized.h"
 
@@ -31,10 +32,6 @@
 #include <string>
 #include <type_traits>
 #include <vector>
-
-#if defined(__linux__)
-#include <sys/mman.h> // For madvise
-#endif
 
 vtkStandardNewMacro(vtkTangentFrames);
 
@@ -179,41 +176,8 @@ struct Directions
   glm::vec3 Ot;
 };
 
-//------------------------------------------------------------------------------
-// Uninitialized memory for `bytes`, released with std::free. Blocks of several megabytes
-// are aligned to and advised onto huge pages where Linux offers them: faulting in fresh
-// 4 KiB pages otherwise took about a third of the filter's time where it was measured.
-void* AllocateLarge(size_t bytes)
-{
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr size_t Huge = size_t(2) << 20;
-  if (bytes >= 2 * Huge)
-  {
-    const size_t rounded = (bytes + Huge - 1) / Huge * Huge;
-    if (void* block = std::aligned_alloc(Huge, rounded))
-    {
-      madvise(block, rounded, MADV_HUGEPAGE);
-      return block;
-    }
-  }
-#endif
-  return std::malloc(bytes);
-}
-
-struct FreeDeleter
-{
-  void operator()(void* block) const { std::free(block); }
-};
-
-// An uninitialized array of n trivial T from AllocateLarge.
-template <typename T>
-using LargeArray = std::unique_ptr<T[], FreeDeleter>;
-
-template <typename T>
-LargeArray<T> NewLargeArray(size_t n)
-{
-  return LargeArray<T>(static_cast<T*>(AllocateLarge(sizeof(T) * n)));
-}
+using detailmapping::LargeArray;
+using detailmapping::NewLargeArray;
 
 //------------------------------------------------------------------------------
 // A read-only float view of a data array: the array's own memory when it already holds
@@ -1632,7 +1596,7 @@ int vtkTangentFrames::RequestData(
   const bool derivatives = this->OutputBitangents;
 
   auto allocate = [numberOfPoints](int components) {
-    return static_cast<float*>(AllocateLarge(sizeof(float) * components * numberOfPoints));
+    return NewLargeArray<float>(static_cast<size_t>(components) * numberOfPoints).release();
   };
   float* tangents = allocate(4);
   float* du = derivatives ? allocate(3) : nullptr;

@@ -1,6 +1,7 @@
 #include "vtkWarpByHeightMap.h"
 
 #include "DetailMappingHeightField.h"
+#include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
@@ -29,10 +30,6 @@
 #include <memory>
 #include <string>
 #include <type_traits>
-
-#ifdef __linux__
-#include <sys/mman.h>
-#endif
 
 vtkStandardNewMacro(vtkWarpByHeightMap);
 
@@ -111,34 +108,7 @@ vtkDataArray* ValidPointArray(vtkDataArray* array, int components, vtkIdType num
     : nullptr;
 }
 
-// Memory for `count` values of T, to be released with free(). On Linux, large blocks are
-// aligned to 2 MiB and marked for transparent huge pages: filling fresh memory costs one
-// page fault per page, and in a virtual machine a 4 KiB fault can cost more than the
-// work done on the page (about 17 us a fault where this was measured).
-template <typename T>
-T* AllocateLarge(size_t count)
-{
-  const size_t bytes = std::max<size_t>(count * sizeof(T), 1);
-#ifdef __linux__
-  const size_t huge = size_t(2) << 20;
-  if (bytes >= huge)
-  {
-    if (void* block = std::aligned_alloc(huge, (bytes + huge - 1) / huge * huge))
-    {
-      madvise(block, bytes, MADV_HUGEPAGE);
-      return static_cast<T*>(block);
-    }
-  }
-#endif
-  return static_cast<T*>(std::malloc(bytes));
-}
-
-struct FreeDeleter
-{
-  void operator()(void* block) const { std::free(block); }
-};
-
-using Derivatives = std::unique_ptr<glm::dvec4[], FreeDeleter>;
+using Derivatives = detailmapping::LargeArray<glm::dvec4>;
 
 // The area-weighted average, over the triangles (of polygons and strips) around each
 // point, of the triangles' derivatives d/du and d/dv of (P, h); h is 0 without heights.
@@ -151,9 +121,9 @@ bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
   Derivatives& dv)
 {
   const vtkIdType n = input->GetNumberOfPoints();
-  du.reset(AllocateLarge<glm::dvec4>(n));
-  dv.reset(AllocateLarge<glm::dvec4>(n));
-  std::unique_ptr<double[], FreeDeleter> weights(AllocateLarge<double>(n));
+  du = detailmapping::NewLargeArray<glm::dvec4>(n);
+  dv = detailmapping::NewLargeArray<glm::dvec4>(n);
+  auto weights = detailmapping::NewLargeArray<double>(n);
   if (!du || !dv || !weights)
   {
     return false;
@@ -542,13 +512,13 @@ struct WarpWork
   }
 };
 
-// A new float or double array of n tuples whose memory comes from AllocateLarge(), or
-// null when there is not enough memory.
+// A new float or double array of n tuples whose memory comes from
+// detailmapping::AllocateLarge(), or null when there is not enough memory.
 template <typename ArrayT>
-vtkSmartPointer<ArrayT> NewLargeArray(const char* name, int components, vtkIdType n)
+vtkSmartPointer<ArrayT> NewLargeDataArray(const char* name, int components, vtkIdType n)
 {
   const vtkIdType values = n * components;
-  auto* memory = AllocateLarge<typename ArrayT::ValueType>(values);
+  auto* memory = detailmapping::NewLargeArray<typename ArrayT::ValueType>(values).release();
   if (!memory)
   {
     return nullptr;
@@ -739,27 +709,27 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   vtkSmartPointer<vtkDataArray> outPointData;
   if (inPoints->GetDataType() == VTK_FLOAT)
   {
-    outPointData = NewLargeArray<vtkFloatArray>("Points", 3, numPts);
+    outPointData = NewLargeDataArray<vtkFloatArray>("Points", 3, numPts);
   }
   else
   {
-    outPointData = NewLargeArray<vtkDoubleArray>("Points", 3, numPts);
+    outPointData = NewLargeDataArray<vtkDoubleArray>("Points", 3, numPts);
   }
   vtkSmartPointer<vtkFloatArray> outNormals, tangents, outDPdu, outDPdv, heights;
   if (recompute)
   {
     outNormals =
-      NewLargeArray<vtkFloatArray>(normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
+      NewLargeDataArray<vtkFloatArray>(normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
   }
   if (work.Frames)
   {
-    tangents = NewLargeArray<vtkFloatArray>("Tangents", 4, numPts);
-    outDPdu = NewLargeArray<vtkFloatArray>("dPdu", 3, numPts);
-    outDPdv = NewLargeArray<vtkFloatArray>("dPdv", 3, numPts);
+    tangents = NewLargeDataArray<vtkFloatArray>("Tangents", 4, numPts);
+    outDPdu = NewLargeDataArray<vtkFloatArray>("dPdu", 3, numPts);
+    outDPdv = NewLargeDataArray<vtkFloatArray>("dPdv", 3, numPts);
   }
   if (this->OutputHeight)
   {
-    heights = NewLargeArray<vtkFloatArray>("Height", 1, numPts);
+    heights = NewLargeDataArray<vtkFloatArray>("Height", 1, numPts);
   }
   if (!outPointData || (recompute && !outNormals) ||
     (work.Frames && !(tangents && outDPdu && outDPdv)) || (this->OutputHeight && !heights))

@@ -9,6 +9,7 @@ vtk_module_find_package(PACKAGE glm)
 # Header-only GLM helpers: used from C++, not wrapped.
 set(nowrap_headers
   DetailMappingHeightField.h
+  DetailMappingLargeArray.h
   DetailMappingTangentSpace.h
   DetailMappingVectorized.h)
 
