@@ -87,6 +87,49 @@ inline float Acos(float x)
   return x < 0 ? 3.14159265358979f - r : r;
 }
 
+inline int CountTrailingZeros(std::uint32_t x)
+{
+#if defined(__GNUC__)
+  return __builtin_ctz(x);
+#else
+  int n = 0;
+  for (; !(x & 1); x >>= 1)
+  {
+    ++n;
+  }
+  return n;
+#endif
+}
+
+inline Index PopCount(std::uint32_t x)
+{
+#if defined(__GNUC__)
+  return __builtin_popcount(x);
+#else
+  Index n = 0;
+  for (; x; x &= x - 1)
+  {
+    ++n;
+  }
+  return n;
+#endif
+}
+
+// For each of the first `count` of `ids`, the bit mask of the `Size` `others` equal to it.
+template <int Size>
+inline void MatchEdges(const Index* ids, const Index* others, Index count, std::uint32_t* masks)
+{
+  for (Index k = 0; k < count; ++k)
+  {
+    std::uint32_t mask = 0;
+    for (int b = 0; b < Size; ++b)
+    {
+      mask |= std::uint32_t(others[b] == ids[k]) << b;
+    }
+    masks[k] = mask;
+  }
+}
+
 bool SameFrame(const glm::vec4& a, const glm::vec4& b)
 {
   return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
@@ -370,8 +413,10 @@ public:
   float Handedness = 1.0f;
   vtkTangentFrames* Filter = nullptr;
 
-  // Outputs: one frame (and derivatives) per input point, and the points to add.
+  // Outputs: one frame (its xyz part too, and derivatives) per input point, and the points
+  // to add.
   float* Tangents = nullptr;
+  float* TangentsXYZ = nullptr;
   float* Du = nullptr;
   float* Dv = nullptr;
   std::vector<ExtraPoint> Extras;
@@ -382,6 +427,16 @@ public:
   bool Execute()
   {
     this->Weld();
+    if (this->Welded)
+    {
+      // A point welded to another has no fan of its own, even when a triangle uses it.
+      vtkSMPTools::For(0, this->NumberOfPoints, [this](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType p = begin; p < end; ++p)
+        {
+          this->WriteUnused(static_cast<Index>(p));
+        }
+      });
+    }
     this->ClassifyTriangles();
     if (this->Filter->GetAbortExecute())
     {
@@ -405,7 +460,7 @@ public:
 
 private:
   LargeArray<Index> Canonical;       // point -> welded representative point
-  std::vector<std::uint8_t> Flags;   // per triangle
+  LargeArray<std::uint8_t> Flags;    // per triangle
   bool Welded = false;               // some point's representative is another point
   LargeArray<Directions> Frames;     // per triangle
   LargeArray<Index> FanOffsets;      // per representative point, into FanCorners
@@ -420,105 +475,157 @@ private:
   Index VertexOf(vtkIdType corner) const { return this->Representative(this->PointOf(corner)); }
 
   // Welds points with identical position, normal and texture coordinate (as floats, so
-  // -0 and +0 are the same and NaN is like nothing), with a concurrent hash table whose
-  // slots hold a point id and 32 bits of its hash. Which point of a class represents it
-  // does not change any frame.
+  // -0 and +0 are the same and NaN is like nothing). A random-access table as large as the
+  // mesh would miss the cache on every point, so the points are first put into buckets by
+  // the top bits of their hashes (a counting sort over contiguous chunks, so that each
+  // bucket lists its points in order), and each bucket is welded in a small table of its
+  // own. A class is represented by its first point.
   void Weld()
   {
     const vtkIdType n = this->NumberOfPoints;
-    this->Canonical = NewLargeArray<Index>(n);
-    size_t size = 1024;
-    while (size < static_cast<size_t>(2 * n))
+    int bucketBits = 0;
+    while (bucketBits < 20 && (n >> bucketBits) > 2048)
     {
-      size *= 2;
+      ++bucketBits;
     }
-    const size_t mask = size - 1;
+    const vtkIdType buckets = vtkIdType(1) << bucketBits;
+    auto bucketOf = [bucketBits](std::uint64_t entry) {
+      return bucketBits ? static_cast<vtkIdType>(entry >> (64 - bucketBits)) : 0;
+    };
+    const vtkIdType chunks = std::max(1, std::min(2 * vtkSMPTools::GetEstimatedNumberOfThreads(), 16));
+    const vtkIdType chunkSize = (n + chunks - 1) / chunks;
+
+    // Each point's entry: the top 32 bits of its hash, then its id; Empty when its key is
+    // not finite (then it is in a class of its own).
     constexpr std::uint64_t Empty = ~std::uint64_t(0);
-    LargeArray<std::atomic<std::uint64_t>> table = NewLargeArray<std::atomic<std::uint64_t>>(size);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    constexpr int HashBatch = 8;
+    LargeArray<std::uint64_t> entries = NewLargeArray<std::uint64_t>(n);
+    std::vector<Index> counts(static_cast<size_t>(chunks * buckets), 0);
+    std::vector<vtkIdType> nonFinite(chunks, 0);
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
       {
-        new (&table[i]) std::atomic<std::uint64_t>(Empty);
+        Index* count = counts.data() + k * buckets;
+        vtkIdType bad = 0;
+        const vtkIdType last = std::min(n, (k + 1) * chunkSize);
+        for (vtkIdType first = k * chunkSize; first < last; first += HashBatch)
+        {
+          const int size = static_cast<int>(std::min<vtkIdType>(HashBatch, last - first));
+          std::uint32_t bits[8][HashBatch];
+          for (int b = 0; b < size; ++b)
+          {
+            float key[8];
+            this->Key(first + b, key);
+            for (int c = 0; c < 8; ++c)
+            {
+              std::memcpy(&bits[c][b], &key[c], sizeof(std::uint32_t));
+            }
+          }
+          // FNV-1a over the key's 8 words, for the batch's points in lockstep so that their
+          // chains of multiplications overlap.
+          std::uint64_t h[HashBatch];
+          std::fill(h, h + HashBatch, 1469598103934665603ull);
+          for (int c = 0; c < 8; ++c)
+          {
+            for (int b = 0; b < HashBatch; ++b)
+            {
+              h[b] = (h[b] ^ bits[c][b]) * 1099511628211ull;
+            }
+          }
+          for (int b = 0; b < size; ++b)
+          {
+            bool finite = true;   // no NaN
+            bool infinite = false;
+            for (int c = 0; c < 8; ++c)
+            {
+              const std::uint32_t magnitude = bits[c][b] & 0x7fffffffu;
+              finite &= magnitude <= 0x7f800000u;
+              infinite |= magnitude == 0x7f800000u;
+            }
+            const std::uint64_t mixed = h[b] ^ (h[b] >> 31);
+            const std::uint64_t entry =
+              (mixed & ~std::uint64_t(0xffffffffu)) | static_cast<std::uint32_t>(first + b);
+            bad += !finite || infinite;
+            entries[first + b] = finite ? entry : Empty;
+            count[bucketOf(entry)] += finite;
+          }
+        }
+        nonFinite[k] = bad;
       }
     });
+    for (vtkIdType bad : nonFinite)
+    {
+      this->NonFinitePoints += bad;
+    }
 
-    auto key = [this](vtkIdType i, float k[8]) {
-      std::memcpy(k, this->Points->Pointer(i), 3 * sizeof(float));
-      std::memcpy(k + 3, this->Normals->Pointer(i), 3 * sizeof(float));
-      std::memcpy(k + 6, this->TCoords->Pointer(i), 2 * sizeof(float));
-    };
-    // The hash of point i's key (with -0 made +0), and whether the key is finite / has Inf.
-    auto hash = [&key](vtkIdType i, float k[8], bool& finite, bool& infinite) {
-      key(i, k);
-      finite = true;
-      infinite = false;
-      std::uint64_t h = 1469598103934665603ull;
-      for (int c = 0; c < 8; ++c)
+    // The buckets' starts, and where each chunk puts its points in them.
+    std::vector<Index> bucketStart(buckets + 1);
+    Index sum = 0;
+    for (vtkIdType b = 0; b < buckets; ++b)
+    {
+      bucketStart[b] = sum;
+      for (vtkIdType k = 0; k < chunks; ++k)
       {
-        finite &= !std::isnan(k[c]);
-        infinite |= std::isinf(k[c]);
-        k[c] += 0.0f;
-        std::uint32_t bits;
-        std::memcpy(&bits, &k[c], sizeof bits);
-        h = (h ^ bits) * 1099511628211ull;
+        Index& count = counts[k * buckets + b];
+        const Index c = count;
+        count = sum;
+        sum += c;
       }
-      return h ^ (h >> 31);
-    };
-    constexpr vtkIdType Batch = 16; // hash a batch and prefetch its slots first: the table is large
-    vtkSMPThreadLocal<vtkIdType> nonFinite(0);
-    vtkSMPThreadLocal<vtkIdType> welded(0);
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType& bad = nonFinite.Local();
-      vtkIdType& merged = welded.Local();
-      for (vtkIdType first = begin; first < end; first += Batch)
+    }
+    bucketStart[buckets] = sum;
+    LargeArray<std::uint64_t> sorted = NewLargeArray<std::uint64_t>(sum);
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
       {
-        const vtkIdType size = std::min(Batch, end - first);
-        float keys[Batch][8];
-        std::uint64_t hashes[Batch];
-        bool finite[Batch];
-        for (vtkIdType b = 0; b < size; ++b)
+        Index* cursor = counts.data() + k * buckets;
+        for (vtkIdType i = k * chunkSize; i < std::min(n, (k + 1) * chunkSize); ++i)
         {
-          bool infinite;
-          hashes[b] = hash(first + b, keys[b], finite[b], infinite);
-          bad += !finite[b] || infinite;
-#if defined(__GNUC__)
-          __builtin_prefetch(&table[hashes[b] & mask]);
-#endif
-        }
-        for (vtkIdType b = 0; b < size; ++b)
-        {
-          const vtkIdType i = first + b;
-          const float* k = keys[b];
-          const std::uint64_t h = hashes[b];
-          this->Canonical[i] = static_cast<Index>(i);
-          if (!finite[b])
+          const std::uint64_t entry = entries[i];
+          if (entry != Empty)
           {
-            continue; // its own class
+            sorted[cursor[bucketOf(entry)]++] = entry;
           }
-          const std::uint64_t tag = h >> 32;
-          const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
-          for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
+        }
+      }
+    });
+    entries.reset();
+
+    // Each bucket in a table twice its size; welded points are listed as (point, class).
+    vtkSMPThreadLocal<std::vector<std::uint64_t>> tables;
+    vtkSMPThreadLocal<std::vector<std::pair<Index, Index>>> merges;
+    vtkSMPTools::For(0, buckets, [&](vtkIdType begin, vtkIdType end) {
+      std::vector<std::uint64_t>& table = tables.Local();
+      std::vector<std::pair<Index, Index>>& merged = merges.Local();
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        const Index first = bucketStart[b];
+        const Index last = bucketStart[b + 1];
+        size_t size = 16;
+        while (size < 2 * static_cast<size_t>(last - first))
+        {
+          size *= 2;
+        }
+        const size_t mask = size - 1;
+        table.assign(size, Empty);
+        for (Index e = first; e < last; ++e)
+        {
+          const std::uint64_t entry = sorted[e];
+          const std::uint64_t tag = entry >> 32;
+          const Index i = static_cast<Index>(entry & 0xffffffffu);
+          for (size_t slot = static_cast<size_t>(tag) & mask;; slot = (slot + 1) & mask)
           {
-            std::uint64_t current = table[slot].load(std::memory_order_acquire);
-            if (current == Empty && table[slot].compare_exchange_strong(current, mine))
+            const std::uint64_t current = table[slot];
+            if (current == Empty)
             {
+              table[slot] = entry;
               break;
             }
-            // The slot is taken (perhaps just now): is it this point's class?
             if ((current >> 32) == tag)
             {
               const Index other = static_cast<Index>(current & 0xffffffffu);
-              float o[8];
-              key(other, o);
-              bool same = true;
-              for (int c = 0; c < 8; ++c)
+              if (this->SameKey(i, other))
               {
-                same = same && o[c] == k[c];
-              }
-              if (same)
-              {
-                this->Canonical[i] = other;
-                ++merged;
+                merged.emplace_back(i, other);
                 break;
               }
             }
@@ -526,19 +633,61 @@ private:
         }
       }
     });
-    for (vtkIdType bad : nonFinite)
+    for (const auto& merged : merges)
     {
-      this->NonFinitePoints += bad;
+      this->Welded = this->Welded || !merged.empty();
     }
-    for (vtkIdType merged : welded)
+    if (!this->Welded)
     {
-      this->Welded = this->Welded || merged > 0;
+      return;
     }
+    this->Canonical = NewLargeArray<Index>(n);
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        this->Canonical[i] = static_cast<Index>(i);
+      }
+    });
+    for (const auto& merged : merges)
+    {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(merged.size()), [&](vtkIdType begin, vtkIdType end) {
+        for (vtkIdType m = begin; m < end; ++m)
+        {
+          this->Canonical[merged[m].first] = merged[m].second;
+        }
+      });
+    }
+  }
+
+  // Point i's weld key, with -0 made +0.
+  void Key(vtkIdType i, float key[8]) const
+  {
+    std::memcpy(key, this->Points->Pointer(i), 3 * sizeof(float));
+    std::memcpy(key + 3, this->Normals->Pointer(i), 3 * sizeof(float));
+    std::memcpy(key + 6, this->TCoords->Pointer(i), 2 * sizeof(float));
+    for (int c = 0; c < 8; ++c)
+    {
+      key[c] += 0.0f;
+    }
+  }
+
+  bool SameKey(vtkIdType a, vtkIdType b) const
+  {
+    float ka[8];
+    float kb[8];
+    this->Key(a, ka);
+    this->Key(b, kb);
+    bool same = true;
+    for (int c = 0; c < 8; ++c)
+    {
+      same &= ka[c] == kb[c];
+    }
+    return same;
   }
 
   void ClassifyTriangles()
   {
-    this->Flags.resize(this->NumberOfTriangles);
+    this->Flags = NewLargeArray<std::uint8_t>(this->NumberOfTriangles);
     this->Frames = NewLargeArray<Directions>(this->NumberOfTriangles);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
@@ -821,7 +970,7 @@ private:
         }
         this->LoadFan(v, s, groupsOfFan);
         BuildAdjacency(s);
-        Flood(s, local, groups++, this->Flags.data(), touched.data());
+        Flood(s, local, groups++, this->Flags.get(), touched.data());
         for (size_t k = 0; k < s.Slots.size(); ++k)
         {
           groupsOfFan[k] = s.Slots[k].Group;
@@ -1186,9 +1335,21 @@ private:
     }
   }
 
+  // The output of a point no triangle uses.
+  void WriteUnused(Index p) const
+  {
+    PointClass pc = { glm::vec4(0, 0, 0, 1), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
+    this->Finish(pc);
+    this->WritePoint(p, pc);
+  }
+
   void WritePoint(Index p, const PointClass& pc) const
   {
     std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
+    if (this->TangentsXYZ)
+    {
+      std::memcpy(this->TangentsXYZ + 3 * static_cast<vtkIdType>(p), &pc.Frame[0], 3 * sizeof(float));
+    }
     if (this->Derivatives)
     {
       std::memcpy(this->Du + 3 * static_cast<vtkIdType>(p), &pc.Du[0], 3 * sizeof(float));
@@ -1238,35 +1399,38 @@ private:
     }
 
     // The slots across each corner's edges: left[k] across (v, next), right[k] across
-    // (prev, v), -1 where none is. The fan is not simple where several are.
-    // The searches run over whole vectors of 4, the ends padded with ids that match nothing.
-    const Index padded = (count + 3) & ~3;
+    // (prev, v), -1 where none is. The fan is not simple where several are. Each corner's
+    // matches are a bit mask, from comparisons over a whole vector of slots (the end padded
+    // with ids that match nothing).
+    const Index padded = count <= 8 ? 8 : SimpleFanSize;
     std::fill(prevVertex + count, prevVertex + padded, -1);
-    Index left[SimpleFanSize];
-    Index several = 0;
-    for (Index k = 0; k < count; ++k)
+    std::uint32_t matches[SimpleFanSize];
+    if (padded == 8)
     {
-      Index matches = 0;
-      Index at = 0;
-      for (Index b = 0; b < padded; ++b)
-      {
-        const Index hit = prevVertex[b] == nextVertex[k];
-        matches += hit;
-        at += hit * b;
-      }
-      left[k] = matches == 1 ? at : -1;
-      several += matches > 1;
+      MatchEdges<8>(nextVertex, prevVertex, count, matches);
     }
-    Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1; borders (left -1) at 0
+    else
+    {
+      MatchEdges<SimpleFanSize>(nextVertex, prevVertex, count, matches);
+    }
+    Index left[SimpleFanSize];
+    Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1
     std::fill(rightOf, rightOf + count + 1, -1);
+    std::uint32_t several = 0;
+    std::uint32_t matched = 0; // the slots some corner matches
+    Index pairs = 0;
     for (Index k = 0; k < count; ++k)
     {
-      Index& r = rightOf[left[k] + 1];
-      several += left[k] >= 0 && r >= 0;
-      r = k;
+      const std::uint32_t m = matches[k];
+      several |= m & (m - 1);
+      matched |= m;
+      pairs += m != 0;
+      left[k] = m ? static_cast<Index>(CountTrailingZeros(m)) : -1;
+      rightOf[left[k] + 1] = k;
     }
     const Index* right = rightOf + 1;
-    if (several)
+    // Several corners match the same slot when fewer slots than corners are matched.
+    if (several || PopCount(matched) != pairs)
     {
       return false;
     }
@@ -1443,6 +1607,10 @@ private:
       {
         if (this->FanOffsets[v] == this->FanOffsets[v + 1])
         {
+          if (!this->Welded)
+          {
+            this->WriteUnused(static_cast<Index>(v)); // no triangle uses it
+          }
           continue;
         }
         if (!this->AddSimpleFan(static_cast<Index>(v), s.Batch))
@@ -1599,22 +1767,10 @@ int vtkTangentFrames::RequestData(
     return NewLargeArray<float>(static_cast<size_t>(components) * numberOfPoints).release();
   };
   float* tangents = allocate(4);
+  float* xyz = this->GenerateVTKTangents ? allocate(3) : nullptr;
   float* du = derivatives ? allocate(3) : nullptr;
   float* dv = derivatives ? allocate(3) : nullptr;
   const float handedness = this->FlipHandedness ? -1.0f : 1.0f;
-  // Points that no triangle uses.
-  vtkSMPTools::For(0, numberOfPoints, [&](vtkIdType begin, vtkIdType end) {
-    for (vtkIdType i = begin; i < end; ++i)
-    {
-      const float unused[4] = { 0, 0, 0, handedness };
-      std::memcpy(tangents + 4 * i, unused, sizeof unused);
-      if (derivatives)
-      {
-        std::fill(du + 3 * i, du + 3 * i + 3, 0.0f);
-        std::fill(dv + 3 * i, dv + 3 * i + 3, 0.0f);
-      }
-    }
-  });
 
   std::vector<ExtraPoint> extras;
   std::vector<SplitCorner> splits;
@@ -1634,6 +1790,7 @@ int vtkTangentFrames::RequestData(
     mikk.Handedness = handedness;
     mikk.Filter = this;
     mikk.Tangents = tangents;
+    mikk.TangentsXYZ = xyz;
     mikk.Du = du;
     mikk.Dv = dv;
     const bool done = mikk.Execute();
@@ -1649,6 +1806,7 @@ int vtkTangentFrames::RequestData(
   if (!done)
   {
     std::free(tangents);
+    std::free(xyz);
     std::free(du);
     std::free(dv);
     return 1;
@@ -1680,6 +1838,7 @@ int vtkTangentFrames::RequestData(
     }
   };
   grow(tangents, 4, &ExtraPoint::Frame);
+  grow(xyz, 3, &ExtraPoint::Frame);
   grow(du, 3, &ExtraPoint::Du);
   grow(dv, 3, &ExtraPoint::Dv);
 
@@ -1758,20 +1917,9 @@ int vtkTangentFrames::RequestData(
   vtkPointData* outPD = output->GetPointData();
   auto tangentArray = AdoptBuffer(tangents, total, 4, name.c_str());
   outPD->AddArray(tangentArray);
-  if (this->GenerateVTKTangents)
+  if (xyz)
   {
-    vtkNew<vtkFloatArray> xyz;
-    xyz->SetName(xyzName.c_str());
-    xyz->SetNumberOfComponents(3);
-    xyz->SetNumberOfTuples(total);
-    float* out = xyz->GetPointer(0);
-    vtkSMPTools::For(0, total, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        std::memcpy(out + 3 * i, tangents + 4 * i, 3 * sizeof(float));
-      }
-    });
-    outPD->SetTangents(xyz);
+    outPD->SetTangents(AdoptBuffer(xyz, total, 3, xyzName.c_str()));
   }
   if (derivatives)
   {
