@@ -463,6 +463,8 @@ private:
   LargeArray<std::uint8_t> Flags;    // per triangle
   bool Welded = false;               // some point's representative is another point
   LargeArray<Directions> Frames;     // per triangle
+  vtkIdType ChunkSize = 0;           // triangles per chunk (ClassifyTriangles, BuildFans)
+  std::vector<LargeArray<Index>> Cursors; // per chunk and vertex: corners, then places
   LargeArray<Index> FanOffsets;      // per representative point, into FanCorners
   LargeArray<Index> FanCorners;      // corner ids (3 * triangle + corner), by triangle
   bool AnyGroupWithAny = false;
@@ -685,43 +687,21 @@ private:
     return same;
   }
 
+  // The triangles' flags and directions. Each thread also counts the corners at each welded
+  // vertex in its chunk of triangles, for BuildFans.
   void ClassifyTriangles()
   {
     this->Flags = NewLargeArray<std::uint8_t>(this->NumberOfTriangles);
     this->Frames = NewLargeArray<Directions>(this->NumberOfTriangles);
+    const vtkIdType chunks = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
+    this->ChunkSize = (this->NumberOfTriangles + chunks - 1) / chunks;
+    this->Cursors.resize(chunks);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
-    vtkSMPTools::For(0, this->NumberOfTriangles, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType& good = textured.Local();
-      vtkIdType& bad = degenerate.Local();
-      TriangleBatch batch;
-      for (vtkIdType first = begin; first < end; first += TriangleBatch::Triangles)
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType firstChunk, vtkIdType lastChunk) {
+      for (vtkIdType chunk = firstChunk; chunk < lastChunk; ++chunk)
       {
-        const Index size = static_cast<Index>(std::min<vtkIdType>(TriangleBatch::Triangles, end - first));
-        for (Index i = 0; i < size; ++i)
-        {
-          const IdT* c = this->Connectivity + 3 * (first + i);
-          for (int k = 0; k < 3; ++k)
-          {
-            const float* p = this->Points->Pointer(c[k]);
-            const float* uv = this->TCoords->Pointer(c[k]);
-            batch.X[k][i] = p[0];
-            batch.Y[k][i] = p[1];
-            batch.Z[k][i] = p[2];
-            batch.U[k][i] = uv[0];
-            batch.V[k][i] = uv[1];
-          }
-        }
-        batch.Compute(size);
-        for (Index i = 0; i < size; ++i)
-        {
-          const std::uint8_t flags = static_cast<std::uint8_t>(batch.Flags[i]);
-          this->Flags[first + i] = flags;
-          this->Frames[first + i] = { glm::vec3(batch.OsX[i], batch.OsY[i], batch.OsZ[i]),
-            glm::vec3(batch.OtX[i], batch.OtY[i], batch.OtZ[i]) };
-          bad += flags == Degenerate;
-          good += !(flags & (Degenerate | GroupWithAny));
-        }
+        this->ClassifyChunk(chunk, textured.Local(), degenerate.Local());
       }
     });
     vtkIdType degenerateTriangles = 0;
@@ -736,49 +716,110 @@ private:
     this->AnyGroupWithAny = this->TexturedTriangles + degenerateTriangles < this->NumberOfTriangles;
   }
 
-  // The corners at each welded vertex, in triangle order: a counting sort, in which each
-  // thread counts and places the corners of one contiguous chunk.
-  void BuildFans()
+  // ClassifyTriangles on one chunk: `good` counts the textured triangles, `bad` the
+  // degenerate ones.
+  void ClassifyChunk(vtkIdType chunk, vtkIdType& good, vtkIdType& bad)
   {
-    const vtkIdType corners = 3 * this->NumberOfTriangles;
-    const vtkIdType n = this->NumberOfPoints;
-    const vtkIdType chunks = std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), 8));
-    const vtkIdType chunkSize = (corners + chunks - 1) / chunks;
-    std::vector<LargeArray<Index>> cursors(chunks);
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType k = begin; k < end; ++k)
+    LargeArray<Index>& count = this->Cursors[chunk];
+    count = NewLargeArray<Index>(this->NumberOfPoints);
+    std::fill(count.get(), count.get() + this->NumberOfPoints, 0);
+    const vtkIdType begin = chunk * this->ChunkSize;
+    const vtkIdType end = std::min(this->NumberOfTriangles, begin + this->ChunkSize);
+    TriangleBatch batch;
+    for (vtkIdType first = begin; first < end; first += TriangleBatch::Triangles)
+    {
+      const Index size = static_cast<Index>(std::min<vtkIdType>(TriangleBatch::Triangles, end - first));
+      for (Index i = 0; i < size; ++i)
       {
-        cursors[k] = NewLargeArray<Index>(n);
-        std::fill(cursors[k].get(), cursors[k].get() + n, 0);
-        for (vtkIdType c = k * chunkSize; c < std::min(corners, (k + 1) * chunkSize); ++c)
+        const IdT* c = this->Connectivity + 3 * (first + i);
+        for (int k = 0; k < 3; ++k)
         {
-          ++cursors[k][this->VertexOf(c)];
+          ++count[this->Representative(static_cast<Index>(c[k]))];
+          const float* p = this->Points->Pointer(c[k]);
+          const float* uv = this->TCoords->Pointer(c[k]);
+          batch.X[k][i] = p[0];
+          batch.Y[k][i] = p[1];
+          batch.Z[k][i] = p[2];
+          batch.U[k][i] = uv[0];
+          batch.V[k][i] = uv[1];
         }
       }
-    });
-    this->FanOffsets = NewLargeArray<Index>(n + 1);
-    Index sum = 0;
-    for (vtkIdType v = 0; v < n; ++v)
-    {
-      this->FanOffsets[v] = sum;
-      for (vtkIdType k = 0; k < chunks; ++k)
+      batch.Compute(size);
+      for (Index i = 0; i < size; ++i)
       {
-        const Index count = cursors[k][v];
-        cursors[k][v] = sum;
-        sum += count;
+        const std::uint8_t flags = static_cast<std::uint8_t>(batch.Flags[i]);
+        this->Flags[first + i] = flags;
+        this->Frames[first + i] = { glm::vec3(batch.OsX[i], batch.OsY[i], batch.OsZ[i]),
+          glm::vec3(batch.OtX[i], batch.OtY[i], batch.OtZ[i]) };
+        bad += flags == Degenerate;
+        good += !(flags & (Degenerate | GroupWithAny));
       }
     }
-    this->FanOffsets[n] = sum;
-    this->FanCorners = NewLargeArray<Index>(corners);
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType k = begin; k < end; ++k)
+  }
+
+  // The corners at each welded vertex, in triangle order: a counting sort, in which each
+  // thread has counted (ClassifyTriangles) and now places the corners of one contiguous
+  // chunk of triangles. The counts become each chunk's first place at each vertex in a
+  // prefix sum over blocks of vertices, which runs in parallel.
+  void BuildFans()
+  {
+    const vtkIdType n = this->NumberOfPoints;
+    const vtkIdType chunks = static_cast<vtkIdType>(this->Cursors.size());
+    const vtkIdType blocks = std::max<vtkIdType>(1, std::min<vtkIdType>(64, n / 4096));
+    const vtkIdType blockSize = (n + blocks - 1) / blocks;
+    std::vector<Index> blockStart(blocks + 1, 0);
+    vtkSMPTools::For(0, blocks, 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType b = begin; b < end; ++b)
       {
-        for (vtkIdType c = k * chunkSize; c < std::min(corners, (k + 1) * chunkSize); ++c)
+        Index sum = 0;
+        for (vtkIdType k = 0; k < chunks; ++k)
         {
-          this->FanCorners[cursors[k][this->VertexOf(c)]++] = static_cast<Index>(c);
+          const Index* count = this->Cursors[k].get();
+          for (vtkIdType v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
+          {
+            sum += count[v];
+          }
+        }
+        blockStart[b + 1] = sum;
+      }
+    });
+    for (vtkIdType b = 0; b < blocks; ++b)
+    {
+      blockStart[b + 1] += blockStart[b];
+    }
+    this->FanOffsets = NewLargeArray<Index>(n + 1);
+    vtkSMPTools::For(0, blocks, 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType b = begin; b < end; ++b)
+      {
+        Index sum = blockStart[b];
+        for (vtkIdType v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
+        {
+          this->FanOffsets[v] = sum;
+          for (vtkIdType k = 0; k < chunks; ++k)
+          {
+            Index& cursor = this->Cursors[k][v];
+            const Index count = cursor;
+            cursor = sum;
+            sum += count;
+          }
         }
       }
     });
+    this->FanOffsets[n] = blockStart[blocks];
+    this->FanCorners = NewLargeArray<Index>(3 * this->NumberOfTriangles);
+    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType k = begin; k < end; ++k)
+      {
+        Index* cursor = this->Cursors[k].get();
+        const vtkIdType first = 3 * k * this->ChunkSize;
+        const vtkIdType last = 3 * std::min(this->NumberOfTriangles, (k + 1) * this->ChunkSize);
+        for (vtkIdType c = first; c < last; ++c)
+        {
+          this->FanCorners[cursor[this->VertexOf(c)]++] = static_cast<Index>(c);
+        }
+      }
+    });
+    this->Cursors.clear();
   }
 
   // Loads the fan of welded vertex v; `groups` (optional) gives the slots' groups.
