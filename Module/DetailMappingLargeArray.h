@@ -1,8 +1,9 @@
-// Uninitialized memory for large work and output arrays. On Linux, blocks of 2 MiB or more
-// are aligned to 2 MiB and advised onto transparent huge pages: filling fresh memory costs a
-// page fault per page, and in a virtual machine a 4 KiB fault can cost more than the work
-// done on the page (about 17 us a fault where this was measured; a third of
-// vtkTangentFrames' time). Blocks are released with std::free, so they can also be handed
+// Uninitialized memory for large work and output arrays. On Linux, blocks of 256 KiB or
+// more are rounded up to whole 2 MiB pages, aligned to them and advised onto transparent
+// huge pages: filling fresh memory costs a page fault per page, and in a virtual machine a
+// 4 KiB fault can cost more than the work done on the page (about 17 us a fault where this
+// was measured, against about 120 us to fault and clear a 2 MiB page; 4 KiB pages were a
+// third of vtkTangentFrames' time). Blocks are released with std::free, so they can also be handed
 // to a vtkDataArray with VTK_DATA_ARRAY_FREE.
 #ifndef DetailMappingLargeArray_h
 #define DetailMappingLargeArray_h
@@ -23,7 +24,7 @@ inline void* AllocateLarge(std::size_t bytes)
   bytes = bytes > 0 ? bytes : 1;
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t Huge = std::size_t(2) << 20;
-  if (bytes >= Huge)
+  if (bytes >= Huge / 8)
   {
     const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
     if (void* block = std::aligned_alloc(Huge, rounded))
