@@ -477,12 +477,28 @@ private:
   Index VertexOf(vtkIdType corner) const { return this->Representative(this->PointOf(corner)); }
 
   // Welds points with identical position, normal and texture coordinate (as floats, so
-  // -0 and +0 are the same and NaN is like nothing). A random-access table as large as the
-  // mesh would miss the cache on every point, so the points are first put into buckets by
-  // the top bits of their hashes (a counting sort over contiguous chunks, so that each
-  // bucket lists its points in order), and each bucket is welded in a small table of its
-  // own. A class is represented by its first point.
+  // -0 and +0 are the same and NaN is like nothing). Which point of a class represents it
+  // does not change any frame. Where points are mostly distinct (an indexed mesh), a
+  // random-access table as large as the mesh would miss the cache on every point, so
+  // WeldInBuckets puts them first into buckets by their hashes. Where most points repeat
+  // others (unindexed triangles), most of the time goes to comparing keys, which WeldInTable
+  // does with fewer reads.
   void Weld()
+  {
+    if (this->NumberOfPoints > this->NumberOfTriangles)
+    {
+      this->WeldInTable();
+    }
+    else
+    {
+      this->WeldInBuckets();
+    }
+  }
+
+  // The points are put into buckets by the top bits of their hashes (a counting sort over
+  // contiguous chunks, so that each bucket lists its points in order), and each bucket is
+  // welded in a small table of its own that stays in the cache.
+  void WeldInBuckets()
   {
     const vtkIdType n = this->NumberOfPoints;
     int bucketBits = 0;
@@ -500,7 +516,7 @@ private:
     // Each point's entry: the top 32 bits of its hash, then its id; Empty when its key is
     // not finite (then it is in a class of its own).
     constexpr std::uint64_t Empty = ~std::uint64_t(0);
-    constexpr int HashBatch = 8;
+    constexpr Index PrefetchDistance = 8;
     LargeArray<std::uint64_t> entries = NewLargeArray<std::uint64_t>(n);
     std::vector<Index> counts(static_cast<size_t>(chunks * buckets), 0);
     std::vector<vtkIdType> nonFinite(chunks, 0);
@@ -509,48 +525,15 @@ private:
       {
         Index* count = counts.data() + k * buckets;
         vtkIdType bad = 0;
-        const vtkIdType last = std::min(n, (k + 1) * chunkSize);
-        for (vtkIdType first = k * chunkSize; first < last; first += HashBatch)
+        for (vtkIdType i = k * chunkSize; i < std::min(n, (k + 1) * chunkSize); ++i)
         {
-          const int size = static_cast<int>(std::min<vtkIdType>(HashBatch, last - first));
-          std::uint32_t bits[8][HashBatch];
-          for (int b = 0; b < size; ++b)
-          {
-            float key[8];
-            this->Key(first + b, key);
-            for (int c = 0; c < 8; ++c)
-            {
-              std::memcpy(&bits[c][b], &key[c], sizeof(std::uint32_t));
-            }
-          }
-          // FNV-1a over the key's 8 words, for the batch's points in lockstep so that their
-          // chains of multiplications overlap.
-          std::uint64_t h[HashBatch];
-          std::fill(h, h + HashBatch, 1469598103934665603ull);
-          for (int c = 0; c < 8; ++c)
-          {
-            for (int b = 0; b < HashBatch; ++b)
-            {
-              h[b] = (h[b] ^ bits[c][b]) * 1099511628211ull;
-            }
-          }
-          for (int b = 0; b < size; ++b)
-          {
-            bool finite = true;   // no NaN
-            bool infinite = false;
-            for (int c = 0; c < 8; ++c)
-            {
-              const std::uint32_t magnitude = bits[c][b] & 0x7fffffffu;
-              finite &= magnitude <= 0x7f800000u;
-              infinite |= magnitude == 0x7f800000u;
-            }
-            const std::uint64_t mixed = h[b] ^ (h[b] >> 31);
-            const std::uint64_t entry =
-              (mixed & ~std::uint64_t(0xffffffffu)) | static_cast<std::uint32_t>(first + b);
-            bad += !finite || infinite;
-            entries[first + b] = finite ? entry : Empty;
-            count[bucketOf(entry)] += finite;
-          }
+          float key[8];
+          bool finite, infinite;
+          const std::uint64_t h = this->Hash(i, key, finite, infinite);
+          bad += !finite || infinite;
+          const std::uint64_t entry = (h & ~std::uint64_t(0xffffffffu)) | static_cast<std::uint32_t>(i);
+          entries[i] = finite ? entry : Empty;
+          count[bucketOf(entry)] += finite;
         }
         nonFinite[k] = bad;
       }
@@ -592,12 +575,14 @@ private:
     });
     entries.reset();
 
-    // Each bucket in a table twice its size; welded points are listed as (point, class).
+    // Each bucket in a table twice its size. A point's entry, once it is in the table or
+    // welded, is replaced by its class (the class's point, then its own id) when it was
+    // welded, by Empty when not.
     vtkSMPThreadLocal<std::vector<std::uint64_t>> tables;
-    vtkSMPThreadLocal<std::vector<std::pair<Index, Index>>> merges;
+    vtkSMPThreadLocal<vtkIdType> welded(0);
     vtkSMPTools::For(0, buckets, [&](vtkIdType begin, vtkIdType end) {
       std::vector<std::uint64_t>& table = tables.Local();
-      std::vector<std::pair<Index, Index>>& merged = merges.Local();
+      vtkIdType& merged = welded.Local();
       for (vtkIdType b = begin; b < end; ++b)
       {
         const Index first = bucketStart[b];
@@ -611,9 +596,22 @@ private:
         table.assign(size, Empty);
         for (Index e = first; e < last; ++e)
         {
+          if (e + PrefetchDistance < last)
+          {
+            // Where points are repeated (unindexed triangles), most entries find their
+            // class and compare keys that lie anywhere in the arrays: fetch them ahead.
+            const std::uint64_t ahead = sorted[e + PrefetchDistance];
+            const std::uint64_t found = table[static_cast<size_t>(ahead >> 32) & mask];
+            if (found != Empty && (found >> 32) == (ahead >> 32))
+            {
+              this->PrefetchKey(static_cast<Index>(ahead & 0xffffffffu));
+              this->PrefetchKey(static_cast<Index>(found & 0xffffffffu));
+            }
+          }
           const std::uint64_t entry = sorted[e];
           const std::uint64_t tag = entry >> 32;
           const Index i = static_cast<Index>(entry & 0xffffffffu);
+          sorted[e] = Empty;
           for (size_t slot = static_cast<size_t>(tag) & mask;; slot = (slot + 1) & mask)
           {
             const std::uint64_t current = table[slot];
@@ -627,7 +625,8 @@ private:
               const Index other = static_cast<Index>(current & 0xffffffffu);
               if (this->SameKey(i, other))
               {
-                merged.emplace_back(i, other);
+                sorted[e] = (static_cast<std::uint64_t>(other) << 32) | static_cast<std::uint32_t>(i);
+                ++merged;
                 break;
               }
             }
@@ -635,9 +634,9 @@ private:
         }
       }
     });
-    for (const auto& merged : merges)
+    for (vtkIdType merged : welded)
     {
-      this->Welded = this->Welded || !merged.empty();
+      this->Welded = this->Welded || merged > 0;
     }
     if (!this->Welded)
     {
@@ -650,15 +649,131 @@ private:
         this->Canonical[i] = static_cast<Index>(i);
       }
     });
-    for (const auto& merged : merges)
-    {
-      vtkSMPTools::For(0, static_cast<vtkIdType>(merged.size()), [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType m = begin; m < end; ++m)
+    vtkSMPTools::For(0, static_cast<vtkIdType>(sum), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType e = begin; e < end; ++e)
+      {
+        if (sorted[e] != Empty)
         {
-          this->Canonical[merged[m].first] = merged[m].second;
+          this->Canonical[sorted[e] & 0xffffffffu] = static_cast<Index>(sorted[e] >> 32);
         }
-      });
+      }
+    });
+  }
+
+  // One concurrent hash table as large as twice the points, whose slots hold a point id
+  // and 32 bits of its hash.
+  void WeldInTable()
+  {
+    const vtkIdType n = this->NumberOfPoints;
+    this->Canonical = NewLargeArray<Index>(n);
+    size_t size = 1024;
+    while (size < static_cast<size_t>(2 * n))
+    {
+      size *= 2;
     }
+    const size_t mask = size - 1;
+    constexpr std::uint64_t Empty = ~std::uint64_t(0);
+    LargeArray<std::atomic<std::uint64_t>> table = NewLargeArray<std::atomic<std::uint64_t>>(size);
+    vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&](vtkIdType begin, vtkIdType end) {
+      for (vtkIdType i = begin; i < end; ++i)
+      {
+        new (&table[i]) std::atomic<std::uint64_t>(Empty);
+      }
+    });
+    constexpr vtkIdType Batch = 16; // hash a batch and prefetch its slots first: the table is large
+    vtkSMPThreadLocal<vtkIdType> nonFinite(0);
+    vtkSMPThreadLocal<vtkIdType> welded(0);
+    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
+      vtkIdType& bad = nonFinite.Local();
+      vtkIdType& merged = welded.Local();
+      for (vtkIdType first = begin; first < end; first += Batch)
+      {
+        const vtkIdType size = std::min(Batch, end - first);
+        float keys[Batch][8];
+        std::uint64_t hashes[Batch];
+        bool finite[Batch];
+        for (vtkIdType b = 0; b < size; ++b)
+        {
+          bool infinite;
+          hashes[b] = this->Hash(first + b, keys[b], finite[b], infinite);
+          bad += !finite[b] || infinite;
+#if defined(__GNUC__)
+          __builtin_prefetch(&table[hashes[b] & mask]);
+#endif
+        }
+        for (vtkIdType b = 0; b < size; ++b)
+        {
+          const vtkIdType i = first + b;
+          const float* k = keys[b];
+          const std::uint64_t h = hashes[b];
+          this->Canonical[i] = static_cast<Index>(i);
+          if (!finite[b])
+          {
+            continue; // its own class
+          }
+          const std::uint64_t tag = h >> 32;
+          const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
+          for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
+          {
+            std::uint64_t current = table[slot].load(std::memory_order_acquire);
+            if (current == Empty && table[slot].compare_exchange_strong(current, mine))
+            {
+              break;
+            }
+            // The slot is taken (perhaps just now): is it this point's class?
+            if ((current >> 32) == tag)
+            {
+              const Index other = static_cast<Index>(current & 0xffffffffu);
+              float o[8];
+              this->Key(other, o);
+              if (std::equal(o, o + 8, k))
+              {
+                this->Canonical[i] = other;
+                ++merged;
+                break;
+              }
+            }
+          }
+        }
+      }
+    });
+    for (vtkIdType bad : nonFinite)
+    {
+      this->NonFinitePoints += bad;
+    }
+    for (vtkIdType merged : welded)
+    {
+      this->Welded = this->Welded || merged > 0;
+    }
+  }
+
+  // The hash of point i's key, the key itself, and whether it has no NaN / has an Inf.
+  std::uint64_t Hash(vtkIdType i, float key[8], bool& finite, bool& infinite) const
+  {
+    this->Key(i, key);
+    finite = true;
+    infinite = false;
+    std::uint64_t h = 1469598103934665603ull; // FNV-1a
+    for (int c = 0; c < 8; ++c)
+    {
+      finite &= !std::isnan(key[c]);
+      infinite |= std::isinf(key[c]);
+      std::uint32_t bits;
+      std::memcpy(&bits, &key[c], sizeof bits);
+      h = (h ^ bits) * 1099511628211ull;
+    }
+    return h ^ (h >> 31);
+  }
+
+  void PrefetchKey(vtkIdType i) const
+  {
+#if defined(__GNUC__)
+    __builtin_prefetch(this->Points->Pointer(i));
+    __builtin_prefetch(this->Normals->Pointer(i));
+    __builtin_prefetch(this->TCoords->Pointer(i));
+#else
+    (void)i;
+#endif
   }
 
   // Point i's weld key, with -0 made +0.
