@@ -1,12 +1,9 @@
-// Uninitialized memory for large work and output arrays. On Linux, the whole 2 MiB pages
-// inside blocks of 4 MiB or more are advised onto transparent huge pages: filling fresh
-// memory costs a page fault per page, and in a virtual machine a 4 KiB fault can cost more
-// than the work done on the page (about 17 us a fault where this was measured; a third of
-// vtkTangentFrames' time). The blocks come from malloc itself, not aligned to huge pages,
-// so that, once freed, they can stay in the heap and serve the next run without a single
-// page fault: blocks aligned to 2 MiB each left up to 2 MiB unused in the heap, which then
-// grew and was trimmed back on every run. Blocks are released with std::free, so they can also be
-// handed to a vtkDataArray with VTK_DATA_ARRAY_FREE.
+// Uninitialized memory for large work and output arrays. On Linux, blocks of 2 MiB or more
+// are aligned to 2 MiB and advised onto transparent huge pages: filling fresh memory costs a
+// page fault per page, and in a virtual machine a 4 KiB fault can cost more than the work
+// done on the page (about 17 us a fault where this was measured; a third of
+// vtkTangentFrames' time). Blocks are released with std::free, so they can also be handed
+// to a vtkDataArray with VTK_DATA_ARRAY_FREE.
 #ifndef DetailMappingLargeArray_h
 #define DetailMappingLargeArray_h
 
@@ -24,18 +21,19 @@ namespace detailmapping
 inline void* AllocateLarge(std::size_t bytes)
 {
   bytes = bytes > 0 ? bytes : 1;
-  void* block = std::malloc(bytes);
 #if defined(__linux__) && defined(MADV_HUGEPAGE)
   constexpr std::size_t Huge = std::size_t(2) << 20;
-  if (block && bytes >= 2 * Huge)
+  if (bytes >= Huge)
   {
-    const std::size_t start = reinterpret_cast<std::size_t>(block);
-    const std::size_t begin = (start + Huge - 1) / Huge * Huge;
-    const std::size_t end = (start + bytes) / Huge * Huge;
-    madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+    const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
+    if (void* block = std::aligned_alloc(Huge, rounded))
+    {
+      madvise(block, rounded, MADV_HUGEPAGE);
+      return block;
+    }
   }
 #endif
-  return block;
+  return std::malloc(bytes);
 }
 
 struct FreeDeleter
