@@ -516,7 +516,6 @@ private:
     // Each point's entry: the top 32 bits of its hash, then its id; Empty when its key is
     // not finite (then it is in a class of its own).
     constexpr std::uint64_t Empty = ~std::uint64_t(0);
-    constexpr Index PrefetchDistance = 8;
     LargeArray<std::uint64_t> entries = NewLargeArray<std::uint64_t>(n);
     std::vector<Index> counts(static_cast<size_t>(chunks * buckets), 0);
     std::vector<vtkIdType> nonFinite(chunks, 0);
@@ -596,18 +595,6 @@ private:
         table.assign(size, Empty);
         for (Index e = first; e < last; ++e)
         {
-          if (e + PrefetchDistance < last)
-          {
-            // Where points are repeated (unindexed triangles), most entries find their
-            // class and compare keys that lie anywhere in the arrays: fetch them ahead.
-            const std::uint64_t ahead = sorted[e + PrefetchDistance];
-            const std::uint64_t found = table[static_cast<size_t>(ahead >> 32) & mask];
-            if (found != Empty && (found >> 32) == (ahead >> 32))
-            {
-              this->PrefetchKey(static_cast<Index>(ahead & 0xffffffffu));
-              this->PrefetchKey(static_cast<Index>(found & 0xffffffffu));
-            }
-          }
           const std::uint64_t entry = sorted[e];
           const std::uint64_t tag = entry >> 32;
           const Index i = static_cast<Index>(entry & 0xffffffffu);
@@ -765,17 +752,6 @@ private:
     return h ^ (h >> 31);
   }
 
-  void PrefetchKey(vtkIdType i) const
-  {
-#if defined(__GNUC__)
-    __builtin_prefetch(this->Points->Pointer(i));
-    __builtin_prefetch(this->Normals->Pointer(i));
-    __builtin_prefetch(this->TCoords->Pointer(i));
-#else
-    (void)i;
-#endif
-  }
-
   // Point i's weld key, with -0 made +0.
   void Key(vtkIdType i, float key[8]) const
   {
@@ -794,13 +770,9 @@ private:
     float kb[8];
     this->Key(a, ka);
     this->Key(b, kb);
-    bool same = true;
-    for (int c = 0; c < 8; ++c)
-    {
-      same &= ka[c] == kb[c];
-    }
-    return same;
+    return std::equal(ka, ka + 8, kb);
   }
+
 
   // The triangles' flags and directions. Each thread also counts the corners at each welded
   // vertex in its chunk of triangles, for BuildFans.
