@@ -19,8 +19,10 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <string>
 #include <utility>
+#include <vector>
 
 namespace
 {
@@ -51,30 +53,32 @@ double CpuSeconds()
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-// The best of `runs` timings of `f`: wall-clock seconds, and the CPU seconds of all the
-// process's threads (which a machine shared with other work inflates less).
+// Timings of several runs: the best and the median wall-clock seconds, and the best CPU
+// seconds of all the process's threads (which a machine shared with other work inflates
+// less).
 struct Timing
 {
-  double Wall = 1e30;
+  std::vector<double> Walls;
   double Cpu = 1e30;
-};
 
-template <typename F>
-Timing Best(int runs, F f)
-{
-  Timing best;
-  for (int r = 0; r < runs; ++r)
+  void Run(const std::function<void()>& f)
   {
     vtkNew<vtkTimerLog> timer;
     const double cpu = CpuSeconds();
     timer->StartTimer();
     f();
     timer->StopTimer();
-    best.Wall = std::min(best.Wall, timer->GetElapsedTime());
-    best.Cpu = std::min(best.Cpu, CpuSeconds() - cpu);
+    this->Walls.push_back(timer->GetElapsedTime());
+    this->Cpu = std::min(this->Cpu, CpuSeconds() - cpu);
   }
-  return best;
-}
+  double Best() const { return *std::min_element(this->Walls.begin(), this->Walls.end()); }
+  double Median() const
+  {
+    std::vector<double> sorted = this->Walls;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted[sorted.size() / 2];
+  }
+};
 }
 
 int main(int argc, char* argv[])
@@ -96,23 +100,29 @@ int main(int argc, char* argv[])
       static_cast<long long>(frames->GetOutput()->GetNumberOfPoints()), PeakMiB() - before, before);
   }
 
-  // The best times of vtkTangentFrames and vtkPolyDataTangents on `threads` threads.
+  // Times of vtkTangentFrames and vtkPolyDataTangents on `threads` threads, in turns, so
+  // that both see the machine in the same state.
   auto time = [&mesh](int threads, int runs) {
     vtkSMPTools::Initialize(threads);
-    const Timing ours = Best(runs, [&] {
-      vtkNew<vtkTangentFrames> frames;
-      frames->SetInputData(mesh);
-      frames->Update();
-    });
-    const Timing theirs = Best(runs, [&] {
-      vtkNew<vtkPolyDataTangents> tangents;
-      tangents->SetInputData(mesh);
-      tangents->Update();
-    });
+    Timing ours;
+    Timing theirs;
+    for (int r = 0; r < runs; ++r)
+    {
+      ours.Run([&] {
+        vtkNew<vtkTangentFrames> frames;
+        frames->SetInputData(mesh);
+        frames->Update();
+      });
+      theirs.Run([&] {
+        vtkNew<vtkPolyDataTangents> tangents;
+        tangents->SetInputData(mesh);
+        tangents->Update();
+      });
+    }
     return std::make_pair(ours, theirs);
   };
-  const auto [ours2, vtk2] = time(2, 5);
-  const auto [ours1, vtk1] = time(1, 3);
+  const auto [ours2, vtk2] = time(2, 9);
+  const auto [ours1, vtk1] = time(1, 5);
 
   const std::string base = std::string(DETAILMAPPING_BENCH_TEMP) + "/BenchTangentFrames";
   dmtest::WriteUnindexed(dmtest::Unindex(mesh), base + ".in");
@@ -126,12 +136,16 @@ int main(int argc, char* argv[])
   std::remove((base + ".in").c_str());
   std::remove((base + ".out").c_str());
 
-  std::printf("backend %s; times are the best of several runs, wall clock (CPU time of all threads)\n",
+  std::printf("backend %s; times are the best of 9 runs (2 threads) and 5 (1 thread), wall clock "
+              "(best CPU time of all threads; median wall clock)\n",
     vtkSMPTools::GetBackend());
-  std::printf("vtkTangentFrames     2 threads %7.1f ms (%7.1f)   1 thread %7.1f ms (%7.1f)   scaling %.2fx\n",
-    1e3 * ours2.Wall, 1e3 * ours2.Cpu, 1e3 * ours1.Wall, 1e3 * ours1.Cpu, ours1.Wall / ours2.Wall);
-  std::printf("vtkPolyDataTangents  2 threads %7.1f ms (%7.1f)   1 thread %7.1f ms (%7.1f)\n", 1e3 * vtk2.Wall,
-    1e3 * vtk2.Cpu, 1e3 * vtk1.Wall, 1e3 * vtk1.Cpu);
+  std::printf("vtkTangentFrames     2 threads %7.1f ms (%7.1f; %7.1f)   1 thread %7.1f ms (%7.1f; %7.1f)   "
+              "scaling %.2fx\n",
+    1e3 * ours2.Best(), 1e3 * ours2.Cpu, 1e3 * ours2.Median(), 1e3 * ours1.Best(), 1e3 * ours1.Cpu,
+    1e3 * ours1.Median(), ours1.Best() / ours2.Best());
+  std::printf("vtkPolyDataTangents  2 threads %7.1f ms (%7.1f; %7.1f)   1 thread %7.1f ms (%7.1f; %7.1f)\n",
+    1e3 * vtk2.Best(), 1e3 * vtk2.Cpu, 1e3 * vtk2.Median(), 1e3 * vtk1.Best(), 1e3 * vtk1.Cpu,
+    1e3 * vtk1.Median());
   if (inside.empty())
   {
     std::printf("reference: node or Testing/node/node_modules missing (run scripts/setup.sh)\n");
@@ -142,12 +156,12 @@ int main(int argc, char* argv[])
       1e3 * reference, 1e3 * spawn);
   }
   std::printf("ratio vtkTangentFrames / vtkPolyDataTangents: wall %.2f (2 threads), %.2f (1 thread); "
-              "CPU %.2f (1 thread); goal <= 2\n",
-    ours2.Wall / vtk2.Wall, ours1.Wall / vtk1.Wall, ours1.Cpu / vtk1.Cpu);
+              "CPU %.2f (1 thread); median wall %.2f (2 threads); goal <= 2\n",
+    ours2.Best() / vtk2.Best(), ours1.Best() / vtk1.Best(), ours1.Cpu / vtk1.Cpu, ours2.Median() / vtk2.Median());
   if (!inside.empty())
   {
     std::printf("speed-up over the reference (2 threads): %.1fx (generateTangents), %.1fx (node run); goal >= 20\n",
-      reference / ours2.Wall, spawn / ours2.Wall);
+      reference / ours2.Best(), spawn / ours2.Best());
   }
   return EXIT_SUCCESS;
 }
