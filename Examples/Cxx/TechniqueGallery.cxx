@@ -143,10 +143,13 @@ int main(int argc, char* argv[])
 
     vtkNew<vtkTextActor> label;
     label->SetInput(vtkDetailMappingMapper::GetTechniqueAsString(techniques[i]));
-    label->GetTextProperty()->SetFontSize(std::max(10, tile / 14));
     label->GetTextProperty()->SetColor(1.0, 1.0, 1.0);
     label->GetTextProperty()->ShadowOn();
+    // The text fits a box along the tile's top: the longest name, ParallaxOffsetLimited,
+    // fills its width on small tiles, the others its height.
+    label->SetTextScaleModeToProp();
     label->SetPosition(0.04 * tile, 0.88 * tile);
+    label->SetPosition2(0.92, 0.09);
 
     vtkNew<vtkRenderer> renderer;
     const int column = i % 4, row = 1 - i / 4;

@@ -112,10 +112,13 @@ def make_gallery(data, tile=256, offscreen=False):
 
         label = vtkTextActor()
         label.SetInput(vtkDetailMappingMapper.GetTechniqueAsString(technique))
-        label.GetTextProperty().SetFontSize(max(10, tile // 14))
         label.GetTextProperty().SetColor(1.0, 1.0, 1.0)
         label.GetTextProperty().ShadowOn()
+        # The text fits a box along the tile's top: the longest name, ParallaxOffsetLimited,
+        # fills its width on small tiles, the others its height.
+        label.SetTextScaleModeToProp()
         label.SetPosition(0.04 * tile, 0.88 * tile)
+        label.SetPosition2(0.92, 0.09)
 
         renderer = vtkRenderer()
         column, row = i % 4, 1 - i // 4
