@@ -87,49 +87,6 @@ inline float Acos(float x)
   return x < 0 ? 3.14159265358979f - r : r;
 }
 
-inline int CountTrailingZeros(std::uint32_t x)
-{
-#if defined(__GNUC__)
-  return __builtin_ctz(x);
-#else
-  int n = 0;
-  for (; !(x & 1); x >>= 1)
-  {
-    ++n;
-  }
-  return n;
-#endif
-}
-
-inline Index PopCount(std::uint32_t x)
-{
-#if defined(__GNUC__)
-  return __builtin_popcount(x);
-#else
-  Index n = 0;
-  for (; x; x &= x - 1)
-  {
-    ++n;
-  }
-  return n;
-#endif
-}
-
-// For each of the first `count` of `ids`, the bit mask of the `Size` `others` equal to it.
-template <int Size>
-inline void MatchEdges(const Index* ids, const Index* others, Index count, std::uint32_t* masks)
-{
-  for (Index k = 0; k < count; ++k)
-  {
-    std::uint32_t mask = 0;
-    for (int b = 0; b < Size; ++b)
-    {
-      mask |= std::uint32_t(others[b] == ids[k]) << b;
-    }
-    masks[k] = mask;
-  }
-}
-
 bool SameFrame(const glm::vec4& a, const glm::vec4& b)
 {
   return a.x == b.x && a.y == b.y && a.z == b.z && a.w == b.w;
@@ -1527,38 +1484,35 @@ private:
     }
 
     // The slots across each corner's edges: left[k] across (v, next), right[k] across
-    // (prev, v), -1 where none is. The fan is not simple where several are. Each corner's
-    // matches are a bit mask, from comparisons over a whole vector of slots (the end padded
-    // with ids that match nothing).
-    const Index padded = count <= 8 ? 8 : SimpleFanSize;
+    // (prev, v), -1 where none is. The fan is not simple where several are.
+    // The searches run over whole vectors of 4, the ends padded with ids that match nothing.
+    const Index padded = (count + 3) & ~3;
     std::fill(prevVertex + count, prevVertex + padded, -1);
-    std::uint32_t matches[SimpleFanSize];
-    if (padded == 8)
-    {
-      MatchEdges<8>(nextVertex, prevVertex, count, matches);
-    }
-    else
-    {
-      MatchEdges<SimpleFanSize>(nextVertex, prevVertex, count, matches);
-    }
     Index left[SimpleFanSize];
-    Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1
-    std::fill(rightOf, rightOf + count + 1, -1);
-    std::uint32_t several = 0;
-    std::uint32_t matched = 0; // the slots some corner matches
-    Index pairs = 0;
+    Index several = 0;
     for (Index k = 0; k < count; ++k)
     {
-      const std::uint32_t m = matches[k];
-      several |= m & (m - 1);
-      matched |= m;
-      pairs += m != 0;
-      left[k] = m ? static_cast<Index>(CountTrailingZeros(m)) : -1;
-      rightOf[left[k] + 1] = k;
+      Index matches = 0;
+      Index at = 0;
+      for (Index b = 0; b < padded; ++b)
+      {
+        const Index hit = prevVertex[b] == nextVertex[k];
+        matches += hit;
+        at += hit * b;
+      }
+      left[k] = matches == 1 ? at : -1;
+      several += matches > 1;
+    }
+    Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1; borders (left -1) at 0
+    std::fill(rightOf, rightOf + count + 1, -1);
+    for (Index k = 0; k < count; ++k)
+    {
+      Index& r = rightOf[left[k] + 1];
+      several += left[k] >= 0 && r >= 0;
+      r = k;
     }
     const Index* right = rightOf + 1;
-    // Several corners match the same slot when fewer slots than corners are matched.
-    if (several || PopCount(matched) != pairs)
+    if (several)
     {
       return false;
     }
