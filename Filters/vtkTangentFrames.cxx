@@ -227,12 +227,12 @@ private:
   std::vector<float> Copy;
 };
 
-// A float buffer owned with malloc, handed to a vtkFloatArray without a copy.
+// A float buffer from detailmapping::AllocateLarge, handed to a vtkFloatArray without a copy.
 vtkSmartPointer<vtkFloatArray> AdoptBuffer(float* data, vtkIdType tuples, int components, const char* name)
 {
   auto array = vtkSmartPointer<vtkFloatArray>::New();
   array->SetNumberOfComponents(components);
-  array->SetArray(data, tuples * components, 0, vtkFloatArray::VTK_DATA_ARRAY_FREE);
+  detailmapping::AdoptLarge(array.Get(), data, tuples * components);
   array->SetName(name);
   return array;
 }
@@ -1887,10 +1887,10 @@ int vtkTangentFrames::RequestData(
     : run(surface.Triangles->GetConnectivityArray32()->GetPointer(0));
   if (!done)
   {
-    std::free(tangents);
-    std::free(xyz);
-    std::free(du);
-    std::free(dv);
+    detailmapping::FreeLarge(tangents);
+    detailmapping::FreeLarge(xyz);
+    detailmapping::FreeLarge(du);
+    detailmapping::FreeLarge(dv);
     return 1;
   }
   if (nonFinite > 0)
@@ -1912,7 +1912,8 @@ int vtkTangentFrames::RequestData(
     {
       return;
     }
-    data = static_cast<float*>(std::realloc(data, sizeof(float) * components * total));
+    data = static_cast<float*>(detailmapping::ReallocateLarge(
+      data, sizeof(float) * components * numberOfPoints, sizeof(float) * components * total));
     for (vtkIdType e = 0; e < extra; ++e)
     {
       const float* value = &(extras[e].*member)[0];

@@ -526,7 +526,7 @@ vtkSmartPointer<ArrayT> NewLargeDataArray(const char* name, int components, vtkI
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
   array->SetNumberOfComponents(components);
-  array->SetArray(memory, values, 0, ArrayT::VTK_DATA_ARRAY_FREE);
+  detailmapping::AdoptLarge(array.Get(), memory, values);
   return array;
 }
 

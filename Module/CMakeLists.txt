@@ -6,7 +6,8 @@ set(classes
 vtk_module_find_package(PACKAGE OpenImageIO)
 vtk_module_find_package(PACKAGE glm)
 
-# Header-only GLM helpers: used from C++, not wrapped.
+# Helpers used from C++, not wrapped: header-only GLM math, and the large-block allocator
+# (DetailMappingLargeArray.cxx).
 set(nowrap_headers
   DetailMappingHeightField.h
   DetailMappingLargeArray.h
@@ -15,6 +16,7 @@ set(nowrap_headers
 
 vtk_module_add_module(DetailMapping::Core
   CLASSES ${classes}
+  SOURCES DetailMappingLargeArray.cxx
   NOWRAP_HEADERS ${nowrap_headers})
 vtk_module_link(DetailMapping::Core
   PRIVATE OpenImageIO::OpenImageIO

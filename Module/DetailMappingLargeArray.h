@@ -1,54 +1,67 @@
-// Uninitialized memory for large work and output arrays. On Linux, blocks of 2 MiB or more
-// are aligned to 2 MiB and advised onto transparent huge pages: filling fresh memory costs a
-// page fault per page, and in a virtual machine a 4 KiB fault can cost more than the work
-// done on the page (about 17 us a fault where this was measured; a third of
-// vtkTangentFrames' time). Blocks are released with std::free, so they can also be handed
-// to a vtkDataArray with VTK_DATA_ARRAY_FREE.
+// Uninitialized memory for large work and output arrays.
+//
+// On Linux, blocks of 256 KiB or more are mapped on their own, in whole 2 MiB pages that are
+// aligned and advised onto transparent huge pages: filling fresh memory costs a page fault
+// per page, and in a virtual machine a 4 KiB fault can cost more than the work done on the
+// page (about 17 us a fault where this was measured). Such blocks are not returned to the
+// system when freed: up to LargeBlockCacheLimit bytes of them are kept and handed out
+// again, because memory the system has taken back costs as much to fault in again as fresh
+// memory (on the virtual machine where this was measured, up to ten times more), while a
+// filter that runs again (a time step, a changed parameter) asks for blocks of the same
+// sizes. Smaller blocks come from malloc.
+//
+// Free blocks with FreeLarge, never with std::free; a vtkDataArray takes one over with
+// AdoptLarge.
 #ifndef DetailMappingLargeArray_h
 #define DetailMappingLargeArray_h
 
-#include <cstddef>
-#include <cstdlib>
-#include <memory>
+#include "DetailMappingCoreModule.h" // For export macro
+#include "vtkAbstractArray.h"        // For VTK_DATA_ARRAY_USER_DEFINED
+#include "vtkType.h"                 // For vtkIdType
 
-#if defined(__linux__)
-#include <sys/mman.h> // For madvise
-#endif
+#include <cstddef>
+#include <memory>
 
 namespace detailmapping
 {
-// At least `bytes` of uninitialized memory (never a null block for 0 bytes), or null.
-inline void* AllocateLarge(std::size_t bytes)
-{
-  bytes = bytes > 0 ? bytes : 1;
-#if defined(__linux__) && defined(MADV_HUGEPAGE)
-  constexpr std::size_t Huge = std::size_t(2) << 20;
-  if (bytes >= Huge)
-  {
-    const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
-    if (void* block = std::aligned_alloc(Huge, rounded))
-    {
-      madvise(block, rounded, MADV_HUGEPAGE);
-      return block;
-    }
-  }
-#endif
-  return std::malloc(bytes);
-}
+// Bytes of freed large blocks kept for reuse, at most; beyond them the oldest are unmapped.
+constexpr std::size_t LargeBlockCacheLimit = std::size_t(256) << 20;
 
-struct FreeDeleter
+// At least `bytes` of uninitialized memory (never a null block for 0 bytes), or null.
+DETAILMAPPINGCORE_EXPORT void* AllocateLarge(std::size_t bytes);
+
+// Frees a block from AllocateLarge or ReallocateLarge (null is ignored).
+DETAILMAPPINGCORE_EXPORT void FreeLarge(void* block);
+
+// A block of at least `bytes` that begins with the first `used` bytes of `block` (which it
+// frees unless it is the block returned), or null, leaving `block` as it was.
+DETAILMAPPINGCORE_EXPORT void* ReallocateLarge(void* block, std::size_t used, std::size_t bytes);
+
+// The bytes of freed large blocks now kept for reuse.
+DETAILMAPPINGCORE_EXPORT std::size_t CachedLargeBytes();
+
+struct FreeLargeDeleter
 {
-  void operator()(void* block) const { std::free(block); }
+  void operator()(void* block) const { FreeLarge(block); }
 };
 
 // An uninitialized array of trivial T from AllocateLarge (null when out of memory).
 template <typename T>
-using LargeArray = std::unique_ptr<T[], FreeDeleter>;
+using LargeArray = std::unique_ptr<T[], FreeLargeDeleter>;
 
 template <typename T>
 LargeArray<T> NewLargeArray(std::size_t n)
 {
   return LargeArray<T>(static_cast<T*>(AllocateLarge(sizeof(T) * n)));
+}
+
+// Makes `values` values at `data` (from AllocateLarge) the memory of `array`, which frees
+// them with FreeLarge.
+template <typename ArrayT>
+void AdoptLarge(ArrayT* array, typename ArrayT::ValueType* data, vtkIdType values)
+{
+  array->SetArray(data, values, 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
+  array->SetArrayFreeFunction(FreeLarge);
 }
 }
 

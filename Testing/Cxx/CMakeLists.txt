@@ -7,6 +7,7 @@ set(detailmapping_unit_tests
   TestOIIOImageBadInput
   TestBakeRoundTrip
   TestHeightFieldSampler
+  TestLargeArray
   TestNormalMapBaker
   TestNormalMapToHeightMap
   TestSeamPreservingDecimation

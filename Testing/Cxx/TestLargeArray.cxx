@@ -1,0 +1,110 @@
+// The large-block allocator of DetailMappingLargeArray.h: small blocks from malloc, large ones
+// aligned to 2 MiB, freed large blocks kept and handed out again to requests they fit (but
+// not to ones less than half their size), the cache's limit, reallocation that keeps the
+// contents, and a vtkFloatArray that frees its adopted block into the cache.
+#include "DetailMappingLargeArray.h"
+#include "DetailMappingTestUtilities.h"
+
+#include "vtkFloatArray.h"
+#include "vtkNew.h"
+
+#include <cstdint>
+#include <algorithm>
+#include <cstring>
+#include <vector>
+
+int TestLargeArray(int, char*[])
+{
+  dmtest::Checker check;
+  namespace dm = detailmapping;
+  constexpr std::size_t MiB = std::size_t(1) << 20;
+
+  // Small blocks and empty ones.
+  void* empty = dm::AllocateLarge(0);
+  check(empty != nullptr, "a block of 0 bytes is not null");
+  void* small = dm::AllocateLarge(1000);
+  check(small != nullptr, "a small block");
+  std::memset(small, 7, 1000);
+  const std::size_t before = dm::CachedLargeBytes();
+  dm::FreeLarge(small);
+  dm::FreeLarge(empty);
+  dm::FreeLarge(nullptr);
+  check(dm::CachedLargeBytes() == before, "small blocks are not cached");
+
+  // A large block: aligned, writable; freed into the cache and handed out again.
+  auto* large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
+  check(large != nullptr, "a 3 MiB block");
+  std::memset(large, 1, 3 * MiB);
+#if defined(__linux__)
+  check(reinterpret_cast<std::uintptr_t>(large) % (2 * MiB) == 0, "a large block is aligned to 2 MiB");
+  dm::FreeLarge(large);
+  check(dm::CachedLargeBytes() == before + 4 * MiB, "a freed 3 MiB block is cached as 4 MiB");
+  void* again = dm::AllocateLarge(3 * MiB + MiB / 2);
+  check(again == large, "a request the cached block fits gets it back");
+  check(dm::CachedLargeBytes() == before, "the block left the cache");
+  dm::FreeLarge(again);
+  void* big = dm::AllocateLarge(7 * MiB);
+  check(big != large, "a request the cached block does not fit gets a new one");
+  dm::FreeLarge(big);
+  void* two = dm::AllocateLarge(2 * MiB);
+  check(two == large, "a request gets the smallest cached block that fits");
+  void* other = dm::AllocateLarge(2 * MiB);
+  check(other != big, "a request for less than half a cached block does not get it");
+  dm::FreeLarge(two);
+  dm::FreeLarge(other);
+
+  // Reallocation: in place while the block's pages hold it, moved with its contents after.
+  large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
+  for (std::size_t i = 0; i < 3 * MiB; ++i)
+  {
+    large[i] = static_cast<unsigned char>(i * 31);
+  }
+  check(dm::ReallocateLarge(large, 3 * MiB, 4 * MiB) == large, "growing within the block's pages stays in place");
+  auto* moved = static_cast<unsigned char*>(dm::ReallocateLarge(large, 3 * MiB, 9 * MiB));
+  check(moved != nullptr && moved != large, "growing beyond them moves the block");
+  bool kept = moved != nullptr;
+  for (std::size_t i = 0; kept && i < 3 * MiB; ++i)
+  {
+    kept = moved[i] == static_cast<unsigned char>(i * 31);
+  }
+  check(kept, "the moved block keeps the contents");
+  dm::FreeLarge(moved);
+#else
+  dm::FreeLarge(large);
+#endif
+
+  // A data array frees the block it adopted with FreeLarge.
+  {
+    const vtkIdType values = vtkIdType(3 * MiB / sizeof(float));
+    auto* data = static_cast<float*>(dm::AllocateLarge(values * sizeof(float)));
+    std::fill(data, data + values, 0.5f);
+    vtkNew<vtkFloatArray> array;
+    array->SetNumberOfComponents(3);
+    dm::AdoptLarge(array.Get(), data, values);
+    check(array->GetNumberOfTuples() == values / 3 && array->GetValue(values - 1) == 0.5f,
+      "the adopting array holds the block's values");
+    const std::size_t cached = dm::CachedLargeBytes();
+    array->Initialize();
+#if defined(__linux__)
+    check(dm::CachedLargeBytes() == cached + 4 * MiB, "the array's block went back to the cache");
+#else
+    check(dm::CachedLargeBytes() == cached, "nothing is cached");
+#endif
+  }
+
+#if defined(__linux__)
+  // The cache holds no more than its limit; the rest goes back to the system.
+  std::vector<void*> blocks;
+  for (std::size_t bytes = 0; bytes <= dm::LargeBlockCacheLimit + 64 * MiB; bytes += 8 * MiB)
+  {
+    blocks.push_back(dm::AllocateLarge(8 * MiB)); // never touched: they use no memory
+  }
+  for (void* block : blocks)
+  {
+    dm::FreeLarge(block);
+  }
+  check(dm::CachedLargeBytes() <= dm::LargeBlockCacheLimit, "the cache keeps to its limit");
+  check(dm::CachedLargeBytes() + 8 * MiB > dm::LargeBlockCacheLimit, "the cache fills up to its limit");
+#endif
+  return check.Result();
+}
