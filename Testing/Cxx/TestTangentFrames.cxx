@@ -1,7 +1,8 @@
 // vtkTangentFrames' options and pipeline behaviour on meshes whose frames are known:
 // array names and the active TANGENTS attribute, handedness and its flip, dP/du and dP/dv,
 // vertex splitting along a mirror line (with every point array copied), verts and lines
-// before the polygons, polygon and strip triangulation, and computed normals.
+// before the polygons, polygon and strip triangulation, computed normals, and the welding
+// of points that are twins.
 #include "DetailMappingTestMeshes.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -21,6 +22,7 @@
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <vector>
 
 namespace
 {
@@ -292,6 +294,66 @@ int TestTangentFrames(int, char*[])
         std::fabs(vtkMath::Dot(tangent, n->GetTuple3(i))) < 1e-5 && std::fabs(v[3]) == 1;
     }
     check(orthonormal, "sphere: unit tangents orthogonal to the normals, w = +-1");
+  }
+
+  // Shared points given twins (same position, normal and texture coordinate) that some of
+  // their triangles use instead: the twins weld, so every corner gets the frame it has
+  // without them, and no point is split. There are fewer points than triangles, as in an
+  // indexed mesh.
+  {
+    auto mesh = dmtest::Grid(
+      40, 30, [](double x, double y) { return 0.1 * std::sin(5 * x) * std::cos(4 * y); },
+      [](double x, double y, double t[2]) {
+        t[0] = x + 0.2 * y * y;
+        t[1] = y - 0.1 * x;
+      });
+    vtkNew<vtkPolyData> twins;
+    twins->DeepCopy(mesh);
+    const vtkIdType n = mesh->GetNumberOfPoints();
+    vtkPointData* pd = twins->GetPointData();
+    std::vector<vtkIdType> twin(n, -1);
+    for (vtkIdType p = 0; p < n; p += 3)
+    {
+      twin[p] = twins->GetPoints()->InsertNextPoint(mesh->GetPoint(p));
+      pd->GetNormals()->InsertNextTuple(mesh->GetPointData()->GetNormals()->GetTuple(p));
+      pd->GetTCoords()->InsertNextTuple(mesh->GetPointData()->GetTCoords()->GetTuple(p));
+    }
+    vtkCellArray* polys = twins->GetPolys();
+    vtkNew<vtkIdList> ids;
+    for (vtkIdType c = 0; c < polys->GetNumberOfCells(); c += 2)
+    {
+      polys->GetCellAtId(c, ids);
+      for (vtkIdType k = 0; k < ids->GetNumberOfIds(); ++k)
+      {
+        if (twin[ids->GetId(k)] >= 0)
+        {
+          ids->SetId(k, twin[ids->GetId(k)]);
+        }
+      }
+      polys->ReplaceCellAtId(c, ids);
+    }
+    check(twins->GetNumberOfPoints() < twins->GetNumberOfPolys(), "twins: fewer points than triangles");
+    auto plain = Run(mesh);
+    auto welded = Run(twins);
+    check(welded->GetNumberOfPoints() == twins->GetNumberOfPoints(), "twins: no point is split");
+    vtkDataArray* a = plain->GetPointData()->GetArray("Tangents");
+    vtkDataArray* b = welded->GetPointData()->GetArray("Tangents");
+    bool same = a && b && plain->GetNumberOfPolys() == welded->GetNumberOfPolys();
+    vtkNew<vtkIdList> pa;
+    vtkNew<vtkIdList> pb;
+    for (vtkIdType c = 0; same && c < plain->GetNumberOfPolys(); ++c)
+    {
+      plain->GetPolys()->GetCellAtId(c, pa);
+      welded->GetPolys()->GetCellAtId(c, pb);
+      for (vtkIdType k = 0; same && k < 3; ++k)
+      {
+        for (int j = 0; j < 4; ++j)
+        {
+          same = same && a->GetComponent(pa->GetId(k), j) == b->GetComponent(pb->GetId(k), j);
+        }
+      }
+    }
+    check(same, "twins: every corner's frame is the one it has without the twins");
   }
   return check.Result();
 }
