@@ -47,7 +47,8 @@
  *
  * The filter is threaded with vtkSMPTools. Its large work and output arrays come from the
  * block cache of DetailMappingLargeArray.h, which keeps up to 256 MiB of freed blocks in the
- * process, so a filter that runs again reuses memory that is already paged in.
+ * process, so a filter that runs again reuses memory that is already paged in
+ * (detailmapping::ReleaseCachedLargeBlocks() gives them back).
  */
 #ifndef vtkTangentFrames_h
 #define vtkTangentFrames_h

@@ -162,6 +162,26 @@ std::size_t CachedLargeBytes()
   return cache.Cached;
 }
 
+//------------------------------------------------------------------------------
+void ReleaseCachedLargeBlocks()
+{
+  BlockCache& cache = Cache();
+  std::vector<std::pair<void*, std::size_t>> released;
+  {
+    std::lock_guard<std::mutex> lock(cache.Lock);
+    released.swap(cache.Free);
+    for (const auto& block : released)
+    {
+      cache.Sizes.erase(block.first);
+    }
+    cache.Cached = 0;
+  }
+  for (const auto& block : released)
+  {
+    munmap(block.first, block.second);
+  }
+}
+
 #else
 // Elsewhere, every block comes from malloc.
 void* AllocateLarge(std::size_t bytes)
@@ -183,5 +203,7 @@ std::size_t CachedLargeBytes()
 {
   return 0;
 }
+
+void ReleaseCachedLargeBlocks() {}
 #endif
 }

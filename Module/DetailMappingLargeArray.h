@@ -40,6 +40,9 @@ DETAILMAPPINGCORE_EXPORT void* ReallocateLarge(void* block, std::size_t used, st
 // The bytes of freed large blocks now kept for reuse.
 DETAILMAPPINGCORE_EXPORT std::size_t CachedLargeBytes();
 
+// Returns the kept blocks to the system (an application done with the filters may call it).
+DETAILMAPPINGCORE_EXPORT void ReleaseCachedLargeBlocks();
+
 struct FreeLargeDeleter
 {
   void operator()(void* block) const { FreeLarge(block); }

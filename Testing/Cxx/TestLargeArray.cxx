@@ -1,7 +1,7 @@
 // The large-block allocator of DetailMappingLargeArray.h: small blocks from malloc, large ones
 // aligned to 2 MiB, freed large blocks kept and handed out again to requests they fit (but
-// not to ones less than half their size), the cache's limit, reallocation that keeps the
-// contents, and a vtkFloatArray that frees its adopted block into the cache.
+// not to ones less than half their size), the cache's limit and its release, reallocation
+// that keeps the contents, and a vtkFloatArray that frees its adopted block into the cache.
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -106,5 +106,10 @@ int TestLargeArray(int, char*[])
   check(dm::CachedLargeBytes() <= dm::LargeBlockCacheLimit, "the cache keeps to its limit");
   check(dm::CachedLargeBytes() + 8 * MiB > dm::LargeBlockCacheLimit, "the cache fills up to its limit");
 #endif
+  dm::ReleaseCachedLargeBlocks();
+  check(dm::CachedLargeBytes() == 0, "ReleaseCachedLargeBlocks empties the cache");
+  void* fresh = dm::AllocateLarge(8 * MiB);
+  check(fresh != nullptr, "a block after the release");
+  dm::FreeLarge(fresh);
   return check.Result();
 }
