@@ -320,6 +320,20 @@ struct FanBatch
   float PX[Corners], PY[Corners], PZ[Corners]; // the edge before each corner
   float Angle[Corners];
   float WX[Corners], WY[Corners], WZ[Corners]; // the tangent times the angle, or zero
+  // AddSimpleFan's table of a fan's previous vertices, by a hash of their ids: the vertex
+  // (-1 where there is none, as between fans) and its slot.
+  static constexpr int MatchBits = 7;
+  static constexpr Index MatchSize = Index(1) << MatchBits;
+  Index MatchVertex[MatchSize];
+  Index MatchSlot[MatchSize];
+
+  FanBatch() { std::fill(this->MatchVertex, this->MatchVertex + MatchSize, -1); }
+
+  // Where vertex goes in the match table (Fibonacci hashing).
+  static Index MatchPlace(Index vertex)
+  {
+    return static_cast<Index>((static_cast<std::uint32_t>(vertex) * 2654435769u) >> (32 - MatchBits));
+  }
 
   // Sets vector i of the set (x, y, z).
   static void Put(float* x, float* y, float* z, Index i, const glm::vec3& value)
@@ -1484,24 +1498,46 @@ private:
     }
 
     // The slots across each corner's edges: left[k] across (v, next), right[k] across
-    // (prev, v), -1 where none is. The fan is not simple where several are.
-    // The searches run over whole vectors of 4, the ends padded with ids that match nothing.
-    const Index padded = (count + 3) & ~3;
-    std::fill(prevVertex + count, prevVertex + padded, -1);
+    // (prev, v), -1 where none is. The fan is not simple where several are. Each corner's
+    // next vertex is looked up in a table of the previous vertices; where two of these share
+    // a place (the same vertex twice, or a collision of their hashes), every pair is compared
+    // instead, over whole vectors of 4 with the ends padded with ids that match nothing.
     Index left[SimpleFanSize];
     Index several = 0;
+    bool collided = false;
+    for (Index b = 0; b < count; ++b)
+    {
+      const Index place = FanBatch::MatchPlace(prevVertex[b]);
+      collided |= batch.MatchVertex[place] >= 0;
+      batch.MatchVertex[place] = prevVertex[b];
+      batch.MatchSlot[place] = b;
+    }
     for (Index k = 0; k < count; ++k)
     {
-      Index matches = 0;
-      Index at = 0;
-      for (Index b = 0; b < padded; ++b)
+      const Index place = FanBatch::MatchPlace(nextVertex[k]);
+      left[k] = batch.MatchVertex[place] == nextVertex[k] ? batch.MatchSlot[place] : -1;
+    }
+    for (Index b = 0; b < count; ++b)
+    {
+      batch.MatchVertex[FanBatch::MatchPlace(prevVertex[b])] = -1;
+    }
+    if (collided)
+    {
+      const Index padded = (count + 3) & ~3;
+      std::fill(prevVertex + count, prevVertex + padded, -1);
+      for (Index k = 0; k < count; ++k)
       {
-        const Index hit = prevVertex[b] == nextVertex[k];
-        matches += hit;
-        at += hit * b;
+        Index matches = 0;
+        Index at = 0;
+        for (Index b = 0; b < padded; ++b)
+        {
+          const Index hit = prevVertex[b] == nextVertex[k];
+          matches += hit;
+          at += hit * b;
+        }
+        left[k] = matches == 1 ? at : -1;
+        several += matches > 1;
       }
-      left[k] = matches == 1 ? at : -1;
-      several += matches > 1;
     }
     Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1; borders (left -1) at 0
     std::fill(rightOf, rightOf + count + 1, -1);
