@@ -1540,7 +1540,7 @@ private:
       }
     }
     Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1; borders (left -1) at 0
-    std::fill(rightOf, rightOf + count + 1, -1);
+    std::fill(rightOf, rightOf + SimpleFanSize + 1, -1); // whole: a fixed length costs less
     for (Index k = 0; k < count; ++k)
     {
       Index& r = rightOf[left[k] + 1];
