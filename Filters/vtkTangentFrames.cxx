@@ -1539,8 +1539,9 @@ private:
         several += matches > 1;
       }
     }
-    Index rightOf[SimpleFanSize + 1]; // right[b] at b + 1; borders (left -1) at 0
-    std::fill(rightOf, rightOf + SimpleFanSize + 1, -1); // whole: a fixed length costs less
+    // right[b] at b + 1; borders (left -1) at 0. Filled whole: a fixed-length fill is cheaper.
+    Index rightOf[SimpleFanSize + 1];
+    std::fill(rightOf, rightOf + SimpleFanSize + 1, -1);
     for (Index k = 0; k < count; ++k)
     {
       Index& r = rightOf[left[k] + 1];

@@ -15,10 +15,12 @@ examples_args=()
 [ -n "${VTK_DIR:-}" ] && examples_args+=("-DVTK_DIR=$VTK_DIR")
 "$root/scripts/build-examples.sh" "$build" "${examples_args[@]}"
 
-# Debian's VTK renders through GLX: give it a virtual X server with Mesa's llvmpipe.
+# Debian's VTK renders through GLX: give it a virtual X server with Mesa's llvmpipe. A test
+# that fails runs once more: once in about ten full runs here, a test's connection to Xvfb
+# failed at start-up ("bad X server connection") and VTK aborted; a real failure fails twice.
 xvfb-run -a -s "-screen 0 1280x1024x24" \
-  bash -c 'ctest --test-dir "$1" --output-on-failure -j2 "${@:3}"; a=$?;
-           ctest --test-dir "$2" --output-on-failure -j2 "${@:3}"; b=$?;
+  bash -c 'ctest --test-dir "$1" --output-on-failure -j2 --repeat until-pass:2 "${@:3}"; a=$?;
+           ctest --test-dir "$2" --output-on-failure -j2 --repeat until-pass:2 "${@:3}"; b=$?;
            exit $((a || b))' _ "$build" "$build/examples" "$@"
 
 # The EGL lane.
