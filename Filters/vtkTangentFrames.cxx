@@ -444,6 +444,14 @@ private:
   vtkSMPThreadLocal<Scratch> Scratches;
 
   Index PointOf(vtkIdType corner) const { return static_cast<Index>(this->Connectivity[corner]); }
+  // The triangle and the corner (0, 1 or 2) of corner id c = 3 * triangle + corner, divided
+  // as unsigned numbers, which takes fewer instructions than signed division.
+  static void TriangleCorner(Index c, Index& triangle, int& corner)
+  {
+    const std::uint32_t id = static_cast<std::uint32_t>(c);
+    triangle = static_cast<Index>(id / 3);
+    corner = static_cast<int>(id - 3 * static_cast<std::uint32_t>(triangle));
+  }
   Index Representative(Index point) const { return this->Welded ? this->Canonical[point] : point; }
   Index VertexOf(vtkIdType corner) const { return this->Representative(this->PointOf(corner)); }
 
@@ -890,8 +898,7 @@ private:
     {
       const Index c = this->FanCorners[k];
       Slot& slot = s.Slots[k - begin];
-      slot.Triangle = c / 3;
-      slot.Corner = c % 3;
+      TriangleCorner(c, slot.Triangle, slot.Corner);
       const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
       slot.Point = this->PointOf(c);
       slot.Next = this->VertexOf(base + (slot.Corner + 1) % 3);
@@ -1479,9 +1486,9 @@ private:
     std::uint8_t orientation = 0;
     for (Index k = 0; k < count; ++k)
     {
-      const Index c = this->FanCorners[begin + k];
-      const Index t = c / 3;
-      const int corner = c - 3 * t;
+      Index t;
+      int corner;
+      TriangleCorner(this->FanCorners[begin + k], t, corner);
       const IdT* ids = this->Connectivity + 3 * static_cast<vtkIdType>(t);
       const std::uint8_t flags = this->Flags[t];
       if (static_cast<Index>(ids[corner]) != v || (flags & (Degenerate | GroupWithAny)) ||
