@@ -4,6 +4,7 @@
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
+#include <limits>
 #include <mutex>
 #include <unordered_map>
 #include <utility>
@@ -67,6 +68,10 @@ void* AllocateLarge(std::size_t bytes)
   if (bytes < Mapped)
   {
     return std::malloc(bytes > 0 ? bytes : 1);
+  }
+  if (bytes > std::numeric_limits<std::size_t>::max() / 2)
+  {
+    return nullptr; // no such block can be mapped, and rounding it up would overflow
   }
   const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
   BlockCache& cache = Cache();

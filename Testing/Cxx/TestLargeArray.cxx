@@ -30,6 +30,9 @@ int TestLargeArray(int, char*[])
   dm::FreeLarge(empty);
   dm::FreeLarge(nullptr);
   check(dm::CachedLargeBytes() == before, "small blocks are not cached");
+#if defined(__linux__)
+  check(dm::AllocateLarge(~std::size_t(0) - 100) == nullptr, "an impossible size gives null");
+#endif
 
   // A large block: aligned, writable; freed into the cache and handed out again.
   auto* large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
