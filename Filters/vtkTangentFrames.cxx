@@ -227,16 +227,6 @@ private:
   std::vector<float> Copy;
 };
 
-// A float buffer from detailmapping::AllocateLarge, handed to a vtkFloatArray without a copy.
-vtkSmartPointer<vtkFloatArray> AdoptBuffer(float* data, vtkIdType tuples, int components, const char* name)
-{
-  auto array = vtkSmartPointer<vtkFloatArray>::New();
-  array->SetNumberOfComponents(components);
-  detailmapping::AdoptLarge(array.Get(), data, tuples * components);
-  array->SetName(name);
-  return array;
-}
-
 //------------------------------------------------------------------------------
 // Corner data of one vertex fan (the corners of all triangles at one welded vertex).
 struct Slot
@@ -751,7 +741,6 @@ private:
     this->Key(b, kb);
     return std::equal(ka, ka + 8, kb);
   }
-
 
   // The triangles' flags and directions. Each thread also counts the corners at each welded
   // vertex in its chunk of triangles, for BuildFans.
@@ -2042,16 +2031,16 @@ int vtkTangentFrames::RequestData(
   }
 
   vtkPointData* outPD = output->GetPointData();
-  auto tangentArray = AdoptBuffer(tangents, total, 4, name.c_str());
+  auto tangentArray = detailmapping::AdoptLarge<vtkFloatArray>(tangents, total, 4, name.c_str());
   outPD->AddArray(tangentArray);
   if (xyz)
   {
-    outPD->SetTangents(AdoptBuffer(xyz, total, 3, xyzName.c_str()));
+    outPD->SetTangents(detailmapping::AdoptLarge<vtkFloatArray>(xyz, total, 3, xyzName.c_str()));
   }
   if (derivatives)
   {
-    outPD->AddArray(AdoptBuffer(du, total, 3, "dPdu"));
-    outPD->AddArray(AdoptBuffer(dv, total, 3, "dPdv"));
+    outPD->AddArray(detailmapping::AdoptLarge<vtkFloatArray>(du, total, 3, "dPdu"));
+    outPD->AddArray(detailmapping::AdoptLarge<vtkFloatArray>(dv, total, 3, "dPdv"));
   }
   this->UpdateProgress(1.0);
   return 1;

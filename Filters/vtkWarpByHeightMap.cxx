@@ -523,11 +523,7 @@ vtkSmartPointer<ArrayT> NewLargeDataArray(const char* name, int components, vtkI
   {
     return nullptr;
   }
-  auto array = vtkSmartPointer<ArrayT>::New();
-  array->SetName(name);
-  array->SetNumberOfComponents(components);
-  detailmapping::AdoptLarge(array.Get(), memory, values);
-  return array;
+  return detailmapping::AdoptLarge<ArrayT>(memory, n, components, name);
 }
 
 }

@@ -113,10 +113,11 @@ void FreeLarge(void* block)
   BlockCache& cache = Cache();
   std::vector<std::pair<void*, std::size_t>> released;
   {
-    std::lock_guard<std::mutex> lock(cache.Lock);
+    std::unique_lock<std::mutex> lock(cache.Lock);
     const auto it = cache.Sizes.find(block);
     if (it == cache.Sizes.end())
     {
+      lock.unlock();
       std::free(block); // a small block, from malloc
       return;
     }

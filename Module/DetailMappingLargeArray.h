@@ -10,13 +10,14 @@
 // filter that runs again (a time step, a changed parameter) asks for blocks of the same
 // sizes. Smaller blocks come from malloc.
 //
-// Free blocks with FreeLarge, never with std::free; a vtkDataArray takes one over with
-// AdoptLarge.
+// Free blocks with FreeLarge, never with std::free; AdoptLarge makes one the memory of a
+// new vtkDataArray.
 #ifndef DetailMappingLargeArray_h
 #define DetailMappingLargeArray_h
 
 #include "DetailMappingCoreModule.h" // For export macro
 #include "vtkAbstractArray.h"        // For VTK_DATA_ARRAY_USER_DEFINED
+#include "vtkSmartPointer.h"         // For vtkSmartPointer
 #include "vtkType.h"                 // For vtkIdType
 
 #include <cstddef>
@@ -58,13 +59,18 @@ LargeArray<T> NewLargeArray(std::size_t n)
   return LargeArray<T>(static_cast<T*>(AllocateLarge(sizeof(T) * n)));
 }
 
-// Makes `values` values at `data` (from AllocateLarge) the memory of `array`, which frees
-// them with FreeLarge.
+// A new array named `name` of `tuples` tuples of `components` values, whose memory is
+// `data` (from AllocateLarge; the array frees it with FreeLarge).
 template <typename ArrayT>
-void AdoptLarge(ArrayT* array, typename ArrayT::ValueType* data, vtkIdType values)
+vtkSmartPointer<ArrayT> AdoptLarge(
+  typename ArrayT::ValueType* data, vtkIdType tuples, int components, const char* name)
 {
-  array->SetArray(data, values, 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
+  auto array = vtkSmartPointer<ArrayT>::New();
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetArray(data, tuples * components, 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
   array->SetArrayFreeFunction(FreeLarge);
+  return array;
 }
 }
 

@@ -6,11 +6,11 @@
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkFloatArray.h"
-#include "vtkNew.h"
 
-#include <cstdint>
 #include <algorithm>
+#include <cstdint>
 #include <cstring>
+#include <string>
 #include <vector>
 
 int TestLargeArray(int, char*[])
@@ -81,11 +81,10 @@ int TestLargeArray(int, char*[])
     const vtkIdType values = vtkIdType(3 * MiB / sizeof(float));
     auto* data = static_cast<float*>(dm::AllocateLarge(values * sizeof(float)));
     std::fill(data, data + values, 0.5f);
-    vtkNew<vtkFloatArray> array;
-    array->SetNumberOfComponents(3);
-    dm::AdoptLarge(array.Get(), data, values);
-    check(array->GetNumberOfTuples() == values / 3 && array->GetValue(values - 1) == 0.5f,
-      "the adopting array holds the block's values");
+    auto array = dm::AdoptLarge<vtkFloatArray>(data, values / 3, 3, "Adopted");
+    check(array->GetNumberOfTuples() == values / 3 && array->GetValue(values - 1) == 0.5f &&
+        std::string(array->GetName()) == "Adopted",
+      "the adopting array holds the block's values, with its name");
     const std::size_t cached = dm::CachedLargeBytes();
     array->Initialize();
 #if defined(__linux__)
