@@ -83,18 +83,21 @@ int main()
   frames->Update();
   vtkPolyData* low = frames->GetOutput();
   std::printf("high-poly: %lld triangles; low-poly: %lld triangles\n",
-    static_cast<long long>(high->GetNumberOfPolys()), static_cast<long long>(low->GetNumberOfPolys()));
+    static_cast<long long>(high->GetNumberOfPolys()),
+    static_cast<long long>(low->GetNumberOfPolys()));
 
   const Result e2 = Bake(low, high, 1024, vtkNormalMapBaker::EMBREE, 2);
   const Result e1 = Bake(low, high, 1024, vtkNormalMapBaker::EMBREE, 1);
   std::printf("Embree, 1024^2 texels (2 rays each): 2 threads %.2f s (%.2f M rays/s), "
               "1 thread %.2f s (%.2f M rays/s), scaling %.2fx\n",
-    e2.Seconds, e2.RaysPerSecond / 1e6, e1.Seconds, e1.RaysPerSecond / 1e6, e1.Seconds / e2.Seconds);
+    e2.Seconds, e2.RaysPerSecond / 1e6, e1.Seconds, e1.RaysPerSecond / 1e6,
+    e1.Seconds / e2.Seconds);
   const Result l2 = Bake(low, high, 256, vtkNormalMapBaker::CELL_LOCATOR, 2);
   const Result l1 = Bake(low, high, 256, vtkNormalMapBaker::CELL_LOCATOR, 1);
   std::printf("vtkStaticCellLocator, 256^2 texels: 2 threads %.2f s (%.3f M rays/s), "
               "1 thread %.2f s (%.3f M rays/s), scaling %.2fx\n",
-    l2.Seconds, l2.RaysPerSecond / 1e6, l1.Seconds, l1.RaysPerSecond / 1e6, l1.Seconds / l2.Seconds);
+    l2.Seconds, l2.RaysPerSecond / 1e6, l1.Seconds, l1.RaysPerSecond / 1e6,
+    l1.Seconds / l2.Seconds);
   std::printf("Embree casts %.1fx the rays per second of vtkStaticCellLocator (2 threads); "
               "goal for 1024^2 from 1M triangles: under 10 s\n",
     e2.RaysPerSecond / l2.RaysPerSecond);

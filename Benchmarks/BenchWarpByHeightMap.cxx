@@ -63,7 +63,8 @@ std::vector<Times> BestTimesRoundRobin(const std::vector<vtkAlgorithm*>& filters
     for (size_t f = 0; f < filters.size(); ++f)
     {
       const Times t = BestTimes(
-        [&] {
+        [&]
+        {
           filters[f]->Modified();
           filters[f]->Update();
         },
@@ -81,14 +82,18 @@ double TriadBandwidth()
 {
   const vtkIdType n = 40 * 1000 * 1000;
   std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
-  const double seconds = BestTimes([&] {
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
-      {
-        a[i] = b[i] + 3.0 * c[i];
-      }
-    });
-  }).Wall;
+  const double seconds = BestTimes(
+    [&]
+    {
+      vtkSMPTools::For(0, n,
+        [&](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            a[i] = b[i] + 3.0 * c[i];
+          }
+        });
+    }).Wall;
   return 24.0 * n / seconds;
 }
 
@@ -178,7 +183,8 @@ int main()
     std::printf("\n%d thread(s) (vtkSMPTools estimates %d); STREAM triad %.1f GB/s\n", threads,
       vtkSMPTools::GetEstimatedNumberOfThreads(), bandwidth * 1e-9);
     std::printf("  %-58s %8s %12s %8s\n", "", "wall", "throughput", "cpu");
-    auto row = [&](const char* name, const Times& times, double bytes) {
+    auto row = [&](const char* name, const Times& times, double bytes)
+    {
       std::printf("  %-58s %5.1f ms %6.1f Mpt/s %5.1f ms", name, times.Wall * 1e3,
         n / times.Wall * 1e-6, times.Processor * 1e3);
       if (bytes > 0)

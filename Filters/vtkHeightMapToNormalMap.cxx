@@ -36,7 +36,7 @@ void KernelWeights(int kernel, double w[3])
   }
 }
 
-template<typename T>
+template <typename T>
 void Store(T* out, const glm::dvec3& n, double range)
 {
   for (int c = 0; c < 3; ++c)
@@ -45,7 +45,7 @@ void Store(T* out, const glm::dvec3& n, double range)
   }
 }
 
-template<>
+template <>
 void Store(float* out, const glm::dvec3& n, double)
 {
   for (int c = 0; c < 3; ++c)
@@ -72,9 +72,8 @@ int ScalarTypeOf(int encoding)
 vtkHeightMapToNormalMap::vtkHeightMapToNormalMap() = default;
 
 //------------------------------------------------------------------------------
-int vtkHeightMapToNormalMap::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkHeightMapToNormalMap::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkDataObject::SetPointDataActiveScalarInfo(
     outputVector->GetInformationObject(0), ScalarTypeOf(this->OutputEncoding), 3);
@@ -82,9 +81,8 @@ int vtkHeightMapToNormalMap::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkHeightMapToNormalMap::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkHeightMapToNormalMap::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);

@@ -52,10 +52,8 @@ class RayCaster
 {
 public:
   virtual ~RayCaster() = default;
-  virtual bool Cast(const glm::dvec3& origin,
-    const glm::dvec3& direction,
-    double range,
-    Hit& hit) const = 0;
+  virtual bool Cast(
+    const glm::dvec3& origin, const glm::dvec3& direction, double range, Hit& hit) const = 0;
 };
 
 class EmbreeCaster : public RayCaster
@@ -74,12 +72,8 @@ public:
     this->Scene = rtcNewScene(this->Device);
     RTCGeometry geometry = rtcNewGeometry(this->Device, RTC_GEOMETRY_TYPE_TRIANGLE);
     const vtkIdType numPts = mesh->GetNumberOfPoints();
-    auto* xyz = static_cast<float*>(rtcSetNewGeometryBuffer(geometry,
-      RTC_BUFFER_TYPE_VERTEX,
-      0,
-      RTC_FORMAT_FLOAT3,
-      3 * sizeof(float),
-      static_cast<size_t>(numPts)));
+    auto* xyz = static_cast<float*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_VERTEX, 0,
+      RTC_FORMAT_FLOAT3, 3 * sizeof(float), static_cast<size_t>(numPts)));
     for (vtkIdType p = 0; p < numPts; ++p)
     {
       double x[3];
@@ -90,12 +84,8 @@ public:
       }
     }
     vtkCellArray* polys = mesh->GetPolys();
-    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry,
-      RTC_BUFFER_TYPE_INDEX,
-      0,
-      RTC_FORMAT_UINT3,
-      3 * sizeof(unsigned),
-      static_cast<size_t>(polys->GetNumberOfCells())));
+    auto* indices = static_cast<unsigned*>(rtcSetNewGeometryBuffer(geometry, RTC_BUFFER_TYPE_INDEX,
+      0, RTC_FORMAT_UINT3, 3 * sizeof(unsigned), static_cast<size_t>(polys->GetNumberOfCells())));
     vtkIdType cell = 0;
     vtkIdType npts;
     const vtkIdType* ids;
@@ -130,10 +120,8 @@ public:
     }
   }
 
-  bool Cast(const glm::dvec3& origin,
-    const glm::dvec3& direction,
-    double range,
-    Hit& hit) const override
+  bool Cast(
+    const glm::dvec3& origin, const glm::dvec3& direction, double range, Hit& hit) const override
   {
     RTCIntersectContext context;
     rtcInitIntersectContext(&context);
@@ -178,24 +166,15 @@ public:
     this->Locator->BuildLocator();
   }
 
-  bool Cast(const glm::dvec3& origin,
-    const glm::dvec3& direction,
-    double range,
-    Hit& hit) const override
+  bool Cast(
+    const glm::dvec3& origin, const glm::dvec3& direction, double range, Hit& hit) const override
   {
     const glm::dvec3 end = origin + range * direction;
     double t, x[3], pcoords[3];
     int subId;
     vtkIdType cellId = -1;
-    if (!this->Locator->IntersectWithLine(glm::value_ptr(origin),
-          glm::value_ptr(end),
-          0.0,
-          t,
-          x,
-          pcoords,
-          subId,
-          cellId,
-          this->Cells.Local()) ||
+    if (!this->Locator->IntersectWithLine(glm::value_ptr(origin), glm::value_ptr(end), 0.0, t, x,
+          pcoords, subId, cellId, this->Cells.Local()) ||
       cellId < 0)
     {
       return false;
@@ -264,20 +243,17 @@ int vtkNormalMapBaker::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-int vtkNormalMapBaker::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkNormalMapBaker::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   const bool valid = this->Resolution[0] >= 1 && this->Resolution[1] >= 1 &&
     this->Resolution[0] <= MaxResolution && this->Resolution[1] <= MaxResolution;
-  int extent[6] = {
-    0, valid ? this->Resolution[0] - 1 : -1, 0, valid ? this->Resolution[1] - 1 : -1, 0, 0
-  };
+  int extent[6] = { 0, valid ? this->Resolution[0] - 1 : -1, 0,
+    valid ? this->Resolution[1] - 1 : -1, 0, 0 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
-  const double spacing[3] = {
-    1.0 / std::max(1, this->Resolution[0]), 1.0 / std::max(1, this->Resolution[1]), 1.0
-  };
+  const double spacing[3] = { 1.0 / std::max(1, this->Resolution[0]),
+    1.0 / std::max(1, this->Resolution[1]), 1.0 };
   const double origin[3] = { 0.5 * spacing[0], 0.5 * spacing[1], 0.0 };
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
@@ -286,9 +262,8 @@ int vtkNormalMapBaker::RequestInformation(vtkInformation*,
 }
 
 //------------------------------------------------------------------------------
-int vtkNormalMapBaker::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkNormalMapBaker::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* lowInput = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* highInput = vtkPolyData::GetData(inputVector[1]);
@@ -606,8 +581,7 @@ int vtkNormalMapBaker::RequestData(vtkInformation*,
   for (int ring = 0; ring < this->Padding; ++ring)
   {
     std::vector<char> next = filled;
-    vtkSMPTools::For(0,
-      h,
+    vtkSMPTools::For(0, h,
       [&](vtkIdType rowBegin, vtkIdType rowEnd)
       {
         for (vtkIdType j = rowBegin; j < rowEnd; ++j)
@@ -663,8 +637,7 @@ int vtkNormalMapBaker::RequestData(vtkInformation*,
   {
     const vtkIdType id = static_cast<vtkIdType>(t);
     normalArray->SetTypedTuple(id,
-      std::array<float, 3>{ static_cast<float>(normals[t].x),
-        static_cast<float>(normals[t].y),
+      std::array<float, 3>{ static_cast<float>(normals[t].x), static_cast<float>(normals[t].y),
         static_cast<float>(normals[t].z) }
         .data());
     heightArray->SetValue(id, static_cast<float>(heights[t]));

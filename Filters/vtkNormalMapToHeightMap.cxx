@@ -57,7 +57,7 @@ struct Difference
   }
 
   // (D^T g)[k] for a sequence g accessed through `at`.
-  template<typename At>
+  template <typename At>
   double Adjoint(int k, At at) const
   {
     double sum = 0.0;
@@ -79,12 +79,10 @@ struct Poisson
   Difference X, Y;
 
   // out = D^T (gx, gy)
-  void ApplyAdjoint(const std::vector<double>& gx,
-    const std::vector<double>& gy,
-    std::vector<double>& out) const
+  void ApplyAdjoint(
+    const std::vector<double>& gx, const std::vector<double>& gy, std::vector<double>& out) const
   {
-    vtkSMPTools::For(0,
-      H,
+    vtkSMPTools::For(0, H,
       [&](vtkIdType rowBegin, vtkIdType rowEnd)
       {
         for (vtkIdType j = rowBegin; j < rowEnd; ++j)
@@ -103,8 +101,7 @@ struct Poisson
   // (gx, gy) = D h
   void Apply(const std::vector<double>& h, std::vector<double>& gx, std::vector<double>& gy) const
   {
-    vtkSMPTools::For(0,
-      H,
+    vtkSMPTools::For(0, H,
       [&](vtkIdType rowBegin, vtkIdType rowEnd)
       {
         for (vtkIdType j = rowBegin; j < rowEnd; ++j)
@@ -134,18 +131,16 @@ double Dot(const std::vector<double>& a, const std::vector<double>& b)
 }
 
 //------------------------------------------------------------------------------
-int vtkNormalMapToHeightMap::RequestInformation(vtkInformation*,
-  vtkInformationVector**,
-  vtkInformationVector* outputVector)
+int vtkNormalMapToHeightMap::RequestInformation(
+  vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
   return 1;
 }
 
 //------------------------------------------------------------------------------
-int vtkNormalMapToHeightMap::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkNormalMapToHeightMap::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);

@@ -66,10 +66,8 @@ public:
    * The green channel's direction: vtkHeightMapToNormalMap::OPENGL (+v, the default) or
    * DIRECTX (-v).
    */
-  vtkSetClampMacro(GreenConvention,
-    int,
-    vtkHeightMapToNormalMap::OPENGL,
-    vtkHeightMapToNormalMap::DIRECTX);
+  vtkSetClampMacro(
+    GreenConvention, int, vtkHeightMapToNormalMap::OPENGL, vtkHeightMapToNormalMap::DIRECTX);
   vtkGetMacro(GreenConvention, int);
   void SetGreenConventionToOpenGL() { this->SetGreenConvention(vtkHeightMapToNormalMap::OPENGL); }
   void SetGreenConventionToDirectX() { this->SetGreenConvention(vtkHeightMapToNormalMap::DIRECTX); }
@@ -95,11 +93,9 @@ protected:
   vtkNormalMapToHeightMap() = default;
   ~vtkNormalMapToHeightMap() override = default;
 
-  int RequestInformation(vtkInformation* request,
-    vtkInformationVector** inputVector,
+  int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
-  int RequestData(vtkInformation* request,
-    vtkInformationVector** inputVector,
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
   double HeightScale = 1.0;

@@ -21,9 +21,8 @@
 vtkStandardNewMacro(vtkSeamPreservingDecimation);
 
 //------------------------------------------------------------------------------
-int vtkSeamPreservingDecimation::RequestData(vtkInformation*,
-  vtkInformationVector** inputVector,
-  vtkInformationVector* outputVector)
+int vtkSeamPreservingDecimation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -110,16 +109,9 @@ int vtkSeamPreservingDecimation::RequestData(vtkInformation*,
   // Ask for `ask` triangles; keep those with area.
   auto simplify = [&](size_t ask, std::vector<unsigned>& result, float& error)
   {
-    const size_t count = meshopt_simplify(buffer.data(),
-      indices.data(),
-      indices.size(),
-      positions.data(),
-      static_cast<size_t>(numPts),
-      3 * sizeof(float),
-      3 * ask,
-      static_cast<float>(this->MaxError),
-      options,
-      &error);
+    const size_t count = meshopt_simplify(buffer.data(), indices.data(), indices.size(),
+      positions.data(), static_cast<size_t>(numPts), 3 * sizeof(float), 3 * ask,
+      static_cast<float>(this->MaxError), options, &error);
     result.clear();
     for (size_t t = 0; t + 2 < count; t += 3)
     {
@@ -202,9 +194,8 @@ int vtkSeamPreservingDecimation::RequestData(vtkInformation*,
     static_cast<vtkIdType>(simplified.size() / 3), static_cast<vtkIdType>(simplified.size()));
   for (size_t t = 0; t + 2 < simplified.size(); t += 3)
   {
-    const vtkIdType ids[3] = {
-      newId[simplified[t]], newId[simplified[t + 1]], newId[simplified[t + 2]]
-    };
+    const vtkIdType ids[3] = { newId[simplified[t]], newId[simplified[t + 1]],
+      newId[simplified[t + 2]] };
     polys->InsertNextCell(3, ids);
   }
   output->SetPolys(polys);

@@ -73,8 +73,7 @@ protected:
   vtkSeamPreservingDecimation() = default;
   ~vtkSeamPreservingDecimation() override = default;
 
-  int RequestData(vtkInformation* request,
-    vtkInformationVector** inputVector,
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
   vtkIdType TargetNumberOfTriangles = 1000;

@@ -107,8 +107,9 @@ glm::vec3 AnyTangent(const glm::vec3& n)
   }
   const glm::vec3 unit = n / length;
   const glm::vec3 a = glm::abs(unit);
-  const glm::vec3 axis = a.x <= a.y && a.x <= a.z ? glm::vec3(1, 0, 0)
-                                                  : (a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
+  const glm::vec3 axis = a.x <= a.y && a.x <= a.z
+    ? glm::vec3(1, 0, 0)
+    : (a.y <= a.z ? glm::vec3(0, 1, 0) : glm::vec3(0, 0, 1));
   return glm::normalize(axis - Dot(axis, unit) * unit);
 }
 
@@ -162,9 +163,12 @@ struct TriangleBatch
       OtY[i] = scaleOt * oty;
       OtZ[i] = scaleOt * otz;
       const bool textured = hasArea & NotZero(lengthOs / absArea) & NotZero(lengthOt / absArea);
-      auto same = [&](int a, int b) { return (X[a][i] == X[b][i]) & (Y[a][i] == Y[b][i]) & (Z[a][i] == Z[b][i]); };
+      auto same = [&](int a, int b)
+      { return (X[a][i] == X[b][i]) & (Y[a][i] == Y[b][i]) & (Z[a][i] == Z[b][i]); };
       const bool degenerate = same(0, 1) | same(0, 2) | same(1, 2);
-      Flags[i] = degenerate ? Degenerate : (orientPreserving ? OrientPreserving : 0) | (textured ? 0 : GroupWithAny);
+      Flags[i] = degenerate
+        ? Degenerate
+        : (orientPreserving ? OrientPreserving : 0) | (textured ? 0 : GroupWithAny);
     }
   }
 };
@@ -197,15 +201,17 @@ public:
     const vtkIdType n = array->GetNumberOfTuples();
     this->Copy.resize(static_cast<size_t>(n) * components);
     this->Stride = components;
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        for (int c = 0; c < components; ++c)
+        for (vtkIdType i = begin; i < end; ++i)
         {
-          this->Copy[i * components + c] = static_cast<float>(array->GetComponent(i, c));
+          for (int c = 0; c < components; ++c)
+          {
+            this->Copy[i * components + c] = static_cast<float>(array->GetComponent(i, c));
+          }
         }
-      }
-    });
+      });
     this->Data = this->Copy.data();
   }
 
@@ -232,10 +238,10 @@ private:
 struct Slot
 {
   Index Triangle;
-  Index Point;  // the corner's point id
-  Index Prev;   // welded vertex before the corner
-  Index Next;   // welded vertex after the corner
-  int Corner;   // 0, 1 or 2
+  Index Point; // the corner's point id
+  Index Prev;  // welded vertex before the corner
+  Index Next;  // welded vertex after the corner
+  int Corner;  // 0, 1 or 2
   std::uint8_t Flags;
   Index Left;   // fan slot across the edge (corner, next), -1 if none
   Index Right;  // fan slot across the edge (prev, corner)
@@ -243,7 +249,7 @@ struct Slot
   glm::vec3 Os; // triangle tangent and bitangent projected onto the vertex's tangent plane
   glm::vec3 Ot;
   Index PreviousEdge; // where ProjectFan puts edge (prev, corner) when Right is -1
-  float Angle;  // corner angle in the tangent plane
+  float Angle;        // corner angle in the tangent plane
   glm::vec4 Frame;
 };
 
@@ -294,9 +300,9 @@ struct FanBatch
   Index Vertex[Vertices];
   Index First[Vertices]; // its first corner in the batch
   Index Count[Vertices];
-  float W[Vertices];     // the frame's w, before FlipHandedness
+  float W[Vertices]; // the frame's w, before FlipHandedness
   glm::vec3 Normal[Vertices];
-  float SX[Vertices];    // the angle-weighted sum of tangents, then the frame
+  float SX[Vertices]; // the angle-weighted sum of tangents, then the frame
   float SY[Vertices];
   float SZ[Vertices];
   // Per corner: its triangle, the edge before it, its tangent and bitangent, with its
@@ -322,7 +328,8 @@ struct FanBatch
   // Where vertex goes in the match table (Fibonacci hashing).
   static Index MatchPlace(Index vertex)
   {
-    return static_cast<Index>((static_cast<std::uint32_t>(vertex) * 2654435769u) >> (32 - MatchBits));
+    return static_cast<Index>(
+      (static_cast<std::uint32_t>(vertex) * 2654435769u) >> (32 - MatchBits));
   }
 
   // Sets vector i of the set (x, y, z).
@@ -382,8 +389,8 @@ public:
   float* Dv = nullptr;
   std::vector<ExtraPoint> Extras;
   std::vector<SplitCorner> Splits;
-  vtkIdType NonFinitePoints = 0;    // points with NaN or Inf in position, normal or tcoords
-  vtkIdType TexturedTriangles = 0;  // triangles with an area and a texture mapping
+  vtkIdType NonFinitePoints = 0;   // points with NaN or Inf in position, normal or tcoords
+  vtkIdType TexturedTriangles = 0; // triangles with an area and a texture mapping
 
   bool Execute()
   {
@@ -391,12 +398,14 @@ public:
     if (this->Welded)
     {
       // A point welded to another has no fan of its own, even when a triangle uses it.
-      vtkSMPTools::For(0, this->NumberOfPoints, [this](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType p = begin; p < end; ++p)
+      vtkSMPTools::For(0, this->NumberOfPoints,
+        [this](vtkIdType begin, vtkIdType end)
         {
-          this->WriteUnused(static_cast<Index>(p));
-        }
-      });
+          for (vtkIdType p = begin; p < end; ++p)
+          {
+            this->WriteUnused(static_cast<Index>(p));
+          }
+        });
     }
     this->ClassifyTriangles();
     if (this->Filter->GetAbortExecute())
@@ -420,17 +429,17 @@ public:
   }
 
 private:
-  LargeArray<Index> Canonical;       // point -> welded representative point
-  LargeArray<std::uint8_t> Flags;    // per triangle
-  bool Welded = false;               // some point's representative is another point
-  LargeArray<Directions> Frames;     // per triangle
-  vtkIdType ChunkSize = 0;           // triangles per chunk (ClassifyTriangles, BuildFans)
+  LargeArray<Index> Canonical;            // point -> welded representative point
+  LargeArray<std::uint8_t> Flags;         // per triangle
+  bool Welded = false;                    // some point's representative is another point
+  LargeArray<Directions> Frames;          // per triangle
+  vtkIdType ChunkSize = 0;                // triangles per chunk (ClassifyTriangles, BuildFans)
   std::vector<LargeArray<Index>> Cursors; // per chunk and vertex: corners, then places
-  LargeArray<Index> FanOffsets;      // per representative point, into FanCorners
-  LargeArray<Index> FanCorners;      // corner ids (3 * triangle + corner), by triangle
+  LargeArray<Index> FanOffsets;           // per representative point, into FanCorners
+  LargeArray<Index> FanCorners;           // corner ids (3 * triangle + corner), by triangle
   bool AnyGroupWithAny = false;
-  std::vector<std::uint8_t> HasAny;  // per vertex: its fan has a GroupWithAny triangle
-  std::vector<Index> Assigned;       // per fan slot: group, for the HasAny fans
+  std::vector<std::uint8_t> HasAny; // per vertex: its fan has a GroupWithAny triangle
+  std::vector<Index> Assigned;      // per fan slot: group, for the HasAny fans
   vtkSMPThreadLocal<Scratch> Scratches;
 
   Index PointOf(vtkIdType corner) const { return static_cast<Index>(this->Connectivity[corner]); }
@@ -476,10 +485,10 @@ private:
       ++bucketBits;
     }
     const vtkIdType buckets = vtkIdType(1) << bucketBits;
-    auto bucketOf = [bucketBits](std::uint64_t entry) {
-      return bucketBits ? static_cast<vtkIdType>(entry >> (64 - bucketBits)) : 0;
-    };
-    const vtkIdType chunks = std::max(1, std::min(2 * vtkSMPTools::GetEstimatedNumberOfThreads(), 16));
+    auto bucketOf = [bucketBits](std::uint64_t entry)
+    { return bucketBits ? static_cast<vtkIdType>(entry >> (64 - bucketBits)) : 0; };
+    const vtkIdType chunks =
+      std::max(1, std::min(2 * vtkSMPTools::GetEstimatedNumberOfThreads(), 16));
     const vtkIdType chunkSize = (n + chunks - 1) / chunks;
 
     // Each point's entry: the top 32 bits of its hash, then its id; Empty when its key is
@@ -488,24 +497,27 @@ private:
     LargeArray<std::uint64_t> entries = NewLargeArray<std::uint64_t>(n);
     std::vector<Index> counts(static_cast<size_t>(chunks * buckets), 0);
     std::vector<vtkIdType> nonFinite(chunks, 0);
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType k = begin; k < end; ++k)
+    vtkSMPTools::For(0, chunks, 1,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        Index* count = counts.data() + k * buckets;
-        vtkIdType bad = 0;
-        for (vtkIdType i = k * chunkSize; i < std::min(n, (k + 1) * chunkSize); ++i)
+        for (vtkIdType k = begin; k < end; ++k)
         {
-          float key[8];
-          bool finite, infinite;
-          const std::uint64_t h = this->Hash(i, key, finite, infinite);
-          bad += !finite || infinite;
-          const std::uint64_t entry = (h & ~std::uint64_t(0xffffffffu)) | static_cast<std::uint32_t>(i);
-          entries[i] = finite ? entry : Empty;
-          count[bucketOf(entry)] += finite;
+          Index* count = counts.data() + k * buckets;
+          vtkIdType bad = 0;
+          for (vtkIdType i = k * chunkSize; i < std::min(n, (k + 1) * chunkSize); ++i)
+          {
+            float key[8];
+            bool finite, infinite;
+            const std::uint64_t h = this->Hash(i, key, finite, infinite);
+            bad += !finite || infinite;
+            const std::uint64_t entry =
+              (h & ~std::uint64_t(0xffffffffu)) | static_cast<std::uint32_t>(i);
+            entries[i] = finite ? entry : Empty;
+            count[bucketOf(entry)] += finite;
+          }
+          nonFinite[k] = bad;
         }
-        nonFinite[k] = bad;
-      }
-    });
+      });
     for (vtkIdType bad : nonFinite)
     {
       this->NonFinitePoints += bad;
@@ -527,20 +539,22 @@ private:
     }
     bucketStart[buckets] = sum;
     LargeArray<std::uint64_t> sorted = NewLargeArray<std::uint64_t>(sum);
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType k = begin; k < end; ++k)
+    vtkSMPTools::For(0, chunks, 1,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        Index* cursor = counts.data() + k * buckets;
-        for (vtkIdType i = k * chunkSize; i < std::min(n, (k + 1) * chunkSize); ++i)
+        for (vtkIdType k = begin; k < end; ++k)
         {
-          const std::uint64_t entry = entries[i];
-          if (entry != Empty)
+          Index* cursor = counts.data() + k * buckets;
+          for (vtkIdType i = k * chunkSize; i < std::min(n, (k + 1) * chunkSize); ++i)
           {
-            sorted[cursor[bucketOf(entry)]++] = entry;
+            const std::uint64_t entry = entries[i];
+            if (entry != Empty)
+            {
+              sorted[cursor[bucketOf(entry)]++] = entry;
+            }
           }
         }
-      }
-    });
+      });
     entries.reset();
 
     // Each bucket in a table twice its size. A point's entry, once it is in the table or
@@ -548,48 +562,51 @@ private:
     // welded, by Empty when not.
     vtkSMPThreadLocal<std::vector<std::uint64_t>> tables;
     vtkSMPThreadLocal<vtkIdType> welded(0);
-    vtkSMPTools::For(0, buckets, [&](vtkIdType begin, vtkIdType end) {
-      std::vector<std::uint64_t>& table = tables.Local();
-      vtkIdType& merged = welded.Local();
-      for (vtkIdType b = begin; b < end; ++b)
+    vtkSMPTools::For(0, buckets,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const Index first = bucketStart[b];
-        const Index last = bucketStart[b + 1];
-        size_t size = 16;
-        while (size < 2 * static_cast<size_t>(last - first))
+        std::vector<std::uint64_t>& table = tables.Local();
+        vtkIdType& merged = welded.Local();
+        for (vtkIdType b = begin; b < end; ++b)
         {
-          size *= 2;
-        }
-        const size_t mask = size - 1;
-        table.assign(size, Empty);
-        for (Index e = first; e < last; ++e)
-        {
-          const std::uint64_t entry = sorted[e];
-          const std::uint64_t tag = entry >> 32;
-          const Index i = static_cast<Index>(entry & 0xffffffffu);
-          sorted[e] = Empty;
-          for (size_t slot = static_cast<size_t>(tag) & mask;; slot = (slot + 1) & mask)
+          const Index first = bucketStart[b];
+          const Index last = bucketStart[b + 1];
+          size_t size = 16;
+          while (size < 2 * static_cast<size_t>(last - first))
           {
-            const std::uint64_t current = table[slot];
-            if (current == Empty)
+            size *= 2;
+          }
+          const size_t mask = size - 1;
+          table.assign(size, Empty);
+          for (Index e = first; e < last; ++e)
+          {
+            const std::uint64_t entry = sorted[e];
+            const std::uint64_t tag = entry >> 32;
+            const Index i = static_cast<Index>(entry & 0xffffffffu);
+            sorted[e] = Empty;
+            for (size_t slot = static_cast<size_t>(tag) & mask;; slot = (slot + 1) & mask)
             {
-              table[slot] = entry;
-              break;
-            }
-            if ((current >> 32) == tag)
-            {
-              const Index other = static_cast<Index>(current & 0xffffffffu);
-              if (this->SameKey(i, other))
+              const std::uint64_t current = table[slot];
+              if (current == Empty)
               {
-                sorted[e] = (static_cast<std::uint64_t>(other) << 32) | static_cast<std::uint32_t>(i);
-                ++merged;
+                table[slot] = entry;
                 break;
+              }
+              if ((current >> 32) == tag)
+              {
+                const Index other = static_cast<Index>(current & 0xffffffffu);
+                if (this->SameKey(i, other))
+                {
+                  sorted[e] =
+                    (static_cast<std::uint64_t>(other) << 32) | static_cast<std::uint32_t>(i);
+                  ++merged;
+                  break;
+                }
               }
             }
           }
         }
-      }
-    });
+      });
     for (vtkIdType merged : welded)
     {
       this->Welded = this->Welded || merged > 0;
@@ -599,21 +616,25 @@ private:
       return;
     }
     this->Canonical = NewLargeArray<Index>(n);
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        this->Canonical[i] = static_cast<Index>(i);
-      }
-    });
-    vtkSMPTools::For(0, static_cast<vtkIdType>(sum), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType e = begin; e < end; ++e)
-      {
-        if (sorted[e] != Empty)
+        for (vtkIdType i = begin; i < end; ++i)
         {
-          this->Canonical[sorted[e] & 0xffffffffu] = static_cast<Index>(sorted[e] >> 32);
+          this->Canonical[i] = static_cast<Index>(i);
         }
-      }
-    });
+      });
+    vtkSMPTools::For(0, static_cast<vtkIdType>(sum),
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType e = begin; e < end; ++e)
+        {
+          if (sorted[e] != Empty)
+          {
+            this->Canonical[sorted[e] & 0xffffffffu] = static_cast<Index>(sorted[e] >> 32);
+          }
+        }
+      });
   }
 
   // One concurrent hash table as large as twice the points, whose slots hold a point id
@@ -630,69 +651,73 @@ private:
     const size_t mask = size - 1;
     constexpr std::uint64_t Empty = ~std::uint64_t(0);
     LargeArray<std::atomic<std::uint64_t>> table = NewLargeArray<std::atomic<std::uint64_t>>(size);
-    vtkSMPTools::For(0, static_cast<vtkIdType>(size), [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType i = begin; i < end; ++i)
+    vtkSMPTools::For(0, static_cast<vtkIdType>(size),
+      [&](vtkIdType begin, vtkIdType end)
       {
-        new (&table[i]) std::atomic<std::uint64_t>(Empty);
-      }
-    });
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          new (&table[i]) std::atomic<std::uint64_t>(Empty);
+        }
+      });
     constexpr vtkIdType Batch = 16; // hash a batch and prefetch its slots first: the table is large
     vtkSMPThreadLocal<vtkIdType> nonFinite(0);
     vtkSMPThreadLocal<vtkIdType> welded(0);
-    vtkSMPTools::For(0, n, [&](vtkIdType begin, vtkIdType end) {
-      vtkIdType& bad = nonFinite.Local();
-      vtkIdType& merged = welded.Local();
-      for (vtkIdType first = begin; first < end; first += Batch)
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        const vtkIdType size = std::min(Batch, end - first);
-        float keys[Batch][8];
-        std::uint64_t hashes[Batch];
-        bool finite[Batch];
-        for (vtkIdType b = 0; b < size; ++b)
+        vtkIdType& bad = nonFinite.Local();
+        vtkIdType& merged = welded.Local();
+        for (vtkIdType first = begin; first < end; first += Batch)
         {
-          bool infinite;
-          hashes[b] = this->Hash(first + b, keys[b], finite[b], infinite);
-          bad += !finite[b] || infinite;
+          const vtkIdType size = std::min(Batch, end - first);
+          float keys[Batch][8];
+          std::uint64_t hashes[Batch];
+          bool finite[Batch];
+          for (vtkIdType b = 0; b < size; ++b)
+          {
+            bool infinite;
+            hashes[b] = this->Hash(first + b, keys[b], finite[b], infinite);
+            bad += !finite[b] || infinite;
 #if defined(__GNUC__)
-          __builtin_prefetch(&table[hashes[b] & mask]);
+            __builtin_prefetch(&table[hashes[b] & mask]);
 #endif
-        }
-        for (vtkIdType b = 0; b < size; ++b)
-        {
-          const vtkIdType i = first + b;
-          const float* k = keys[b];
-          const std::uint64_t h = hashes[b];
-          this->Canonical[i] = static_cast<Index>(i);
-          if (!finite[b])
-          {
-            continue; // its own class
           }
-          const std::uint64_t tag = h >> 32;
-          const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
-          for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
+          for (vtkIdType b = 0; b < size; ++b)
           {
-            std::uint64_t current = table[slot].load(std::memory_order_acquire);
-            if (current == Empty && table[slot].compare_exchange_strong(current, mine))
+            const vtkIdType i = first + b;
+            const float* k = keys[b];
+            const std::uint64_t h = hashes[b];
+            this->Canonical[i] = static_cast<Index>(i);
+            if (!finite[b])
             {
-              break;
+              continue; // its own class
             }
-            // The slot is taken (perhaps just now): is it this point's class?
-            if ((current >> 32) == tag)
+            const std::uint64_t tag = h >> 32;
+            const std::uint64_t mine = (tag << 32) | static_cast<std::uint32_t>(i);
+            for (size_t slot = static_cast<size_t>(h) & mask;; slot = (slot + 1) & mask)
             {
-              const Index other = static_cast<Index>(current & 0xffffffffu);
-              float o[8];
-              this->Key(other, o);
-              if (std::equal(o, o + 8, k))
+              std::uint64_t current = table[slot].load(std::memory_order_acquire);
+              if (current == Empty && table[slot].compare_exchange_strong(current, mine))
               {
-                this->Canonical[i] = other;
-                ++merged;
                 break;
+              }
+              // The slot is taken (perhaps just now): is it this point's class?
+              if ((current >> 32) == tag)
+              {
+                const Index other = static_cast<Index>(current & 0xffffffffu);
+                float o[8];
+                this->Key(other, o);
+                if (std::equal(o, o + 8, k))
+                {
+                  this->Canonical[i] = other;
+                  ++merged;
+                  break;
+                }
               }
             }
           }
         }
-      }
-    });
+      });
     for (vtkIdType bad : nonFinite)
     {
       this->NonFinitePoints += bad;
@@ -753,12 +778,14 @@ private:
     this->Cursors.resize(chunks);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType firstChunk, vtkIdType lastChunk) {
-      for (vtkIdType chunk = firstChunk; chunk < lastChunk; ++chunk)
+    vtkSMPTools::For(0, chunks, 1,
+      [&](vtkIdType firstChunk, vtkIdType lastChunk)
       {
-        this->ClassifyChunk(chunk, textured.Local(), degenerate.Local());
-      }
-    });
+        for (vtkIdType chunk = firstChunk; chunk < lastChunk; ++chunk)
+        {
+          this->ClassifyChunk(chunk, textured.Local(), degenerate.Local());
+        }
+      });
     vtkIdType degenerateTriangles = 0;
     for (vtkIdType count : degenerate)
     {
@@ -783,7 +810,8 @@ private:
     TriangleBatch batch;
     for (vtkIdType first = begin; first < end; first += TriangleBatch::Triangles)
     {
-      const Index size = static_cast<Index>(std::min<vtkIdType>(TriangleBatch::Triangles, end - first));
+      const Index size =
+        static_cast<Index>(std::min<vtkIdType>(TriangleBatch::Triangles, end - first));
       for (Index i = 0; i < size; ++i)
       {
         const IdT* c = this->Connectivity + 3 * (first + i);
@@ -823,57 +851,63 @@ private:
     const vtkIdType blocks = std::max<vtkIdType>(1, std::min<vtkIdType>(64, n / 4096));
     const vtkIdType blockSize = (n + blocks - 1) / blocks;
     std::vector<Index> blockStart(blocks + 1, 0);
-    vtkSMPTools::For(0, blocks, 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType b = begin; b < end; ++b)
+    vtkSMPTools::For(0, blocks, 1,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        Index sum = 0;
-        for (vtkIdType k = 0; k < chunks; ++k)
+        for (vtkIdType b = begin; b < end; ++b)
         {
-          const Index* count = this->Cursors[k].get();
-          for (vtkIdType v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
+          Index sum = 0;
+          for (vtkIdType k = 0; k < chunks; ++k)
           {
-            sum += count[v];
+            const Index* count = this->Cursors[k].get();
+            for (vtkIdType v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
+            {
+              sum += count[v];
+            }
           }
+          blockStart[b + 1] = sum;
         }
-        blockStart[b + 1] = sum;
-      }
-    });
+      });
     for (vtkIdType b = 0; b < blocks; ++b)
     {
       blockStart[b + 1] += blockStart[b];
     }
     this->FanOffsets = NewLargeArray<Index>(n + 1);
-    vtkSMPTools::For(0, blocks, 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType b = begin; b < end; ++b)
+    vtkSMPTools::For(0, blocks, 1,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        Index sum = blockStart[b];
-        for (vtkIdType v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
+        for (vtkIdType b = begin; b < end; ++b)
         {
-          this->FanOffsets[v] = sum;
-          for (vtkIdType k = 0; k < chunks; ++k)
+          Index sum = blockStart[b];
+          for (vtkIdType v = b * blockSize; v < std::min(n, (b + 1) * blockSize); ++v)
           {
-            Index& cursor = this->Cursors[k][v];
-            const Index count = cursor;
-            cursor = sum;
-            sum += count;
+            this->FanOffsets[v] = sum;
+            for (vtkIdType k = 0; k < chunks; ++k)
+            {
+              Index& cursor = this->Cursors[k][v];
+              const Index count = cursor;
+              cursor = sum;
+              sum += count;
+            }
           }
         }
-      }
-    });
+      });
     this->FanOffsets[n] = blockStart[blocks];
     this->FanCorners = NewLargeArray<Index>(3 * this->NumberOfTriangles);
-    vtkSMPTools::For(0, chunks, 1, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType k = begin; k < end; ++k)
+    vtkSMPTools::For(0, chunks, 1,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        Index* cursor = this->Cursors[k].get();
-        const vtkIdType first = 3 * k * this->ChunkSize;
-        const vtkIdType last = 3 * std::min(this->NumberOfTriangles, (k + 1) * this->ChunkSize);
-        for (vtkIdType c = first; c < last; ++c)
+        for (vtkIdType k = begin; k < end; ++k)
         {
-          this->FanCorners[cursor[this->VertexOf(c)]++] = static_cast<Index>(c);
+          Index* cursor = this->Cursors[k].get();
+          const vtkIdType first = 3 * k * this->ChunkSize;
+          const vtkIdType last = 3 * std::min(this->NumberOfTriangles, (k + 1) * this->ChunkSize);
+          for (vtkIdType c = first; c < last; ++c)
+          {
+            this->FanCorners[cursor[this->VertexOf(c)]++] = static_cast<Index>(c);
+          }
         }
-      }
-    });
+      });
     this->Cursors.clear();
   }
 
@@ -946,12 +980,11 @@ private:
         s.Edges.push_back({ s.Slots[k].Prev, k, false });
       }
     }
-    std::sort(s.Edges.begin(), s.Edges.end(), [](const EdgeEntry& a, const EdgeEntry& b) {
-      return a.Other < b.Other || (a.Other == b.Other && a.Slot < b.Slot);
-    });
-    auto free = [&s](const EdgeEntry& e) {
-      return (e.Out ? s.Slots[e.Slot].Left : s.Slots[e.Slot].Right) < 0;
-    };
+    std::sort(s.Edges.begin(), s.Edges.end(),
+      [](const EdgeEntry& a, const EdgeEntry& b)
+      { return a.Other < b.Other || (a.Other == b.Other && a.Slot < b.Slot); });
+    auto free = [&s](const EdgeEntry& e)
+    { return (e.Out ? s.Slots[e.Slot].Left : s.Slots[e.Slot].Right) < 0; };
     const size_t n = s.Edges.size();
     for (size_t a = 0; a < n; ++a)
     {
@@ -978,9 +1011,11 @@ private:
   // side, so the group is the run of them on either side of `start`. `flags` and `touched`
   // are the global triangle state when the fan may hold GroupWithAny triangles (whose
   // handedness the first group to reach them decides), null otherwise.
-  static void Flood(Scratch& s, Index start, Index group, std::uint8_t* flags, std::uint8_t* touched)
+  static void Flood(
+    Scratch& s, Index start, Index group, std::uint8_t* flags, std::uint8_t* touched)
   {
-    auto claim = [&](Slot& slot) {
+    auto claim = [&](Slot& slot)
+    {
       slot.Group = group;
       if (touched)
       {
@@ -989,7 +1024,8 @@ private:
     };
     Slot& first = s.Slots[start];
     const bool orient = (flags ? flags[first.Triangle] : first.Flags) & OrientPreserving;
-    auto joins = [&](Index k) {
+    auto joins = [&](Index k)
+    {
       if (k < 0 || s.Slots[k].Group >= 0)
       {
         return false;
@@ -1001,7 +1037,8 @@ private:
         std::uint8_t& global = flags[slot.Triangle];
         if ((global & GroupWithAny) && touched[slot.Triangle] == 0)
         {
-          global = static_cast<std::uint8_t>((global & ~OrientPreserving) | (orient ? OrientPreserving : 0));
+          global = static_cast<std::uint8_t>(
+            (global & ~OrientPreserving) | (orient ? OrientPreserving : 0));
         }
         f = global;
       }
@@ -1196,7 +1233,8 @@ private:
         if (found == s.SubGroups.end())
         {
           s.SubGroups.push_back(s.SubMembers);
-          s.SubFrames.push_back(Average(s, s.SubMembers.data(), s.SubMembers.data() + s.SubMembers.size()));
+          s.SubFrames.push_back(
+            Average(s, s.SubMembers.data(), s.SubMembers.data() + s.SubMembers.size()));
           found = s.SubGroups.end() - 1;
         }
         s.Slots[*a].Frame = glm::vec4(s.SubFrames[found - s.SubGroups.begin()], w);
@@ -1243,7 +1281,8 @@ private:
     s.Y.resize(size);
     s.Z.resize(size);
     const glm::vec3 center = this->Points->Vec3(v);
-    auto put = [&s](Index i, const glm::vec3& value) {
+    auto put = [&s](Index i, const glm::vec3& value)
+    {
       s.X[i] = value.x;
       s.Y[i] = value.y;
       s.Z[i] = value.z;
@@ -1257,8 +1296,9 @@ private:
       put(count + k, good ? this->Frames[slot.Triangle].Ot : glm::vec3(0.0f));
       const vtkIdType base = 3 * static_cast<vtkIdType>(slot.Triangle);
       put(2 * count + k,
-        (slot.Flags & Degenerate) ? glm::vec3(0.0f)
-                                  : this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3)) - center);
+        (slot.Flags & Degenerate)
+          ? glm::vec3(0.0f)
+          : this->Points->Vec3(this->PointOf(base + (slot.Corner + 1) % 3)) - center);
       if (good && slot.Right < 0)
       {
         slot.PreviousEdge = extra;
@@ -1282,8 +1322,8 @@ private:
   // Projects the vectors (x[i], y[i], z[i]) onto the planes of normals (nx[i], ny[i], nz[i])
   // and normalizes them (MikkTSpace's ProjectNormalized, without branches, in a loop the
   // compiler vectorizes).
-  DETAILMAPPING_VECTORIZED_INLINE static void ProjectOntoPlane(const float* nx, const float* ny, const float* nz, float* x, float* y,
-    float* z, Index size)
+  DETAILMAPPING_VECTORIZED_INLINE static void ProjectOntoPlane(
+    const float* nx, const float* ny, const float* nz, float* x, float* y, float* z, Index size)
   {
     for (Index i = 0; i < size; ++i)
     {
@@ -1355,9 +1395,11 @@ private:
     }
     if (!onePoint)
     {
-      std::sort(s.ByPoint.begin(), s.ByPoint.end(), [&s](Index a, Index b) {
-        return s.Slots[a].Point < s.Slots[b].Point || (s.Slots[a].Point == s.Slots[b].Point && a < b);
-      });
+      std::sort(s.ByPoint.begin(), s.ByPoint.end(),
+        [&s](Index a, Index b) {
+          return s.Slots[a].Point < s.Slots[b].Point ||
+            (s.Slots[a].Point == s.Slots[b].Point && a < b);
+        });
     }
     for (Index first = 0, last = 0; first < count; first = last)
     {
@@ -1371,7 +1413,8 @@ private:
       {
         const Slot& slot = s.Slots[s.ByPoint[r]];
         Index c = 0;
-        while (c < static_cast<Index>(s.Classes.size()) && !SameFrame(s.Classes[c].Frame, slot.Frame))
+        while (
+          c < static_cast<Index>(s.Classes.size()) && !SameFrame(s.Classes[c].Frame, slot.Frame))
         {
           ++c;
         }
@@ -1443,7 +1486,8 @@ private:
     std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
     if (this->TangentsXYZ)
     {
-      std::memcpy(this->TangentsXYZ + 3 * static_cast<vtkIdType>(p), &pc.Frame[0], 3 * sizeof(float));
+      std::memcpy(
+        this->TangentsXYZ + 3 * static_cast<vtkIdType>(p), &pc.Frame[0], 3 * sizeof(float));
     }
     if (this->Derivatives)
     {
@@ -1652,7 +1696,8 @@ private:
     {
       const Index first = b.First[f];
       const Index last = first + b.Count[f];
-      const float bb0 = b.BX[first] * b.BX[first] + b.BY[first] * b.BY[first] + b.BZ[first] * b.BZ[first];
+      const float bb0 =
+        b.BX[first] * b.BX[first] + b.BY[first] * b.BY[first] + b.BZ[first] * b.BZ[first];
       Index incompatible = 0;
       for (Index i = first; i < last; ++i)
       {
@@ -1716,38 +1761,40 @@ private:
 
   void EvaluateFans()
   {
-    vtkSMPTools::For(0, this->NumberOfPoints, [&](vtkIdType begin, vtkIdType end) {
-      Scratch& s = this->Scratches.Local();
-      for (vtkIdType v = begin; v < end; ++v)
+    vtkSMPTools::For(0, this->NumberOfPoints,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        if (this->FanOffsets[v] == this->FanOffsets[v + 1])
+        Scratch& s = this->Scratches.Local();
+        for (vtkIdType v = begin; v < end; ++v)
         {
-          if (!this->Welded)
+          if (this->FanOffsets[v] == this->FanOffsets[v + 1])
           {
-            this->WriteUnused(static_cast<Index>(v)); // no triangle uses it
+            if (!this->Welded)
+            {
+              this->WriteUnused(static_cast<Index>(v)); // no triangle uses it
+            }
+            continue;
           }
-          continue;
+          if (!this->AddSimpleFan(static_cast<Index>(v), s.Batch))
+          {
+            this->FanFrames(static_cast<Index>(v), s);
+            this->WriteFan(s);
+          }
+          else if (s.Batch.Size == FanBatch::Vertices)
+          {
+            this->FinishBatch(s.Batch, s);
+          }
         }
-        if (!this->AddSimpleFan(static_cast<Index>(v), s.Batch))
-        {
-          this->FanFrames(static_cast<Index>(v), s);
-          this->WriteFan(s);
-        }
-        else if (s.Batch.Size == FanBatch::Vertices)
-        {
-          this->FinishBatch(s.Batch, s);
-        }
-      }
-      this->FinishBatch(s.Batch, s);
-    });
+        this->FinishBatch(s.Batch, s);
+      });
     for (Scratch& s : this->Scratches)
     {
       this->Extras.insert(this->Extras.end(), s.Extras.begin(), s.Extras.end());
       this->Splits.insert(this->Splits.end(), s.Splits.begin(), s.Splits.end());
     }
-    std::sort(this->Extras.begin(), this->Extras.end(), [](const ExtraPoint& a, const ExtraPoint& b) {
-      return a.Point < b.Point || (a.Point == b.Point && a.Class < b.Class);
-    });
+    std::sort(this->Extras.begin(), this->Extras.end(),
+      [](const ExtraPoint& a, const ExtraPoint& b)
+      { return a.Point < b.Point || (a.Point == b.Point && a.Class < b.Class); });
   }
 };
 
@@ -1878,9 +1925,8 @@ int vtkTangentFrames::RequestData(
   const bool split = this->SplitVertices;
   const bool derivatives = this->OutputBitangents;
 
-  auto allocate = [numberOfPoints](int components) {
-    return NewLargeArray<float>(static_cast<size_t>(components) * numberOfPoints).release();
-  };
+  auto allocate = [numberOfPoints](int components)
+  { return NewLargeArray<float>(static_cast<size_t>(components) * numberOfPoints).release(); };
   float* tangents = allocate(4);
   float* xyz = this->GenerateVTKTangents ? allocate(3) : nullptr;
   float* du = derivatives ? allocate(3) : nullptr;
@@ -1891,7 +1937,8 @@ int vtkTangentFrames::RequestData(
   std::vector<SplitCorner> splits;
   vtkIdType nonFinite = 0;
   vtkIdType textured = 0;
-  auto run = [&](auto* connectivity) {
+  auto run = [&](auto* connectivity)
+  {
     using IdT = std::remove_const_t<std::remove_pointer_t<decltype(connectivity)>>;
     MikkTSpace<IdT> mikk;
     mikk.NumberOfPoints = numberOfPoints;
@@ -1928,8 +1975,9 @@ int vtkTangentFrames::RequestData(
   }
   if (nonFinite > 0)
   {
-    vtkWarningMacro(<< nonFinite << " points have NaN or infinite coordinates, normals or texture "
-                    "coordinates: the frames around them are arbitrary unit tangents.");
+    vtkWarningMacro(<< nonFinite
+                    << " points have NaN or infinite coordinates, normals or texture "
+                       "coordinates: the frames around them are arbitrary unit tangents.");
   }
   if (textured == 0)
   {
@@ -1940,7 +1988,8 @@ int vtkTangentFrames::RequestData(
   // Output points: the input's, then one per extra frame.
   const vtkIdType extra = static_cast<vtkIdType>(extras.size());
   const vtkIdType total = numberOfPoints + extra;
-  auto grow = [&](float*& data, int components, auto member) {
+  auto grow = [&](float*& data, int components, auto member)
+  {
     if (!data)
     {
       return;
@@ -2003,21 +2052,25 @@ int vtkTangentFrames::RequestData(
     outPD->CopyData(source, from, to);
 
     // The corners of split points move to the new points.
-    auto lookup = [&](const SplitCorner& c) {
-      const auto it = std::lower_bound(extras.begin(), extras.end(), c, [](const ExtraPoint& e, const SplitCorner& k) {
-        return e.Point < k.Point || (e.Point == k.Point && e.Class < k.Class);
-      });
+    auto lookup = [&](const SplitCorner& c)
+    {
+      const auto it = std::lower_bound(extras.begin(), extras.end(), c,
+        [](const ExtraPoint& e, const SplitCorner& k)
+        { return e.Point < k.Point || (e.Point == k.Point && e.Class < k.Class); });
       return numberOfPoints + (it - extras.begin());
     };
     vtkNew<vtkCellArray> polys;
     polys->DeepCopy(surface.Triangles);
-    auto remap = [&](auto* connectivity) {
-      vtkSMPTools::For(0, static_cast<vtkIdType>(splits.size()), [&](vtkIdType begin, vtkIdType end) {
-        for (vtkIdType i = begin; i < end; ++i)
+    auto remap = [&](auto* connectivity)
+    {
+      vtkSMPTools::For(0, static_cast<vtkIdType>(splits.size()),
+        [&](vtkIdType begin, vtkIdType end)
         {
-          connectivity[splits[i].Corner] = lookup(splits[i]);
-        }
-      });
+          for (vtkIdType i = begin; i < end; ++i)
+          {
+            connectivity[splits[i].Corner] = lookup(splits[i]);
+          }
+        });
     };
     if (polys->IsStorage64Bit())
     {
@@ -2050,7 +2103,8 @@ int vtkTangentFrames::RequestData(
 void vtkTangentFrames::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "(none)")
+  os << indent
+     << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "(none)")
      << "\n";
   os << indent << "SplitVertices: " << this->SplitVertices << "\n";
   os << indent << "GenerateVTKTangents: " << this->GenerateVTKTangents << "\n";

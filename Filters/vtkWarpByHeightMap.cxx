@@ -128,7 +128,8 @@ bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
   {
     return false;
   }
-  auto vertex = [&](vtkIdType id) {
+  auto vertex = [&](vtkIdType id)
+  {
     double h = 0.0;
     if (heights)
     {
@@ -138,71 +139,75 @@ bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
     return glm::dvec4(points.Vec3(id), h);
   };
   const vtkIdType pieces = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  vtkSMPTools::For(0, pieces, 1, [&](vtkIdType firstPiece, vtkIdType lastPiece) {
-    for (vtkIdType piece = firstPiece; piece < lastPiece; ++piece)
+  vtkSMPTools::For(0, pieces, 1,
+    [&](vtkIdType firstPiece, vtkIdType lastPiece)
     {
-      const vtkIdType lo = n * piece / pieces, hi = n * (piece + 1) / pieces;
-      auto mine = [lo, hi](vtkIdType id) { return id >= lo && id < hi; };
-      std::fill(du.get() + lo, du.get() + hi, glm::dvec4(0.0));
-      std::fill(dv.get() + lo, dv.get() + hi, glm::dvec4(0.0));
-      std::fill(weights.get() + lo, weights.get() + hi, 0.0);
-      auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
-        if (!mine(a) && !mine(b) && !mine(c))
+      for (vtkIdType piece = firstPiece; piece < lastPiece; ++piece)
+      {
+        const vtkIdType lo = n * piece / pieces, hi = n * (piece + 1) / pieces;
+        auto mine = [lo, hi](vtkIdType id) { return id >= lo && id < hi; };
+        std::fill(du.get() + lo, du.get() + hi, glm::dvec4(0.0));
+        std::fill(dv.get() + lo, dv.get() + hi, glm::dvec4(0.0));
+        std::fill(weights.get() + lo, weights.get() + hi, 0.0);
+        auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c)
         {
-          return;
-        }
-        const glm::dvec4 p0 = vertex(a), p1 = vertex(b), p2 = vertex(c);
-        glm::dvec4 dPdu, dPdv;
-        if (!detailmapping::TriangleDerivatives(
-              p0, p1, p2, tcoords.Vec2(a), tcoords.Vec2(b), tcoords.Vec2(c), dPdu, dPdv))
-        {
-          return;
-        }
-        const double area = 0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
-        if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
-        {
-          return;
-        }
-        for (const vtkIdType id : { a, b, c })
-        {
-          if (mine(id))
+          if (!mine(a) && !mine(b) && !mine(c))
           {
-            du[id] += area * dPdu;
-            dv[id] += area * dPdv;
-            weights[id] += area;
+            return;
+          }
+          const glm::dvec4 p0 = vertex(a), p1 = vertex(b), p2 = vertex(c);
+          glm::dvec4 dPdu, dPdv;
+          if (!detailmapping::TriangleDerivatives(
+                p0, p1, p2, tcoords.Vec2(a), tcoords.Vec2(b), tcoords.Vec2(c), dPdu, dPdv))
+          {
+            return;
+          }
+          const double area =
+            0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
+          if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
+          {
+            return;
+          }
+          for (const vtkIdType id : { a, b, c })
+          {
+            if (mine(id))
+            {
+              du[id] += area * dPdu;
+              dv[id] += area * dPdv;
+              weights[id] += area;
+            }
+          }
+        };
+        vtkIdType size;
+        const vtkIdType* ids;
+        auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
+        for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
+        {
+          polys->GetCurrentCell(size, ids);
+          for (vtkIdType k = 1; k + 1 < size; ++k)
+          {
+            addTriangle(ids[0], ids[k], ids[k + 1]);
           }
         }
-      };
-      vtkIdType size;
-      const vtkIdType* ids;
-      auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-      for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-      {
-        polys->GetCurrentCell(size, ids);
-        for (vtkIdType k = 1; k + 1 < size; ++k)
+        auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
+        for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
         {
-          addTriangle(ids[0], ids[k], ids[k + 1]);
+          strips->GetCurrentCell(size, ids);
+          for (vtkIdType k = 0; k + 2 < size; ++k)
+          {
+            addTriangle(ids[k], ids[k + 1], ids[k + 2]);
+          }
+        }
+        for (vtkIdType id = lo; id < hi; ++id)
+        {
+          if (weights[id] > 0.0)
+          {
+            du[id] /= weights[id];
+            dv[id] /= weights[id];
+          }
         }
       }
-      auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-      for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-      {
-        strips->GetCurrentCell(size, ids);
-        for (vtkIdType k = 0; k + 2 < size; ++k)
-        {
-          addTriangle(ids[k], ids[k + 1], ids[k + 2]);
-        }
-      }
-      for (vtkIdType id = lo; id < hi; ++id)
-      {
-        if (weights[id] > 0.0)
-        {
-          du[id] /= weights[id];
-          dv[id] /= weights[id];
-        }
-      }
-    }
-  });
+    });
   return true;
 }
 
@@ -441,10 +446,12 @@ struct WarpWork
   {
     const bool allFloat = this->Normals.EmptyOrFloat() && this->TCoords.EmptyOrFloat() &&
       this->Scalars.EmptyOrFloat() && this->DPdu.EmptyOrFloat() && this->DPdv.EmptyOrFloat();
-    auto loop = [&](auto texture, auto recompute) {
+    auto loop = [&](auto texture, auto recompute)
+    {
       constexpr bool Texture = decltype(texture)::value;
       constexpr bool Recompute = decltype(recompute)::value;
-      auto typed = [&](auto mode, auto wrap) {
+      auto typed = [&](auto mode, auto wrap)
+      {
         constexpr auto Mode = decltype(mode)::value;
         constexpr auto WrapMode = decltype(wrap)::value;
         allFloat ? this->Loop<Texture, Recompute, Mode, WrapMode, float>(in, out, begin, end)
@@ -714,8 +721,8 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   vtkSmartPointer<vtkFloatArray> outNormals, tangents, outDPdu, outDPdv, heights;
   if (recompute)
   {
-    outNormals =
-      NewLargeDataArray<vtkFloatArray>(normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
+    outNormals = NewLargeDataArray<vtkFloatArray>(
+      normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
   }
   if (work.Frames)
   {
@@ -746,7 +753,8 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   for (vtkIdType begin = 0; begin < numPts; begin += block)
   {
     const vtkIdType end = std::min(numPts, begin + block);
-    auto run = [&](auto* in, auto* out) {
+    auto run = [&](auto* in, auto* out)
+    {
       vtkSMPTools::For(
         begin, end, [&](vtkIdType first, vtkIdType last) { work.Run(in, out, first, last); });
     };

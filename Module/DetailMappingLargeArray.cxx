@@ -42,7 +42,8 @@ BlockCache& Cache()
 // `bytes` (a multiple of Huge) of fresh memory aligned to Huge, or null.
 void* Map(std::size_t bytes)
 {
-  void* mapped = mmap(nullptr, bytes + Huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
+  void* mapped =
+    mmap(nullptr, bytes + Huge, PROT_READ | PROT_WRITE, MAP_PRIVATE | MAP_ANONYMOUS, -1, 0);
   if (mapped == MAP_FAILED)
   {
     return nullptr;
@@ -81,7 +82,8 @@ void* AllocateLarge(std::size_t bytes)
     auto best = cache.Free.end();
     for (auto it = cache.Free.begin(); it != cache.Free.end(); ++it)
     {
-      if (it->second >= rounded && it->second <= 2 * rounded && (best == cache.Free.end() || it->second < best->second))
+      if (it->second >= rounded && it->second <= 2 * rounded &&
+        (best == cache.Free.end() || it->second < best->second))
       {
         best = it;
       }

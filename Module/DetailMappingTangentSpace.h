@@ -19,15 +19,9 @@ namespace detailmapping
  * P is usually a glm::tvec3<T>; any glm vector of T works, e.g. a tvec4 holding the
  * position and a scalar differentiates both at once.
  */
-template<typename V, typename T>
-bool TriangleDerivatives(const V& p0,
-  const V& p1,
-  const V& p2,
-  const glm::tvec2<T>& t0,
-  const glm::tvec2<T>& t1,
-  const glm::tvec2<T>& t2,
-  V& dPdu,
-  V& dPdv)
+template <typename V, typename T>
+bool TriangleDerivatives(const V& p0, const V& p1, const V& p2, const glm::tvec2<T>& t0,
+  const glm::tvec2<T>& t1, const glm::tvec2<T>& t2, V& dPdu, V& dPdv)
 {
   const V d1 = p1 - p0;
   const V d2 = p2 - p0;
@@ -47,7 +41,7 @@ bool TriangleDerivatives(const V& p0,
 /**
  * The bitangent of a MikkTSpace frame: w * cross(N, T).
  */
-template<typename T>
+template <typename T>
 glm::tvec3<T> Bitangent(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
 {
   return tangent.w * glm::cross(normal, glm::tvec3<T>(tangent));
@@ -57,7 +51,7 @@ glm::tvec3<T> Bitangent(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangen
  * An orthonormal tangent frame: Tangent along +u, Bitangent along +v (or -v on mirrored
  * charts), Normal.
  */
-template<typename T>
+template <typename T>
 struct Frame
 {
   glm::tvec3<T> Tangent, Bitangent, Normal;
@@ -79,7 +73,7 @@ struct Frame
  * tangent made orthogonal to N and normalized, B = sign(w) cross(N, T). A bake that
  * encodes with this frame decodes exactly in the renderer.
  */
-template<typename T>
+template <typename T>
 Frame<T> OrthonormalFrame(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
 {
   Frame<T> f;

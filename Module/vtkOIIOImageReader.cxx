@@ -139,8 +139,8 @@ int vtkOIIOImageReader::RequestInformation(
   if (this->MipLevel >= this->NumberOfMipLevels)
   {
     vtkErrorMacro("Image file \"" << this->FileName << "\" has " << this->NumberOfMipLevels
-                                  << " MIP level(s) in subimage " << this->SubImage
-                                  << "; MipLevel " << this->MipLevel << " does not exist.");
+                                  << " MIP level(s) in subimage " << this->SubImage << "; MipLevel "
+                                  << this->MipLevel << " does not exist.");
     this->SetErrorCode(vtkErrorCode::FileFormatError);
     return 1;
   }
@@ -207,12 +207,12 @@ int vtkOIIOImageReader::RequestData(
   // Files store rows top-down; VTK's row 0 is the bottom one. Read with a negative row
   // stride, starting at the last row of the first slice.
   const OIIO::TypeDesc memFormat = TypeDescFor(scalarType);
-  const OIIO::stride_t pixelBytes =
-    static_cast<OIIO::stride_t>(memFormat.size()) * spec.nchannels;
+  const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(memFormat.size()) * spec.nchannels;
   const OIIO::stride_t rowBytes = pixelBytes * spec.width;
   const OIIO::stride_t sliceBytes = rowBytes * spec.height;
   char* base = static_cast<char*>(scalars->GetVoidPointer(0));
-  auto progress = [](void* self, float done) -> bool {
+  auto progress = [](void* self, float done) -> bool
+  {
     auto* reader = static_cast<vtkOIIOImageReader*>(self);
     reader->UpdateProgress(done);
     return reader->GetAbortExecute(); // true asks OpenImageIO to stop
@@ -222,8 +222,8 @@ int vtkOIIOImageReader::RequestData(
   {
     if (!this->GetAbortExecute())
     {
-      vtkErrorMacro("Cannot read the pixels of image file \"" << this->FileName
-                                                              << "\": " << input->geterror());
+      vtkErrorMacro(
+        "Cannot read the pixels of image file \"" << this->FileName << "\": " << input->geterror());
       this->SetErrorCode(vtkErrorCode::PrematureEndOfFileError);
     }
     output->Initialize();
@@ -236,19 +236,21 @@ int vtkOIIOImageReader::RequestData(
     const int channels = spec.nchannels;
     const int alpha = spec.alpha_channel;
     const vtkIdType count = output->GetNumberOfPoints();
-    vtkSMPTools::For(0, count, [&](vtkIdType begin, vtkIdType end) {
-      for (vtkIdType p = begin; p < end; ++p)
+    vtkSMPTools::For(0, count,
+      [&](vtkIdType begin, vtkIdType end)
       {
-        for (int c = 0; c < channels; ++c)
+        for (vtkIdType p = begin; p < end; ++p)
         {
-          if (c != alpha)
+          for (int c = 0; c < channels; ++c)
           {
-            float& v = values[p * channels + c];
-            v = SRGBToLinear(v);
+            if (c != alpha)
+            {
+              float& v = values[p * channels + c];
+              v = SRGBToLinear(v);
+            }
           }
         }
-      }
-    });
+      });
   }
   this->UpdateProgress(1.0);
   return 1;

@@ -169,13 +169,14 @@ void vtkOIIOImageWriter::WriteData()
   const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(memFormat.size()) * channels;
   const OIIO::stride_t rowBytes = pixelBytes * dims[0];
   const char* base = static_cast<const char*>(scalars->GetVoidPointer(0));
-  auto progress = [](void* self, float done) -> bool {
+  auto progress = [](void* self, float done) -> bool
+  {
     auto* writer = static_cast<vtkOIIOImageWriter*>(self);
     writer->UpdateProgress(done);
     return writer->GetAbortExecute();
   };
-  const bool written = output->write_image(memFormat, base + rowBytes * (dims[1] - 1),
-    pixelBytes, -rowBytes, OIIO::AutoStride, progress, this);
+  const bool written = output->write_image(memFormat, base + rowBytes * (dims[1] - 1), pixelBytes,
+    -rowBytes, OIIO::AutoStride, progress, this);
   const bool closed = output->close();
   if (!written || !closed)
   {

@@ -252,7 +252,8 @@ std::string vtkDetailMappingMapper::UploadMap(
       decode[0] = range[0];
       decode[1] = range[1] - range[0];
     }
-    auto quantize = [&](auto& out) {
+    auto quantize = [&](auto& out)
+    {
       using Texel = typename std::decay_t<decltype(out)>::value_type;
       const double maximum = std::numeric_limits<Texel>::max();
       out.resize(texels.size());
@@ -497,7 +498,8 @@ std::string vtkDetailMappingMapper::ShaderDefines(bool overrideTCoord) const
   const RenderState& s = this->State;
   std::ostringstream defines;
   defines << "// vtkDetailMappingMapper technique: " << GetTechniqueAsString(s.Technique) << "\n";
-  auto define = [&defines](bool on, const char* name) {
+  auto define = [&defines](bool on, const char* name)
+  {
     if (on)
     {
       defines << "#define " << name << "\n";
@@ -811,8 +813,8 @@ bool vtkDetailMappingMapper::AddSelfShadowing(std::string& fs) const
   fs = std::regex_replace(
     fs, light, "df = dmSelfShadow(-$2) * max(0.0, $1dot(normalVCVSOutput, -$2));");
   const bool pbrHeadlight = !std::regex_search(fs, std::regex(R"(\bL = )"));
-  fs = std::regex_replace(fs, radiance,
-    std::string("radiance = dmSelfShadow(") + (pbrHeadlight ? "V" : "L") + ") * $1");
+  fs = std::regex_replace(
+    fs, radiance, std::string("radiance = dmSelfShadow(") + (pbrHeadlight ? "V" : "L") + ") * $1");
   return fs != before;
 }
 

@@ -34,10 +34,10 @@
  * tangent-space work; a height map (one channel, uploaded as 32-bit float; 8- and 16-bit
  * integer maps are normalized to [0, 1]) and/or a normal map (2, 3 or 4 channels, linear,
  * c = 0.5 n + 0.5). Where the OpenGL context lacks what that needs, the mapper says so and
- * does what it still can (see IsContextFeatureSupported()). Both maps are sampled with repeat wrapping and mipmaps, and neither
- * enters VTK's colour-texture path. Where an input is missing or wrong the mapper warns once
- * and renders the best technique still possible (see GetRenderedTechnique()); without
- * tangents it builds frames from screen-space derivatives.
+ * does what it still can (see IsContextFeatureSupported()). Both maps are sampled with repeat
+ * wrapping and mipmaps, and neither enters VTK's colour-texture path. Where an input is missing or
+ * wrong the mapper warns once and renders the best technique still possible (see
+ * GetRenderedTechnique()); without tangents it builds frames from screen-space derivatives.
  */
 #ifndef vtkDetailMappingMapper_h
 #define vtkDetailMappingMapper_h

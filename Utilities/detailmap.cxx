@@ -156,13 +156,8 @@ private:
       const int filled = static_cast<int>(done * width + 0.5);
       const std::string estimate =
         left >= 0.0 ? "about " + std::to_string(static_cast<int>(left + 0.5)) + " s left" : "";
-      std::fprintf(stderr,
-        "\r%s: %-24s [%-*s] %3d%%  %-18s",
-        self->Task.c_str(),
-        step.c_str(),
-        width,
-        std::string(filled, '#').c_str(),
-        static_cast<int>(100 * done + 0.5),
+      std::fprintf(stderr, "\r%s: %-24s [%-*s] %3d%%  %-18s", self->Task.c_str(), step.c_str(),
+        width, std::string(filled, '#').c_str(), static_cast<int>(100 * done + 0.5),
         estimate.c_str());
       std::fflush(stderr);
       self->Shown = true;
@@ -191,9 +186,7 @@ private:
   static void Warning(vtkObject*, unsigned long, void* clientData, void* callData)
   {
     auto* self = static_cast<Watch*>(clientData);
-    std::fprintf(stderr,
-      "%swarning: %s\n",
-      self->Terminal && self->Shown ? "\n" : "",
+    std::fprintf(stderr, "%swarning: %s\n", self->Terminal && self->Shown ? "\n" : "",
       MessageText(static_cast<const char*>(callData)).c_str());
   }
 
@@ -342,7 +335,7 @@ vtkSmartPointer<vtkPolyData> ReadMesh(const std::string& file, Watch& watch)
   return mesh;
 }
 
-template<typename Writer>
+template <typename Writer>
 void WriteWith(vtkPolyData* mesh, const std::string& file, Watch& watch)
 {
   vtkNew<Writer> writer;
@@ -404,9 +397,8 @@ void WriteImage(vtkAlgorithmOutput* image, const std::string& file, int bits, Wa
   watch.Check();
 }
 
-int Choice(const std::string& option,
-  const std::string& value,
-  const std::map<std::string, int>& choices)
+int Choice(
+  const std::string& option, const std::string& value, const std::map<std::string, int>& choices)
 {
   auto found = choices.find(value);
   if (found == choices.end())
@@ -446,13 +438,8 @@ const char* const Usage[] = {
 
 int HeightToNormal(int argc, char* argv[])
 {
-  Arguments args(argc,
-    argv,
-    { { "--scale", 1 },
-      { "--size", 2 },
-      { "--kernel", 1 },
-      { "--directx", 0 },
-      { "--wrap", 1 },
+  Arguments args(argc, argv,
+    { { "--scale", 1 }, { "--size", 2 }, { "--kernel", 1 }, { "--directx", 0 }, { "--wrap", 1 },
       { "--bits", 1 } });
   if (args.Help)
   {
@@ -474,15 +461,12 @@ int HeightToNormal(int argc, char* argv[])
   filter->SetInputData(ReadImage(args.Positional[0], watch));
   filter->SetHeightScale(args.Number("--scale", 1.0));
   filter->SetSurfaceSize(args.Number("--size", 1.0, 0), args.Number("--size", 1.0, 1));
-  filter->SetKernel(Choice("--kernel",
-    args.String("--kernel", "central"),
+  filter->SetKernel(Choice("--kernel", args.String("--kernel", "central"),
     { { "central", vtkHeightMapToNormalMap::CENTRAL_DIFFERENCE },
       { "sobel", vtkHeightMapToNormalMap::SOBEL },
       { "scharr", vtkHeightMapToNormalMap::SCHARR } }));
-  filter->SetWrap(Choice("--wrap",
-    args.String("--wrap", "repeat"),
-    { { "repeat", vtkHeightFieldSampler::REPEAT },
-      { "clamp", vtkHeightFieldSampler::CLAMP },
+  filter->SetWrap(Choice("--wrap", args.String("--wrap", "repeat"),
+    { { "repeat", vtkHeightFieldSampler::REPEAT }, { "clamp", vtkHeightFieldSampler::CLAMP },
       { "mirror", vtkHeightFieldSampler::MIRROR } }));
   if (args.Has("--directx"))
   {
@@ -499,17 +483,9 @@ int HeightToNormal(int argc, char* argv[])
 
 int Bake(int argc, char* argv[])
 {
-  Arguments args(argc,
-    argv,
-    { { "--low", 1 },
-      { "--high", 1 },
-      { "--out", 1 },
-      { "--size", 1 },
-      { "--space", 1 },
-      { "--max-distance", 1 },
-      { "--padding", 1 },
-      { "--samples", 1 },
-      { "--engine", 1 } });
+  Arguments args(argc, argv,
+    { { "--low", 1 }, { "--high", 1 }, { "--out", 1 }, { "--size", 1 }, { "--space", 1 },
+      { "--max-distance", 1 }, { "--padding", 1 }, { "--samples", 1 }, { "--engine", 1 } });
   if (args.Help)
   {
     std::fputs(Usage[1], stdout);
@@ -528,8 +504,7 @@ int Bake(int argc, char* argv[])
   baker->SetHighPolyData(high);
   const int size = args.Integer("--size", 1024);
   baker->SetResolution(size, size);
-  baker->SetNormalSpace(Choice("--space",
-    args.String("--space", "tangent"),
+  baker->SetNormalSpace(Choice("--space", args.String("--space", "tangent"),
     { { "tangent", vtkNormalMapBaker::TANGENT }, { "object", vtkNormalMapBaker::OBJECT } }));
   baker->SetMaxRayDistance(args.Number("--max-distance", 0.01 * low->GetLength()));
   baker->SetPadding(args.Integer("--padding", 4));
@@ -539,8 +514,7 @@ int Bake(int argc, char* argv[])
     throw Failure("--samples is 1 to 16", 2);
   }
   baker->SetSamplesPerTexel(samples);
-  baker->SetRayEngine(Choice("--engine",
-    args.String("--engine", "embree"),
+  baker->SetRayEngine(Choice("--engine", args.String("--engine", "embree"),
     { { "embree", vtkNormalMapBaker::EMBREE }, { "locator", vtkNormalMapBaker::CELL_LOCATOR } }));
   baker->Update();
   watch.Check();
@@ -570,12 +544,9 @@ int Bake(int argc, char* argv[])
     watch.Check();
   }
   std::printf("%s-normal.png %s-height.exr %s-coverage.png: %lld rays, %lld of %d texels covered\n",
-    prefix.c_str(),
-    prefix.c_str(),
-    prefix.c_str(),
+    prefix.c_str(), prefix.c_str(), prefix.c_str(),
     static_cast<long long>(baker->GetNumberOfRays()),
-    static_cast<long long>(baker->GetNumberOfCoveredTexels()),
-    size * size);
+    static_cast<long long>(baker->GetNumberOfCoveredTexels()), size * size);
   return 0;
 }
 
@@ -651,9 +622,7 @@ int main(int argc, char* argv[])
 {
   const std::map<std::string, int (*)(int, char*[])> commands = { { "height2normal",
                                                                     HeightToNormal },
-    { "bake", Bake },
-    { "tangents", Tangents },
-    { "displace", Displace } };
+    { "bake", Bake }, { "tangents", Tangents }, { "displace", Displace } };
   const std::string command = argc > 1 ? argv[1] : "";
   auto found = commands.find(command);
   if (found == commands.end())

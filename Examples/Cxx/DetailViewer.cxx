@@ -9,9 +9,9 @@
 // --output <file.png> renders offscreen to a file, -V <baseline> -T <dir> compares.
 //
 // The data folder holds bricks-height.png and bricks-albedo.png (Testing/Data).
+#include "ExampleOutput.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkHeightMapToNormalMap.h"
-#include "ExampleOutput.h"
 #include "vtkOIIOImageReader.h"
 #include "vtkTangentFrames.h"
 

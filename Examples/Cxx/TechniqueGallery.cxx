@@ -8,9 +8,9 @@
 // --tile N sets the size of each viewport (default 256; 4 x 2 viewports).
 //
 // The data folder holds bricks-height.png (16-bit) and bricks-albedo.png (Testing/Data).
+#include "ExampleOutput.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkHeightMapToNormalMap.h"
-#include "ExampleOutput.h"
 #include "vtkOIIOImageReader.h"
 #include "vtkTangentFrames.h"
 

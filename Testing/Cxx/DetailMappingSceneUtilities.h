@@ -61,7 +61,7 @@ struct Bricks
 
 // A size x size map whose texel (i, j), centred at (u, v) = ((i + 0.5) / size,
 // (j + 0.5) / size), holds texel(u, v, values): floats, or bytes 0..255 from values 0..1.
-template<typename Texel>
+template <typename Texel>
 vtkSmartPointer<vtkImageData> Map(int size, int type, int components, const Texel& texel)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -96,16 +96,18 @@ inline vtkSmartPointer<vtkImageData> HeightMap(const Bricks& bricks, int size)
 inline vtkSmartPointer<vtkImageData> NormalMap(
   const Bricks& bricks, int size, double scale, double lengthU, double lengthV)
 {
-  return Map(size, VTK_UNSIGNED_CHAR, 3, [&](double u, double v, double* c) {
-    double g[2];
-    bricks.Height(u, v, g);
-    double n[3] = { -scale * g[0] / lengthU, -scale * g[1] / lengthV, 1.0 };
-    vtkMath::Normalize(n);
-    for (int k = 0; k < 3; ++k)
+  return Map(size, VTK_UNSIGNED_CHAR, 3,
+    [&](double u, double v, double* c)
     {
-      c[k] = 0.5 * n[k] + 0.5;
-    }
-  });
+      double g[2];
+      bricks.Height(u, v, g);
+      double n[3] = { -scale * g[0] / lengthU, -scale * g[1] / lengthV, 1.0 };
+      vtkMath::Normalize(n);
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = 0.5 * n[k] + 0.5;
+      }
+    });
 }
 
 // A new float point array of `mesh`, with one tuple per point.

@@ -31,7 +31,8 @@ inline vtkSmartPointer<vtkPolyData> SurfaceMesh(
 // A (nx+1) x (ny+1) grid over [0,1]^2 at height z(x, y), with float points, the analytic
 // normals of that height field, and texture coordinates uv(x, y); each cell is two
 // triangles.
-inline vtkSmartPointer<vtkPolyData> Grid(int nx, int ny, const std::function<double(double, double)>& height,
+inline vtkSmartPointer<vtkPolyData> Grid(int nx, int ny,
+  const std::function<double(double, double)>& height,
   const std::function<void(double, double, double[2])>& uv)
 {
   vtkNew<vtkPoints> points;

@@ -58,7 +58,8 @@ public:
   std::vector<std::string> Warnings;
 
 private:
-  static bool Mentions(const std::vector<std::string>& messages, const std::vector<std::string>& needles)
+  static bool Mentions(
+    const std::vector<std::string>& messages, const std::vector<std::string>& needles)
   {
     for (const auto& message : messages)
     {

@@ -123,8 +123,8 @@ int TestBakeRoundTrip(int argc, char* argv[])
   baker->SetResolution(1024, 512);
   baker->SetMaxRayDistance(0.05);
   baker->Update();
-  std::printf("%lld of %d texels covered\n", static_cast<long long>(baker->GetNumberOfCoveredTexels()),
-    1024 * 512);
+  std::printf("%lld of %d texels covered\n",
+    static_cast<long long>(baker->GetNumberOfCoveredTexels()), 1024 * 512);
   // vtkTexturedSphereSource maps half of each pole cell of the UV square to no triangle.
   check(baker->GetNumberOfCoveredTexels() >= 0.995 * 1024 * 512, "the bake covers the map");
   vtkNew<vtkImageShiftScale> encode; // c = 0.5 n + 0.5, linear, in float

@@ -414,8 +414,7 @@ int TestDetailMappingConsistency(int, char*[])
                 << brighter[1] << "\n";
       const std::string name = names[interpolation];
       check(darker[0] > 0.015, name + " self-shadowing: shadows under a low light");
-      check(darker[1] < 0.001,
-        name + " self-shadowing: no shadows under a light along the normal");
+      check(darker[1] < 0.001, name + " self-shadowing: no shadows under a light along the normal");
       check(brighter[0] < 0.001 && brighter[1] < 0.001, name + " self-shadowing: never brightens");
     }
     long both = 0;
@@ -435,20 +434,24 @@ int TestDetailMappingConsistency(int, char*[])
   // as tangent space for this plane and an identity actor); and the same heights as float
   // and as 16-bit integers.
   {
-    auto transcode = [&](int components, bool flipGreen) {
+    auto transcode = [&](int components, bool flipGreen)
+    {
       vtkDataArray* source = normal->GetPointData()->GetScalars();
-      return dmscene::Map(128, VTK_UNSIGNED_CHAR, components, [&](double u, double v, double* c) {
-        const vtkIdType texel =
-          static_cast<vtkIdType>(v * 128) * 128 + static_cast<vtkIdType>(u * 128);
-        for (int k = 0; k < components; ++k)
+      return dmscene::Map(128, VTK_UNSIGNED_CHAR, components,
+        [&](double u, double v, double* c)
         {
-          c[k] = source->GetComponent(texel, k) / 255.0;
-        }
-        c[1] = flipGreen ? 1.0 - c[1] : c[1];
-      });
+          const vtkIdType texel =
+            static_cast<vtkIdType>(v * 128) * 128 + static_cast<vtkIdType>(u * 128);
+          for (int k = 0; k < components; ++k)
+          {
+            c[k] = source->GetComponent(texel, k) / 255.0;
+          }
+          c[1] = flipGreen ? 1.0 - c[1] : c[1];
+        });
     };
     auto render = [&](vtkImageData* map, vtkImageData* heights, int technique,
-                    const std::function<void(vtkDetailMappingMapper*)>& configure) {
+                    const std::function<void(vtkDetailMappingMapper*)>& configure)
+    {
       Scene scene;
       auto mapper = MakeMapper(plane, heights, map, technique);
       configure(mapper);

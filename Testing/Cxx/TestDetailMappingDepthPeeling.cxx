@@ -42,7 +42,8 @@ vtkSmartPointer<vtkRenderer> MakeScene(vtkPolyData* plane, vtkImageData* height,
   renderer->SetUseDepthPeeling(true);
   renderer->SetMaximumNumberOfPeels(8);
   renderer->SetOcclusionRatio(0.0);
-  auto look = [&options](vtkProperty* property, double r, double g, double b) {
+  auto look = [&options](vtkProperty* property, double r, double g, double b)
+  {
     property->SetColor(r, g, b);
     property->SetOpacity(options.Opacity);
     if (!options.Lit)

@@ -103,7 +103,8 @@ int TestDetailMappingFallbacks(int, char*[])
   // context lacks.
   auto run = [&](const std::string& what, vtkPolyData* mesh,
                const std::function<void(vtkDetailMappingMapper*)>& configure, int expected,
-               const std::vector<std::string>& words, const std::set<int>& missing = {}) {
+               const std::vector<std::string>& words, const std::set<int>& missing = {})
+  {
     Scene scene(mesh, missing);
     scene.Mapper->SetHeightMap(height);
     scene.Mapper->SetNormalMap(normal);
@@ -138,7 +139,8 @@ int TestDetailMappingFallbacks(int, char*[])
       what + ": a lit image, the same twice (mean " + std::to_string(first) + ")");
   };
 
-  auto without = [&](const char* array, bool tcoords) {
+  auto without = [&](const char* array, bool tcoords)
+  {
     auto mesh = vtkSmartPointer<vtkPolyData>::New();
     mesh->DeepCopy(plane);
     if (array)
@@ -151,7 +153,8 @@ int TestDetailMappingFallbacks(int, char*[])
     }
     return mesh;
   };
-  auto image = [](int components) {
+  auto image = [](int components)
+  {
     auto map = vtkSmartPointer<vtkImageData>::New();
     map->SetDimensions(8, 8, 1);
     map->AllocateScalars(VTK_UNSIGNED_CHAR, components);
@@ -165,13 +168,15 @@ int TestDetailMappingFallbacks(int, char*[])
     [](vtkDetailMappingMapper* m) { m->SetTechniqueToRelief(); }, Technique::RELIEF,
     { "Relief", "tangents", "Tangents", "screen-space" });
   run("3-component tangents", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToNormalMap();
       m->SetTangentsArrayName("dPdu");
     },
     Technique::NORMAL_MAP, { "NormalMap", "3 components" });
   run("object space needs no tangents", without("Tangents", false),
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToNormalMap();
       m->SetNormalMapSpaceToObject();
     },
@@ -180,77 +185,89 @@ int TestDetailMappingFallbacks(int, char*[])
     [](vtkDetailMappingMapper* m) { m->SetTechniqueToBump(); }, Technique::NONE,
     { "Bump", "texture coordinates" });
   run("no height map, a normal map", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToParallax();
       m->SetHeightMap(nullptr);
     },
     Technique::NORMAL_MAP, { "Parallax", "height map", "NormalMap" });
   run("no maps at all", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToSteepParallax();
       m->SetHeightMap(nullptr);
       m->SetNormalMap(nullptr);
     },
     Technique::NONE, { "SteepParallax", "height map", "None" });
   run("no normal map", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToNormalMap();
       m->SetNormalMap(nullptr);
     },
     Technique::BUMP, { "NormalMap", "normal map", "Bump" });
   run("3-component height map", plane,
-    [&](vtkDetailMappingMapper* m) {
+    [&](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToBump();
       m->SetHeightMap(image(3));
       m->SetNormalMap(nullptr);
     },
     Technique::NONE, { "Bump", "height map has 3 components", "None" });
   run("1-component normal map", plane,
-    [&](vtkDetailMappingMapper* m) {
+    [&](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToNormalMap();
       m->SetNormalMap(image(1));
     },
     Technique::BUMP, { "NormalMap", "normal map has 1 components", "Bump" });
   run("2-component normal map", plane,
-    [&](vtkDetailMappingMapper* m) {
+    [&](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToNormalMap();
       m->SetNormalMap(image(2));
     },
     Technique::NORMAL_MAP, {});
   run("HeightScale 0", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToRelief();
       m->SetNormalMap(nullptr);
       m->SetHeightScale(0.0);
     },
     Technique::NONE, { "Relief", "HeightScale is 0" });
   run("negative HeightScale", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToParallaxOcclusion();
       m->SetHeightScale(-0.05);
     },
     Technique::PARALLAX_OCCLUSION, { "HeightScale is negative" });
   run("MaxSteps < MinSteps", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToParallaxOcclusion();
       m->SetMinSteps(16);
       m->SetMaxSteps(4);
     },
     Technique::PARALLAX_OCCLUSION, { "MaxSteps 4", "MinSteps 16" });
   run("absurd MaxSteps", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToSteepParallax();
       m->SetMaxSteps(1000000);
     },
     Technique::STEEP_PARALLAX, { "MaxSteps 1000000", "clamped" });
   run("VertexDisplacement under Bump", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToBump();
       m->VertexDisplacementOn();
     },
     Technique::BUMP, {});
   run("VertexDisplacement under a parallax technique", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToRelief();
       m->VertexDisplacementOn();
     },
@@ -259,7 +276,8 @@ int TestDetailMappingFallbacks(int, char*[])
     [](vtkDetailMappingMapper* m) { m->VertexDisplacementOn(); }, Technique::NONE,
     { "VertexDisplacement", "dP/du", "off" });
   run("SelfShadowing without a height map", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToNormalMap();
       m->SelfShadowingOn();
     },
@@ -275,14 +293,16 @@ int TestDetailMappingFallbacks(int, char*[])
     { "Parallax", "neither float nor 16-bit textures", "height map", "NormalMap" },
     { Feature::FLOAT_TEXTURES, Feature::NORMALIZED_16_BIT_TEXTURES });
   run("no float or 16-bit textures, no normal map", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToBump();
       m->SetNormalMap(nullptr);
     },
     Technique::NONE, { "Bump", "neither float nor 16-bit textures", "None" },
     { Feature::FLOAT_TEXTURES, Feature::NORMALIZED_16_BIT_TEXTURES });
   run("no vertex texture fetch", plane,
-    [](vtkDetailMappingMapper* m) {
+    [](vtkDetailMappingMapper* m)
+    {
       m->SetTechniqueToBump();
       m->VertexDisplacementOn();
     },
@@ -309,7 +329,8 @@ int TestDetailMappingFallbacks(int, char*[])
         i, 0, std::round(255.0 * heights->GetComponent(i, 0)));
     }
     auto render = [&](vtkImageData* heightMap, vtkImageData* normalMap, int technique,
-                    const std::set<int>& missing) {
+                    const std::set<int>& missing)
+    {
       Scene scene(plane, missing);
       scene.Mapper->SetTechnique(technique);
       scene.Mapper->SetHeightMap(heightMap);
@@ -320,7 +341,8 @@ int TestDetailMappingFallbacks(int, char*[])
       check(scene.Mapper->GetRenderedTechnique() == technique, "map precision: no fallback");
       return pixels;
     };
-    auto difference = [](const dmscene::Pixels& a, const dmscene::Pixels& b) {
+    auto difference = [](const dmscene::Pixels& a, const dmscene::Pixels& b)
+    {
       double sum = 0.0;
       for (size_t i = 0; i < a.size(); ++i)
       {

@@ -14,8 +14,8 @@
 #include "vtkCamera.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkLight.h"
-#include "vtkPNGWriter.h"
 #include "vtkNew.h"
+#include "vtkPNGWriter.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -74,7 +74,8 @@ int TestDetailMappingFidelity(int argc, char* argv[])
 
   const std::string temp = dmtest::Argument(argc, argv, "-T");
   auto render = [&](vtkPolyData* mesh, int technique, vtkImageData* normalMap,
-                  const std::string& name = std::string()) {
+                  const std::string& name = std::string())
+  {
     mapper->SetInputData(mesh);
     mapper->SetTechnique(technique);
     mapper->SetNormalMap(normalMap);
@@ -92,7 +93,8 @@ int TestDetailMappingFidelity(int argc, char* argv[])
   };
 
   // The camera 1.5 from the plane's centre, `degrees` from its normal.
-  auto view = [&](double degrees) {
+  auto view = [&](double degrees)
+  {
     vtkCamera* camera = renderer->GetActiveCamera();
     const double angle = vtkMath::RadiansFromDegrees(degrees);
     camera->SetFocalPoint(0.0, 0.0, 0.0);
@@ -167,7 +169,8 @@ int TestDetailMappingFidelity(int argc, char* argv[])
   // Depth correction at 45 degrees: the depth buffer of POM against the truth's, over the
   // pixels both cover, without and with DepthCorrection.
   {
-    auto depth = [&](vtkPolyData* mesh, int technique) {
+    auto depth = [&](vtkPolyData* mesh, int technique)
+    {
       render(mesh, technique, nullptr);
       vtkNew<vtkFloatArray> z;
       window->GetZbufferData(0, 0, Size - 1, Size - 1, z);

@@ -70,15 +70,17 @@ void LookAt(vtkRenderer* renderer, double x, double y, double z)
 // Brick red on the bricks, grey in the joints: the albedo that goes with the height map.
 vtkSmartPointer<vtkImageData> Albedo(const dmscene::Bricks& bricks, int size)
 {
-  return dmscene::Map(size, VTK_UNSIGNED_CHAR, 3, [&](double u, double v, double* c) {
-    const double h = bricks.Height(u, v);
-    const double brick[3] = { 0.78, 0.35, 0.24 };
-    const double mortar[3] = { 0.82, 0.82, 0.78 };
-    for (int k = 0; k < 3; ++k)
+  return dmscene::Map(size, VTK_UNSIGNED_CHAR, 3,
+    [&](double u, double v, double* c)
     {
-      c[k] = mortar[k] + h * (brick[k] - mortar[k]);
-    }
-  });
+      const double h = bricks.Height(u, v);
+      const double brick[3] = { 0.78, 0.35, 0.24 };
+      const double mortar[3] = { 0.82, 0.82, 0.78 };
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = mortar[k] + h * (brick[k] - mortar[k]);
+      }
+    });
 }
 }
 
@@ -101,7 +103,8 @@ int TestDetailMappingScenes(int argc, char* argv[])
   window->SetMultiSamples(0);
   vtkNew<dmtest::MessageCatcher> messages;
   std::vector<vtkSmartPointer<vtkDetailMappingMapper>> mappers;
-  auto add = [&](vtkRenderer* renderer, vtkPolyData* mesh, int technique, double scale) {
+  auto add = [&](vtkRenderer* renderer, vtkPolyData* mesh, int technique, double scale)
+  {
     auto mapper = vtkSmartPointer<vtkDetailMappingMapper>::New();
     mapper->SetInputData(mesh);
     mapper->SetTechnique(technique);

@@ -86,7 +86,8 @@ int TestHeightMapToNormalMap(int argc, char* argv[])
     double Cross[2]; // (b, a)
     const char* Name;
   };
-  const KernelCase kernels[] = { { vtkHeightMapToNormalMap::CENTRAL_DIFFERENCE, { 1, 0 }, "central" },
+  const KernelCase kernels[] = { { vtkHeightMapToNormalMap::CENTRAL_DIFFERENCE, { 1, 0 },
+                                   "central" },
     { vtkHeightMapToNormalMap::SOBEL, { 0.5, 0.25 }, "Sobel" },
     { vtkHeightMapToNormalMap::SCHARR, { 10.0 / 16, 3.0 / 16 }, "Scharr" } };
   const double du = 1.0 / W, dv = 1.0 / H;
@@ -101,14 +102,16 @@ int TestHeightMapToNormalMap(int argc, char* argv[])
     vtkImageData* out = filter->GetOutput();
     vtkDataArray* normals = out->GetPointData()->GetScalars();
     if (!check(normals && normals->GetNumberOfComponents() == 3 &&
-          normals->GetDataType() == VTK_FLOAT && std::string(normals->GetName()) == "Normals" &&
-          out->GetNumberOfPoints() == W * H,
+            normals->GetDataType() == VTK_FLOAT && std::string(normals->GetName()) == "Normals" &&
+            out->GetNumberOfPoints() == W * H,
           std::string(k.Name) + ": a float 3-component \"Normals\" image of the input's size"))
     {
       continue;
     }
-    const double cu = std::sin(Kx * du) / (Kx * du) * (k.Cross[0] + 2 * k.Cross[1] * std::cos(Ky * dv));
-    const double cv = std::sin(Ky * dv) / (Ky * dv) * (k.Cross[0] + 2 * k.Cross[1] * std::cos(Kx * du));
+    const double cu =
+      std::sin(Kx * du) / (Kx * du) * (k.Cross[0] + 2 * k.Cross[1] * std::cos(Ky * dv));
+    const double cv =
+      std::sin(Ky * dv) / (Ky * dv) * (k.Cross[0] + 2 * k.Cross[1] * std::cos(Kx * du));
     double worstDiscrete = 0.0, worstAnalytic = 0.0, sumAnalytic = 0.0, worstLength = 0.0;
     for (int j = 0; j < H; ++j)
     {
@@ -228,11 +231,13 @@ int TestHeightMapToNormalMap(int argc, char* argv[])
         {
           const glm::dvec3 decoded = NormalAt(filter->GetOutput(), i, j, encoding.second);
           const glm::dvec3 exact = NormalAt(reference->GetOutput(), i, j);
-          worst = std::max(worst, std::max(std::abs(decoded.x - exact.x),
-                                    std::max(std::abs(decoded.y - exact.y), std::abs(decoded.z - exact.z))));
+          worst = std::max(worst,
+            std::max(std::abs(decoded.x - exact.x),
+              std::max(std::abs(decoded.y - exact.y), std::abs(decoded.z - exact.z))));
         }
       }
-      std::cout << "decoding " << encoding.second << " levels: largest error " << worst << std::endl;
+      std::cout << "decoding " << encoding.second << " levels: largest error " << worst
+                << std::endl;
       // Rounding to the nearest level is half a step of c, one step of n = 2c - 1 ... /range.
       check(worst <= 1.0 / encoding.second + 1e-7 && worst > 0.1 / encoding.second,
         "encode-decode exact to the quantization step");
@@ -244,8 +249,9 @@ int TestHeightMapToNormalMap(int argc, char* argv[])
     double worst = 0.0;
     for (int t = 0; t < W * H; ++t)
     {
-      worst = std::max(worst, glm::length(NormalAt(sixteen->GetOutput(), t % W, t / W) -
-                                NormalAt(reference->GetOutput(), t % W, t / W)));
+      worst = std::max(worst,
+        glm::length(NormalAt(sixteen->GetOutput(), t % W, t / W) -
+          NormalAt(reference->GetOutput(), t % W, t / W)));
     }
     check(worst < 1e-4, "a 16-bit height map is read normalized, at full precision");
   }

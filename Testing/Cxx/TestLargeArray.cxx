@@ -39,7 +39,8 @@ int TestLargeArray(int, char*[])
   check(large != nullptr, "a 3 MiB block");
   std::memset(large, 1, 3 * MiB);
 #if defined(__linux__)
-  check(reinterpret_cast<std::uintptr_t>(large) % (2 * MiB) == 0, "a large block is aligned to 2 MiB");
+  check(
+    reinterpret_cast<std::uintptr_t>(large) % (2 * MiB) == 0, "a large block is aligned to 2 MiB");
   dm::FreeLarge(large);
   check(dm::CachedLargeBytes() == before + 4 * MiB, "a freed 3 MiB block is cached as 4 MiB");
   void* again = dm::AllocateLarge(3 * MiB + MiB / 2);
@@ -62,7 +63,8 @@ int TestLargeArray(int, char*[])
   {
     large[i] = static_cast<unsigned char>(i * 31);
   }
-  check(dm::ReallocateLarge(large, 3 * MiB, 4 * MiB) == large, "growing within the block's pages stays in place");
+  check(dm::ReallocateLarge(large, 3 * MiB, 4 * MiB) == large,
+    "growing within the block's pages stays in place");
   auto* moved = static_cast<unsigned char*>(dm::ReallocateLarge(large, 3 * MiB, 9 * MiB));
   check(moved != nullptr && moved != large, "growing beyond them moves the block");
   bool kept = moved != nullptr;
@@ -106,7 +108,8 @@ int TestLargeArray(int, char*[])
     dm::FreeLarge(block);
   }
   check(dm::CachedLargeBytes() <= dm::LargeBlockCacheLimit, "the cache keeps to its limit");
-  check(dm::CachedLargeBytes() + 8 * MiB > dm::LargeBlockCacheLimit, "the cache fills up to its limit");
+  check(
+    dm::CachedLargeBytes() + 8 * MiB > dm::LargeBlockCacheLimit, "the cache fills up to its limit");
 #endif
   dm::ReleaseCachedLargeBlocks();
   check(dm::CachedLargeBytes() == 0, "ReleaseCachedLargeBlocks empties the cache");

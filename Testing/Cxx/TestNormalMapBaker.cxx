@@ -105,10 +105,7 @@ std::pair<double, double> Statistics(std::vector<double> angles)
   return { sum / angles.size(), angles[static_cast<size_t>(0.99 * (angles.size() - 1))] };
 }
 
-vtkSmartPointer<vtkImageData> Bake(vtkPolyData* low,
-  vtkPolyData* high,
-  int w,
-  int h,
+vtkSmartPointer<vtkImageData> Bake(vtkPolyData* low, vtkPolyData* high, int w, int h,
   const std::function<void(vtkNormalMapBaker*)>& configure = nullptr,
   dmtest::MessageCatcher* catcher = nullptr)
 {
@@ -323,14 +320,11 @@ int TestNormalMapBaker(int, char*[])
     };
     const Bad bads[] = {
       { "resolution 0", [](vtkNormalMapBaker* b) { b->SetResolution(0, 64); }, "Resolution" },
-      { "resolution 16385",
-        [](vtkNormalMapBaker* b) { b->SetResolution(64, 16385); },
+      { "resolution 16385", [](vtkNormalMapBaker* b) { b->SetResolution(64, 16385); },
         "Resolution" },
-      { "MaxRayDistance 0",
-        [](vtkNormalMapBaker* b) { b->SetMaxRayDistance(0.0); },
+      { "MaxRayDistance 0", [](vtkNormalMapBaker* b) { b->SetMaxRayDistance(0.0); },
         "MaxRayDistance" },
-      { "MaxRayDistance -1",
-        [](vtkNormalMapBaker* b) { b->SetMaxRayDistance(-1.0); },
+      { "MaxRayDistance -1", [](vtkNormalMapBaker* b) { b->SetMaxRayDistance(-1.0); },
         "MaxRayDistance" },
     };
     for (const Bad& bad : bads)

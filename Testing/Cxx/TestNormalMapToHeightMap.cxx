@@ -68,8 +68,8 @@ struct Settings
 };
 
 // heights -> normals -> heights with the same settings; also returns the inverse filter.
-vtkSmartPointer<vtkImageData> RoundTrip(vtkImageData* heights, const Settings& s,
-  vtkSmartPointer<vtkNormalMapToHeightMap>& inverse)
+vtkSmartPointer<vtkImageData> RoundTrip(
+  vtkImageData* heights, const Settings& s, vtkSmartPointer<vtkNormalMapToHeightMap>& inverse)
 {
   vtkNew<vtkHeightMapToNormalMap> forward;
   forward->SetInputData(heights);
@@ -96,12 +96,18 @@ int TestNormalMapToHeightMap(int, char*[])
 {
   dmtest::Checker check;
   // A tiling field and a non-tiling one (a slope, a parabola and a bump).
-  auto tiling = MakeHeightMap([](double u, double v) {
-    return 0.5 + 0.3 * std::sin(2 * Pi * 2 * u) * std::cos(2 * Pi * 3 * v) + 0.1 * std::cos(2 * Pi * u);
-  });
-  auto open = MakeHeightMap([](double u, double v) {
-    return 0.2 * v + 0.4 * (u - 0.3) * (u - 0.3) + 0.3 * std::exp(-30 * ((u - 0.6) * (u - 0.6) + (v - 0.4) * (v - 0.4)));
-  });
+  auto tiling = MakeHeightMap(
+    [](double u, double v)
+    {
+      return 0.5 + 0.3 * std::sin(2 * Pi * 2 * u) * std::cos(2 * Pi * 3 * v) +
+        0.1 * std::cos(2 * Pi * u);
+    });
+  auto open = MakeHeightMap(
+    [](double u, double v)
+    {
+      return 0.2 * v + 0.4 * (u - 0.3) * (u - 0.3) +
+        0.3 * std::exp(-30 * ((u - 0.6) * (u - 0.6) + (v - 0.4) * (v - 0.4)));
+    });
 
   struct Case
   {
@@ -130,7 +136,7 @@ int TestNormalMapToHeightMap(int, char*[])
     vtkImageData* back = RoundTrip(c.Heights, c.S, inverse);
     vtkDataArray* scalars = back->GetPointData()->GetScalars();
     if (!check(scalars && scalars->GetDataType() == VTK_FLOAT &&
-          scalars->GetNumberOfComponents() == 1 && std::string(scalars->GetName()) == "Height",
+            scalars->GetNumberOfComponents() == 1 && std::string(scalars->GetName()) == "Height",
           std::string(c.Name) + ": a float \"Height\" image"))
     {
       continue;
@@ -140,7 +146,8 @@ int TestNormalMapToHeightMap(int, char*[])
               << " iterations, largest height error up to a constant " << error << std::endl;
     check(error < c.Bound, std::string(c.Name) + ": heights come back up to a constant");
     check(scalars->GetRange()[0] == 0.0, std::string(c.Name) + ": the lowest height is 0");
-    check(inverse->GetNumberOfIterations() > 0 && inverse->GetNumberOfIterations() < inverse->GetMaxIterations(),
+    check(inverse->GetNumberOfIterations() > 0 &&
+        inverse->GetNumberOfIterations() < inverse->GetMaxIterations(),
       std::string(c.Name) + ": the solver converged");
   }
 
@@ -190,7 +197,8 @@ int TestNormalMapToHeightMap(int, char*[])
     {
       finite = std::isfinite(out->GetComponent(t, 0));
     }
-    check(finite && catcher->WarningMentions({ "clamped" }), "bad normals: a warning, finite heights");
+    check(
+      finite && catcher->WarningMentions({ "clamped" }), "bad normals: a warning, finite heights");
   }
   return check.Result();
 }

@@ -25,11 +25,11 @@ struct Corner
 
 const Corner Corners[] = {
   { 0, 2, { 0.2, 0.4, 0.6, 1 } }, // top-left of the picture
-  { 4, 2, { 1, 0, 0, 1 } },         // top-right
-  { 0, 0, { 0, 1, 0, 1 } },         // bottom-left
-  { 4, 0, { 0, 0, 1, 1 } },         // bottom-right
-  { 2, 1, { 0, 0, 0, 0.6 } },       // centre
-  { 1, 1, { 0, 0, 0, 0 } },         // transparent black
+  { 4, 2, { 1, 0, 0, 1 } },       // top-right
+  { 0, 0, { 0, 1, 0, 1 } },       // bottom-left
+  { 4, 0, { 0, 0, 1, 1 } },       // bottom-right
+  { 2, 1, { 0, 0, 0, 0.6 } },     // centre
+  { 1, 1, { 0, 0, 0, 0 } },       // transparent black
 };
 }
 

@@ -305,7 +305,8 @@ int TestOIIOImageRoundTrip(int argc, char* argv[])
         const double s = levels[(i + c) % 4] / 255.0;
         const double expected =
           c == 3 ? s : (s <= 0.04045 ? s / 12.92 : std::pow((s + 0.055) / 1.055, 2.4));
-        decoded = decoded && std::abs(linear->GetScalarComponentAsDouble(i, 0, 0, c) - expected) < 1e-6;
+        decoded =
+          decoded && std::abs(linear->GetScalarComponentAsDouble(i, 0, 0, c) - expected) < 1e-6;
       }
     }
     check(decoded, "sRGB decoded to linear, alpha untouched");

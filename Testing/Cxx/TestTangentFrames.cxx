@@ -28,9 +28,11 @@ namespace
 {
 // A flat grid at z = 0 (normals +z) with texture coordinates uv(x, y) and a point array
 // "PointId".
-vtkSmartPointer<vtkPolyData> Plane(int nx, int ny, const std::function<void(double, double, double[2])>& uv)
+vtkSmartPointer<vtkPolyData> Plane(
+  int nx, int ny, const std::function<void(double, double, double[2])>& uv)
 {
-  auto mesh = dmtest::Grid(nx, ny, [](double, double) { return 0.0; }, uv);
+  auto mesh = dmtest::Grid(
+    nx, ny, [](double, double) { return 0.0; }, uv);
   vtkNew<vtkIntArray> ids;
   ids->SetName("PointId");
   for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
@@ -43,10 +45,12 @@ vtkSmartPointer<vtkPolyData> Plane(int nx, int ny, const std::function<void(doub
 
 bool Near(const double* a, double x, double y, double z, double tolerance = 1e-6)
 {
-  return std::fabs(a[0] - x) < tolerance && std::fabs(a[1] - y) < tolerance && std::fabs(a[2] - z) < tolerance;
+  return std::fabs(a[0] - x) < tolerance && std::fabs(a[1] - y) < tolerance &&
+    std::fabs(a[2] - z) < tolerance;
 }
 
-vtkSmartPointer<vtkPolyData> Run(vtkPolyData* input, const std::function<void(vtkTangentFrames*)>& configure = {})
+vtkSmartPointer<vtkPolyData> Run(
+  vtkPolyData* input, const std::function<void(vtkTangentFrames*)>& configure = {})
 {
   vtkNew<vtkTangentFrames> frames;
   frames->SetInputData(input);
@@ -86,34 +90,39 @@ int TestTangentFrames(int, char*[])
   {
     vtkNew<vtkTangentFrames> frames;
     check(std::string(frames->GetTangentsArrayName()) == "Tangents", "default array name");
-    check(frames->GetSplitVertices() && frames->GetGenerateVTKTangents() && !frames->GetFlipHandedness() &&
-        !frames->GetOutputBitangents(),
+    check(frames->GetSplitVertices() && frames->GetGenerateVTKTangents() &&
+        !frames->GetFlipHandedness() && !frames->GetOutputBitangents(),
       "default options");
     std::ostringstream printed;
     frames->Print(printed);
-    for (const char* field : { "TangentsArrayName: Tangents", "SplitVertices: 1", "GenerateVTKTangents: 1",
-           "FlipHandedness: 0", "OutputBitangents: 0" })
+    for (const char* field : { "TangentsArrayName: Tangents", "SplitVertices: 1",
+           "GenerateVTKTangents: 1", "FlipHandedness: 0", "OutputBitangents: 0" })
     {
-      check(printed.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
+      check(
+        printed.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
     }
   }
 
   // u along x, v along y: T = +x, w = +1, bitangent w * cross(N, T) = +y.
-  auto plane = Plane(6, 4, [](double x, double y, double t[2]) {
-    t[0] = 2 * x;
-    t[1] = 0.5 * y;
-  });
+  auto plane = Plane(6, 4,
+    [](double x, double y, double t[2])
+    {
+      t[0] = 2 * x;
+      t[1] = 0.5 * y;
+    });
   {
     auto out = Run(plane, [](vtkTangentFrames* f) { f->OutputBitangentsOn(); });
     check(out->GetNumberOfPoints() == plane->GetNumberOfPoints(), "plane: no point is split");
     check(AllTangents(out, "Tangents", 1, 0, 0, 1), "plane: every tangent is (1, 0, 0, +1)");
     vtkDataArray* vtkTangents = out->GetPointData()->GetTangents();
     check(vtkTangents && vtkTangents->GetNumberOfComponents() == 3 &&
-        std::string(vtkTangents->GetName()) == "TangentsXYZ" && Near(vtkTangents->GetTuple3(7), 1, 0, 0),
+        std::string(vtkTangents->GetName()) == "TangentsXYZ" &&
+        Near(vtkTangents->GetTuple3(7), 1, 0, 0),
       "plane: active 3-component TANGENTS attribute TangentsXYZ");
     vtkDataArray* du = out->GetPointData()->GetArray("dPdu");
     vtkDataArray* dv = out->GetPointData()->GetArray("dPdv");
-    bool derivatives = du && dv && du->GetNumberOfComponents() == 3 && dv->GetNumberOfComponents() == 3;
+    bool derivatives =
+      du && dv && du->GetNumberOfComponents() == 3 && dv->GetNumberOfComponents() == 3;
     for (vtkIdType i = 0; derivatives && i < out->GetNumberOfPoints(); ++i)
     {
       derivatives = Near(du->GetTuple3(i), 0.5, 0, 0) && Near(dv->GetTuple3(i), 0, 2, 0);
@@ -128,34 +137,42 @@ int TestTangentFrames(int, char*[])
     check(Near(b, 0, t[3], 0), "plane: bitangent w * cross(N, T) runs along +v");
   }
   {
-    auto out = Run(plane, [](vtkTangentFrames* f) {
-      f->FlipHandednessOn();
-      f->GenerateVTKTangentsOff();
-      f->SetTangentsArrayName("T4");
-    });
-    check(AllTangents(out, "T4", 1, 0, 0, -1), "FlipHandedness negates w; SetTangentsArrayName names it");
+    auto out = Run(plane,
+      [](vtkTangentFrames* f)
+      {
+        f->FlipHandednessOn();
+        f->GenerateVTKTangentsOff();
+        f->SetTangentsArrayName("T4");
+      });
+    check(AllTangents(out, "T4", 1, 0, 0, -1),
+      "FlipHandedness negates w; SetTangentsArrayName names it");
     check(!out->GetPointData()->GetTangents() && !out->GetPointData()->GetArray("Tangents") &&
         !out->GetPointData()->GetArray("dPdu"),
       "GenerateVTKTangents and OutputBitangents off: no extra arrays");
   }
   // v running the other way: left-handed mapping, w = -1.
   {
-    auto flipped = Plane(6, 4, [](double x, double y, double t[2]) {
-      t[0] = x;
-      t[1] = 1 - y;
-    });
+    auto flipped = Plane(6, 4,
+      [](double x, double y, double t[2])
+      {
+        t[0] = x;
+        t[1] = 1 - y;
+      });
     check(AllTangents(Run(flipped), "Tangents", 1, 0, 0, -1), "V down: w = -1");
   }
 
   // Mirrored u about x = 0.5: the middle column of points splits; the copies keep their
   // position and every other point array.
   {
-    auto mirrored = Plane(8, 3, [](double x, double y, double t[2]) {
-      t[0] = std::fabs(x - 0.5);
-      t[1] = y;
-    });
+    auto mirrored = Plane(8, 3,
+      [](double x, double y, double t[2])
+      {
+        t[0] = std::fabs(x - 0.5);
+        t[1] = y;
+      });
     auto out = Run(mirrored, [](vtkTangentFrames* f) { f->OutputBitangentsOn(); });
-    check(out->GetNumberOfPoints() == mirrored->GetNumberOfPoints() + 4, "mirrored: the 4 mirror-line points split");
+    check(out->GetNumberOfPoints() == mirrored->GetNumberOfPoints() + 4,
+      "mirrored: the 4 mirror-line points split");
     vtkDataArray* ids = out->GetPointData()->GetArray("PointId");
     vtkDataArray* uv = out->GetPointData()->GetTCoords();
     vtkDataArray* tangents = out->GetPointData()->GetArray("Tangents");
@@ -187,7 +204,8 @@ int TestTangentFrames(int, char*[])
       for (vtkIdType k = 0; k < 3; ++k)
       {
         sides = sides && Near(tangents->GetTuple4(cell->GetId(k)), s, 0, 0) &&
-          tangents->GetTuple4(cell->GetId(k))[3] == s && Near(du->GetTuple3(cell->GetId(k)), s, 0, 0);
+          tangents->GetTuple4(cell->GetId(k))[3] == s &&
+          Near(du->GetTuple3(cell->GetId(k)), s, 0, 0);
       }
     }
     check(sides, "mirrored: each side's corners have that side's frame and dPdu");
@@ -245,7 +263,8 @@ int TestTangentFrames(int, char*[])
     frames->SetInputData(mixed);
     frames->Update();
     vtkPolyData* out = frames->GetOutput();
-    check(catcher->WarningMentions({ "normals" }) && catcher->Errors.empty(), "missing normals: a warning");
+    check(catcher->WarningMentions({ "normals" }) && catcher->Errors.empty(),
+      "missing normals: a warning");
     catcher->Delete();
     check(out->GetPointData()->GetNormals() != nullptr, "missing normals are computed and output");
     vtkNew<vtkIdList> cell;
@@ -253,7 +272,8 @@ int TestTangentFrames(int, char*[])
     check(out->GetNumberOfVerts() == 2 && cell->GetNumberOfIds() == 3 && cell->GetId(2) == 11,
       "verts pass through untouched");
     out->GetLines()->GetCellAtId(0, cell);
-    check(out->GetNumberOfLines() == 1 && cell->GetNumberOfIds() == 4, "lines pass through untouched");
+    check(
+      out->GetNumberOfLines() == 1 && cell->GetNumberOfIds() == 4, "lines pass through untouched");
     check(out->GetNumberOfPolys() == 2 + 3 + 2 && out->GetNumberOfStrips() == 0 &&
         out->GetPolys()->IsHomogeneous() == 3,
       "quad, pentagon and strip become 7 triangles");
@@ -262,7 +282,8 @@ int TestTangentFrames(int, char*[])
     const int expected[10] = { 0, 1, 2, 3, 3, 4, 4, 4, 5, 5 };
     for (vtkIdType c = 0; cellData && c < out->GetNumberOfCells(); ++c)
     {
-      cellData = ids->GetTuple1(c) == expected[c]; // verts 0, 1, line 2, quad 3, pentagon 4, strip 5
+      cellData =
+        ids->GetTuple1(c) == expected[c]; // verts 0, 1, line 2, quad 3, pentagon 4, strip 5
     }
     check(cellData, "cell data follows the cells: verts, lines, then each polygon's triangles");
     vtkDataArray* t = out->GetPointData()->GetArray("Tangents");
@@ -303,7 +324,8 @@ int TestTangentFrames(int, char*[])
   {
     auto mesh = dmtest::Grid(
       40, 30, [](double x, double y) { return 0.1 * std::sin(5 * x) * std::cos(4 * y); },
-      [](double x, double y, double t[2]) {
+      [](double x, double y, double t[2])
+      {
         t[0] = x + 0.2 * y * y;
         t[1] = y - 0.1 * x;
       });
@@ -332,7 +354,8 @@ int TestTangentFrames(int, char*[])
       }
       polys->ReplaceCellAtId(c, ids);
     }
-    check(twins->GetNumberOfPoints() < twins->GetNumberOfPolys(), "twins: fewer points than triangles");
+    check(
+      twins->GetNumberOfPoints() < twins->GetNumberOfPolys(), "twins: fewer points than triangles");
     auto plain = Run(mesh);
     auto welded = Run(twins);
     check(welded->GetNumberOfPoints() == twins->GetNumberOfPoints(), "twins: no point is split");

@@ -41,7 +41,8 @@ Result Run(vtkPolyData* input)
 {
   vtkNew<vtkTangentFrames> frames;
   frames->OutputBitangentsOn();
-  vtkSmartPointer<dmtest::MessageCatcher> catcher = vtkSmartPointer<dmtest::MessageCatcher>::Take(dmtest::MessageCatcher::New());
+  vtkSmartPointer<dmtest::MessageCatcher> catcher =
+    vtkSmartPointer<dmtest::MessageCatcher>::Take(dmtest::MessageCatcher::New());
   catcher->Watch(frames);
   frames->SetInputData(input);
   frames->Update();
@@ -110,7 +111,8 @@ int TestTangentFramesBadInput(int, char*[])
     mesh->GetPointData()->SetTCoords(nullptr);
     const Result r = Run(mesh);
     check(r.ErrorMentions("texture coordinates"), "no tcoords: error names texture coordinates");
-    check(r.Output->GetNumberOfPoints() == 0 && r.Output->GetNumberOfCells() == 0, "no tcoords: empty output");
+    check(r.Output->GetNumberOfPoints() == 0 && r.Output->GetNumberOfCells() == 0,
+      "no tcoords: empty output");
   }
 
   // 3-component texture coordinates: the first two are used, with a warning.
@@ -192,7 +194,8 @@ int TestTangentFramesBadInput(int, char*[])
     mesh->SetLines(lines);
     const Result r = Run(mesh);
     check(r.WarningMentions("no polygons") && r.Errors.empty(), "only lines: a warning");
-    check(r.Output->GetNumberOfLines() == 1 && r.Output->GetNumberOfPoints() == mesh->GetNumberOfPoints(),
+    check(r.Output->GetNumberOfLines() == 1 &&
+        r.Output->GetNumberOfPoints() == mesh->GetNumberOfPoints(),
       "only lines: passed through");
   }
 
@@ -212,7 +215,8 @@ int TestTangentFramesBadInput(int, char*[])
       const char* name = r.Output->GetPointData()->GetArrayName(a);
       named += name && std::string(name) == "Tangents";
     }
-    check(named == 1 && r.Output->GetPointData()->GetArray("Tangents") != stale.Get() && Clean(r.Output),
+    check(named == 1 && r.Output->GetPointData()->GetArray("Tangents") != stale.Get() &&
+        Clean(r.Output),
       "existing Tangents: replaced by fresh unit tangents");
     check(r.Errors.empty() && r.Warnings.empty(), "existing Tangents: no message needed");
   }

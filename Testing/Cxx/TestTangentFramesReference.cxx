@@ -57,24 +57,29 @@ vtkSmartPointer<vtkPolyData> Sphere()
 // handedness, on a wavy surface.
 vtkSmartPointer<vtkPolyData> Mirrored()
 {
-  return dmtest::Grid(16, 12, Wave, [](double x, double y, double t[2]) {
-    t[0] = 2 * std::fabs(x - 0.5);
-    t[1] = std::fabs(y - 0.3) + 0.1 * x;
-  });
+  return dmtest::Grid(16, 12, Wave,
+    [](double x, double y, double t[2])
+    {
+      t[0] = 2 * std::fabs(x - 0.5);
+      t[1] = std::fabs(y - 0.3) + 0.1 * x;
+    });
 }
 
 // Every kind of trouble MikkTSpace handles specially, on one wavy grid.
 vtkSmartPointer<vtkPolyData> Degenerate()
 {
-  auto mesh = dmtest::Grid(10, 10, Wave, [](double x, double y, double t[2]) {
-    t[0] = x + 0.2 * y * y;
-    t[1] = y - 0.1 * x;
-  });
+  auto mesh = dmtest::Grid(10, 10, Wave,
+    [](double x, double y, double t[2])
+    {
+      t[0] = x + 0.2 * y * y;
+      t[1] = y - 0.1 * x;
+    });
   vtkPoints* points = mesh->GetPoints();
   auto* tcoords = vtkFloatArray::SafeDownCast(mesh->GetPointData()->GetTCoords());
   auto* normals = vtkFloatArray::SafeDownCast(mesh->GetPointData()->GetNormals());
   auto id = [](int i, int j) { return static_cast<vtkIdType>(j * 11 + i); };
-  auto copyPoint = [&](vtkIdType to, vtkIdType from) {
+  auto copyPoint = [&](vtkIdType to, vtkIdType from)
+  {
     points->SetPoint(to, points->GetPoint(from));
     normals->SetTuple(to, normals->GetTuple(from));
   };
@@ -101,7 +106,8 @@ vtkSmartPointer<vtkPolyData> Degenerate()
   }
 
   vtkCellArray* polys = mesh->GetPolys();
-  auto addPoint = [&](vtkIdType like, double dx, double du) {
+  auto addPoint = [&](vtkIdType like, double dx, double du)
+  {
     double p[3];
     points->GetPoint(like, p);
     p[0] += dx;
@@ -111,7 +117,8 @@ vtkSmartPointer<vtkPolyData> Degenerate()
     tcoords->InsertNextTuple2(t[0] + du, t[1]);
     return added;
   };
-  auto triangle = [&](vtkIdType a, vtkIdType b, vtkIdType c) {
+  auto triangle = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+  {
     const vtkIdType ids[3] = { a, b, c };
     polys->InsertNextCell(3, ids);
   };
@@ -122,7 +129,8 @@ vtkSmartPointer<vtkPolyData> Degenerate()
     double p[3], q[3];
     points->GetPoint(id(8, 2), p);
     points->GetPoint(id(9, 2), q);
-    const vtkIdType mid = points->InsertNextPoint(0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]));
+    const vtkIdType mid =
+      points->InsertNextPoint(0.5 * (p[0] + q[0]), 0.5 * (p[1] + q[1]), 0.5 * (p[2] + q[2]));
     normals->InsertNextTuple(normals->GetTuple(id(8, 2)));
     tcoords->InsertNextTuple2(0.85, 0.05);
     triangle(id(8, 2), mid, id(9, 2));
@@ -228,8 +236,10 @@ public:
     vtkPolyData* out = frames->GetOutput();
     auto* tangents = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Tangents"));
     const std::string what = this->Name + " (" + mode + ")";
-    if (!this->Check(tangents && tangents->GetNumberOfComponents() == 4, what + ": 4-component Tangents") ||
-      !this->Check(out->GetPolys()->GetNumberOfCells() * 12 == static_cast<vtkIdType>(this->Reference.size()),
+    if (!this->Check(
+          tangents && tangents->GetNumberOfComponents() == 4, what + ": 4-component Tangents") ||
+      !this->Check(
+        out->GetPolys()->GetNumberOfCells() * 12 == static_cast<vtkIdType>(this->Reference.size()),
         what + ": as many triangles as the reference"))
     {
       return;
@@ -239,7 +249,8 @@ public:
     int mismatches = 0;
     int compared = 0;
     double worst = 0;
-    std::set<std::array<float, 3>> orderDependent; // positions of corners matched to the reversed run
+    std::set<std::array<float, 3>>
+      orderDependent; // positions of corners matched to the reversed run
     for (vtkIdType cell = 0; cell < out->GetPolys()->GetNumberOfCells(); ++cell)
     {
       out->GetPolys()->GetCellAtId(cell, ids);
@@ -286,7 +297,10 @@ public:
   }
 
 private:
-  static bool Same(const float a[4], const float b[4]) { return Angle(a, b) < 1e-3 && a[3] == b[3]; }
+  static bool Same(const float a[4], const float b[4])
+  {
+    return Angle(a, b) < 1e-3 && a[3] == b[3];
+  }
 
   // The angle between two tangents; 0 for two zero vectors, pi for a zero and a non-zero.
   static double Angle(const float a[4], const float b[4])
@@ -321,14 +335,16 @@ dmtest::UnindexedTriangles Reverse(const dmtest::UnindexedTriangles& u)
 }
 
 // The reference's tangents of `triangles`, or empty.
-std::vector<float> RunReference(dmtest::Checker& check, const std::string& node, const std::string& js,
-  const std::string& base, const dmtest::UnindexedTriangles& triangles)
+std::vector<float> RunReference(dmtest::Checker& check, const std::string& node,
+  const std::string& js, const std::string& base, const dmtest::UnindexedTriangles& triangles)
 {
   check(dmtest::WriteUnindexed(triangles, base + ".in"), base + ": input written");
-  check(!dmtest::RunNode(node, js + "/mikktspace-reference.js", { base + ".in", base + ".out" }).empty(),
+  check(!dmtest::RunNode(node, js + "/mikktspace-reference.js", { base + ".in", base + ".out" })
+           .empty(),
     base + ": the reference ran");
   std::vector<float> reference = dmtest::ReadReferenceTangents(base + ".out");
-  return check(reference.size() == 12 * static_cast<size_t>(triangles.Count), base + ": reference read")
+  return check(
+           reference.size() == 12 * static_cast<size_t>(triangles.Count), base + ": reference read")
     ? reference
     : std::vector<float>();
 }
@@ -364,8 +380,10 @@ int TestTangentFramesReference(int argc, char* argv[])
       continue;
     }
     const dmtest::UnindexedTriangles triangles = dmtest::Unindex(mesh);
-    const std::vector<float> reference = RunReference(check, node, js, temp + "/" + name, triangles);
-    const std::vector<float> backwards = RunReference(check, node, js, temp + "/" + name + "-reversed", Reverse(triangles));
+    const std::vector<float> reference =
+      RunReference(check, node, js, temp + "/" + name, triangles);
+    const std::vector<float> backwards =
+      RunReference(check, node, js, temp + "/" + name + "-reversed", Reverse(triangles));
     if (reference.empty() || backwards.empty())
     {
       continue;
