@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Benchmark of vtkNormalMapBaker: 1024 x 1024 texels baked from a 1-million-triangle
 // high-poly (a displaced sphere) onto a 32 x 16 low-poly sphere. Reports seconds, rays per
 // second and thread scaling for Embree, and the same figures for vtkStaticCellLocator (on

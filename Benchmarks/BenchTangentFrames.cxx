@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Times vtkTangentFrames (2 threads and 1), vtkPolyDataTangents and the MikkTSpace
 // reference (npm `mikktspace` on node) on a 1-million-triangle mesh with UVs, and prints
 // the ratios and vtkTangentFrames' peak memory.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkWarpByHeightMap against vtkWarpScalar on a 4-million-point plane, in one run:
 // - texture mode with normal recomputation (dPdu/dPdv given, as from vtkTangentFrames,
 //   and derived from the triangles) against vtkWarpScalar (goal: >= 1.5x its throughput);

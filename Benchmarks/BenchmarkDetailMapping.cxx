@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Frame times of vtkDetailMappingMapper at 1024 x 768, offscreen, on the brick plane seen at
 // 45 degrees: every technique against plain shading and against VTK's own PBR normal
 // mapping (normalTex); then the lecture's claim, a low-poly mesh with parallax-occlusion

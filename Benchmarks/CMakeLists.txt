@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Benchmark programs: built with the project, never run by the tests.
 # `cmake --build build --target bench` runs them all and prints their figures.
 add_custom_target(bench)

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # DetailMapping examples, built as a downstream project would build them:
 #   cmake -S Examples -B build-examples -DDetailMapping_DIR=<prefix>/lib/cmake/DetailMapping
 # Each example is also a regression image test when the project's Testing/ folder is

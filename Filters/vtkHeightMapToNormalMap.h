@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkHeightMapToNormalMap
  * @brief   convert a height map into a tangent-space normal map

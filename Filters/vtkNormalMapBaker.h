@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkNormalMapBaker
  * @brief   bake a high-poly mesh's normals and heights into maps for a low-poly mesh

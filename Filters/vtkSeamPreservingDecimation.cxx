@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSeamPreservingDecimation.h"
 
 #include "vtkCellArray.h"

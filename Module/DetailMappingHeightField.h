@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Sampling of a height field (a W x H grid of float texels), header only, for the hot loops
 // of Filters and of the CPU checks of Rendering. vtkHeightFieldSampler makes one from a
 // vtkImageData and is the wrapped, VTK-facing side.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Uninitialized memory for large work and output arrays.
 //
 // On Linux, blocks of 256 KiB or more are mapped on their own, in whole 2 MiB pages that are

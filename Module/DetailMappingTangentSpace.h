@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Tangent-space math shared by Filters and Rendering's CPU side (GLM, header only).
 //
 // The conventions of the whole project: a tangent frame is MikkTSpace's, a 4-component

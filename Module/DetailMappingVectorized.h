@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // DETAILMAPPING_VECTORIZED marks a function whose loops are vectorized: on x86-64 Linux
 // with GCC it is also compiled for AVX2, picked at run time. Without FMA the results are
 // the same. DETAILMAPPING_VECTORIZED_INLINE marks a helper with such loops that is always

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkHeightFieldSampler
  * @brief   sample a height map (vtkImageData) at texture coordinates, with derivatives

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 /**
  * @class   vtkOIIOImageReader
  * @brief   read any image file OpenImageIO reads into vtkImageData, at full precision

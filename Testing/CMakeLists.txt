@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Tests of the DetailMapping modules. Labels: `unit` (numeric checks) and `image`
 # (regression images against Testing/Data/Baseline). Rendering tests need a display:
 # run ctest under scripts/test.sh, which provides Xvfb.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # detailmap: the command-line map-making tool (height2normal, bake, tangents, displace).
 add_executable(detailmap detailmap.cxx)
 target_link_libraries(detailmap PRIVATE

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // detailmap: DetailMapping's map-making tools from the command line.
 //
 //   detailmap height2normal IN OUT [--scale S] [--size W H] [--kernel K] [--directx]

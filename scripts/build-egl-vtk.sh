@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Builds the EGL lane's VTK: Debian's own VTK 9.1 and GLEW 2.2 source packages, rebuilt for
 # EGL (no X), into $DETAILMAPPING_EGL_PREFIX (default ~/.cache/detailmapping/egl). Debian's
 # VTK is GLX-only and Debian's GLEW has no EGL entry points, so both are rebuilt.

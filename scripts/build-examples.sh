@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs the DetailMapping build in $1 into a fresh prefix ($1/install) and builds Examples/
 # against that install, as a downstream project would, in $1/examples. The project's Testing/
 # folder is passed in, so each example is also a regression image test there. Extra

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Configures and builds DetailMapping in $DETAILMAPPING_BUILD_DIR (default: build/).
 # Another VTK: VTK_DIR=/path/to/lib/cmake/vtk-9.x scripts/build.sh
 set -euo pipefail

@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The main job: sets up what is missing, builds, and renders the gallery of what
 # DetailMapping can render, on the built-in procedural data (Testing/Data), to PNG files
 # in gallery/ (or $DETAILMAPPING_GALLERY_DIR). Headless: it provides its own Xvfb.

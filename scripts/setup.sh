@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Installs whatever DetailMapping needs and this machine lacks: Debian packages through
 # apt-get and node packages through npm. Safe to run any number of times; prints nothing
 # when everything is already there.

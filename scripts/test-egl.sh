@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The EGL lane: DetailMapping built against the EGL VTK that scripts/build-egl-vtk.sh makes,
 # and its C++ tests and C++ examples run with no X server at all (DISPLAY unset). It proves
 # the window system first (the render window must be a vtkEGLRenderWindow; the OpenGL vendor,

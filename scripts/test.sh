@@ -1,4 +1,6 @@
 #!/usr/bin/env bash
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Sets up what is missing, builds, installs into a fresh prefix and builds Examples/ against
 # that install as a downstream project would (scripts/build-examples.sh), and runs every test
 # (main build and examples) headless under Xvfb; then the EGL lane: the C++ tests and the C++

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The ending the C++ examples share: once the first frame is drawn, write it to `output`
 // (when one is given), or compare it with the -V baseline (when run as a regression test),
 // or hand the window over to the user.

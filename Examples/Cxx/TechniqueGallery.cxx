@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // TechniqueGallery: every technique of vtkDetailMappingMapper side by side, a labelled
 // viewport each, on the brick maps: a flat plane of two triangles, lit by a grazing
 // directional light and the headlight, the brick colour texture on top.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Dense displacement mapping: a textured sphere, subdivided, displaced by a height map.
 
 The pipeline a user copies for true geometric detail (silhouettes included):

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """TangentFramesGlyphs: MikkTSpace tangent frames on the Stanford bunny, drawn as glyphs.
 
     /usr/bin/python3 TangentFramesGlyphs.py                  interactive window

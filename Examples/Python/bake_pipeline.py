@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """bake_pipeline: the lecture's "Creating Normal Maps", end to end.
 
 A dense, displaced sphere (vtkWarpByHeightMap on a subdivided sphere, about 590,000

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """textured_plane: read a texture with vtkOIIOImageReader and show it on a plane.
 
     /usr/bin/python3 textured_plane.py TEXTURE                 interactive window

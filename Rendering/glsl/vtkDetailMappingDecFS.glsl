@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkDetailMappingMapper, fragment stage declarations.
 in vec2 dmTCoordVSOutput;
 #ifdef DM_TANGENTS

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkDetailMappingMapper, geometry stage (VTK's surface-with-edges shader): the detail
 // varyings pass through. DM_GS_VERTEX is the index of the vertex being emitted.
 in vec2 dmTCoordVSOutput[];

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkDetailMappingMapper, vertex stage declarations: the mesh's own texture coordinates,
 // its MikkTSpace tangents and, when the mesh has them, the unnormalized dP/du and dP/dv.
 in vec2 dmTCoordMC;

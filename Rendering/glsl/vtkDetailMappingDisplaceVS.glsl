@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
   // vtkDetailMappingMapper: move the vertex by d = HeightScale (h - MidLevel) along its
   // normal. The displaced normal is the normalized cross product of the base tangents
   // dP/du and dP/dv, each plus the finite-difference derivative of d times the normal.

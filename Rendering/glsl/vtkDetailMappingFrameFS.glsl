@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkDetailMappingMapper: the tangent frame of a fragment (see dmFrame), from the MikkTSpace
 // tangent when the mesh has one, else from screen-space derivatives (per triangle).
 dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Bump mapping (Blinn 1978): the shading normal of the displaced surface from four height
 // lookups. N' = N + b_u T + b_v B, where (b_u, b_v) is minus the displacement's gradient
 // along T and B, in mesh units.

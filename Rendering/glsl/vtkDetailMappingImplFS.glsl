@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
   // vtkDetailMappingMapper: move the texture coordinates to where the view ray meets the
   // relief and perturb the normal there; VTK's lighting and textures below use both.
   dmSurface = dmBuildFrame(normalVCVSOutput, vertexVC.xyz);

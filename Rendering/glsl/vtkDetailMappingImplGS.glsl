@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
     dmTCoordGSOutput = dmTCoordVSOutput[DM_GS_VERTEX];
 #ifdef DM_TANGENTS
     dmTangentVCGSOutput = dmTangentVCVSOutput[DM_GS_VERTEX];

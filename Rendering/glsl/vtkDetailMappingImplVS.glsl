@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
   // vtkDetailMappingMapper: pass the texture coordinates and the tangent frame on.
   dmTCoordVSOutput = dmTCoordMC;
 #ifdef DM_TANGENTS

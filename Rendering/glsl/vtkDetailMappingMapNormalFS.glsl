@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Normal mapping: the shading normal read from a linear normal map, n = 2 c - 1.
 vec3 dmShadingNormal(vec2 uv, dmFrame f)
 {

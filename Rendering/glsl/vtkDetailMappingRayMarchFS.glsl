@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Ray marching through the height field: steep parallax, relief and parallax-occlusion
 // mapping. The view ray enters the slab that holds the relief at its top, d = dHigh, and is
 // followed down to d = dLow; at height d above the polygon it is at uv + d S, with

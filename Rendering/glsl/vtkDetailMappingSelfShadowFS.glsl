@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Soft self-shadowing (Tatarchuk 2006): march from the visible point of the relief towards
 // a light, to the top of the relief. Where the surface rises above that ray the light is
 // blocked; the highest rise, weighted down with the distance along the ray, darkens it.

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # One test driver holds every C++ test; each runs as its own ctest test.
 #   unit tests:  <driver> <Name> -D <data> -T <temp>
 #   image tests: <driver> <Name> -D <data> -T <temp> -V <baseline>/<Name>.png

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The standard scene of the DetailMapping rendering tests: a procedural brick height field
 // with its analytic gradient, the height and normal maps made from it, planes with analytic
 // tangent frames (and the truly displaced plane), a sphere with analytic dP/du and dP/dv.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Meshes shared by the DetailMapping C++ tests and benchmarks.
 #ifndef DetailMappingTestMeshes_h
 #define DetailMappingTestMeshes_h

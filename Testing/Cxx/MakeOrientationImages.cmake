@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Writes the orientation test's pictures with oiiotool: 5x3, transparent black but for four
 # opaque corners and a half-transparent centre.
 # Usage: cmake -DOIIOTOOL=<oiiotool> -DOUT=<prefix> -P MakeOrientationImages.cmake

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Runs the MikkTSpace reference (Testing/node/mikktspace-reference.js, on node) on a
 // mesh's triangles, for the tangent tests and the benchmark. Also reads the Stanford bunny
 // that Testing/node/bunny-mesh.js writes.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The lecture's normal-map pipeline, end to end: a displaced sphere of 147,000 triangles is
 // baked onto a 1,150-triangle sphere with vtkNormalMapBaker, and the low-poly sphere
 // rendered by vtkDetailMappingMapper with the baked map must look like the high-poly one

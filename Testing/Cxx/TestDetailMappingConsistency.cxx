@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkDetailMappingMapper gives the same picture whichever way the same surface reaches it:
 // with or without dP/du and dP/dv, with or without tangents (screen-space frames), moved by
 // the actor or by its points; it honours the MikkTSpace handedness on mirrored UVs (the

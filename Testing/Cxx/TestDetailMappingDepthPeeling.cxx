@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Depth correction under depth peeling: a translucent plane with parallax-occlusion mapping
 // and depth correction, and a translucent box whose top lies at half the relief's height.
 // Over the bricks the relief is in front of the box top, in the joints behind it; the peels

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Missing and bad input to vtkDetailMappingMapper: each case warns once, names what is
 // wrong, renders the best technique still possible (GetRenderedTechnique), and gives a lit
 // image, never a black one. A shader that does not compile gives an error naming the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Fidelity against true displacement: the brick plane displaced on the CPU (256 x 256
 // quads, analytic normals) is the truth; each technique renders the flat plane with the same
 // height map, HeightScale and MidLevel. PSNR over the object's pixels at 0, 45 and 70

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkDetailMappingMapper inside the rest of VTK, in a 4 x 3 grid:
 //   a sphere with parallax-occlusion mapping under an actor texture (the brick colours,
 //   which must stay on the displaced bricks);  a sphere with normal mapping and scalar

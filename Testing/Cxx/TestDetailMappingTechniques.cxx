@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Every technique of vtkDetailMappingMapper side by side on the brick scene, in a 3 x 3 grid:
 //   None            Bump                 NormalMap
 //   Parallax        ParallaxOffsetLimited SteepParallax

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkHeightFieldSampler against hand-computed values: texel centres, the three
 // interpolations and their derivatives, the three wrap modes at the borders, coordinates
 // far outside [0, 1], integer normalization, component choice, NaN texels, and the

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkHeightMapToNormalMap against analytic normals, the exact discrete answer of each
 // kernel, hand-computed border texels, the encodings and the bad inputs; and a regression
 // image of the brick normal map.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // The large-block allocator of DetailMappingLargeArray.h: small blocks from malloc, large ones
 // aligned to 2 MiB, freed large blocks kept and handed out again to requests they fit (but
 // not to ones less than half their size), the cache's limit and its release, reallocation

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkNormalMapBaker: bakes of analytically displaced surfaces against their analytic normals
 // and heights, tangent- against object-space bakes, both ray engines, padding and coverage
 // around a UV island, and the bad inputs.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkNormalMapToHeightMap: height -> normal -> height returns the heights up to a constant,
 // for tiling (Repeat) and non-tiling (Clamp) maps, both green conventions, 2-component and
 // 8-bit encoded normal maps; and the bad inputs.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input to vtkOIIOImageReader and vtkOIIOImageWriter: each case gives an ErrorEvent
 // that names the file, an empty output (or no file), and no crash.
 #include "DetailMappingTestUtilities.h"

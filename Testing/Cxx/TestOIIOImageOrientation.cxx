@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Orientation and channel order, against files written by oiiotool (an independent writer):
 // a 5x3 picture, transparent black but for its four corners, top-left (0.2, 0.4, 0.6),
 // top-right red, bottom-left green and bottom-right blue, all opaque, and its centre,

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Round trips through vtkOIIOImageWriter and vtkOIIOImageReader: exact for every lossless
 // format and depth, bounded error for the lossy ones, and the documented conversions.
 #include "DetailMappingTestUtilities.h"

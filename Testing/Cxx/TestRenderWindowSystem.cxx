@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Which window system the tests render through, and proof that it renders: prints the
 // render window's class and the OpenGL vendor, version and renderer strings, checks that a
 // lit red sphere on a blue background comes back from the framebuffer, and, given

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkSeamPreservingDecimation: a 160,000-triangle displaced UV sphere down to about 1,000
 // triangles, with its seams still paired, its points and their data taken from the input,
 // few UV folds, and a small deformation; and the bad inputs.

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkTangentFrames' options and pipeline behaviour on meshes whose frames are known:
 // array names and the active TANGENTS attribute, handedness and its flip, dP/du and dP/dv,
 // vertex splitting along a mirror line (with every point array copied), verts and lines

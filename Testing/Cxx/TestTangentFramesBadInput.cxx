@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input to vtkTangentFrames: each case gives an error or a warning that says what is
 // wrong, a sensible output (empty, or passed through) and no NaN.
 #include "DetailMappingTestUtilities.h"

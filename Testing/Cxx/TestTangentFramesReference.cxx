@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkTangentFrames against the MikkTSpace reference (the npm package `mikktspace`, run on
 // node): on the same unindexed triangles, every corner's frame must match, within
 // 1e-3 rad and with the same sign. Each mesh runs indexed (shared points, which the filter

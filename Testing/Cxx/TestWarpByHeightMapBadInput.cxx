@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Bad input to vtkWarpByHeightMap: each case gives a clear message, no crash, and no NaN
 // in the output.
 #include "DetailMappingTestUtilities.h"

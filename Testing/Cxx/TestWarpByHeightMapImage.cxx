@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Regression image: a sphere displaced by a procedural brick height map (bevelled bricks,
 // recessed mortar, a little per-brick tilt), shaded with the recomputed normals.
 #include "DetailMappingTestUtilities.h"

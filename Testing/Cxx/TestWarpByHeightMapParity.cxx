@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Point-scalar mode against vtkWarpScalar: for the same scalars and normals the positions
 // are identical (bit for bit), in float and in double, whether normals are recomputed or
 // not. And for heights linear in (u, v) the recomputed normals are exact.

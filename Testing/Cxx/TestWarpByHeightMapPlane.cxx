@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // vtkWarpByHeightMap on a 256 x 256 plane grid with UV = xy and a 1024 x 1024 float map
 // sampled from an analytic, periodic h(u, v) (a sum of sines):
 // - displaced positions are within the interpolation error bound of s (h - m), for

@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // A UV sphere with spherical texture coordinates and a constant height map: every point
 // moves radially by exactly s (h - m), and the recomputed normals are the input normals,
 // for every interpolation and wrap mode and for float and double points.

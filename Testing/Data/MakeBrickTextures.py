@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Writes the project's procedural test textures (tileable, 256x256):
 
   bricks-albedo.png  8-bit sRGB colour

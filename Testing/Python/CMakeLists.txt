@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # Python tests run /usr/bin/python3 with the build tree's detailmapping package on PYTHONPATH.
 #   unit tests:  python3 <test>.py
 #   image tests: python3 <test>.py -D <data> -B <baselines> -T <temp>   (vtkmodules.test.Testing)

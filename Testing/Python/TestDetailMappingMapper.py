@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkDetailMappingMapper from Python: the class and its constants are wrapped, and it
 renders parallax-occlusion mapping on a plane with analytic tangents, falling back with a
 warning when the height map is unusable."""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The detailmap command-line tool, run as a user runs it: every subcommand's output
 checked against the filters it wraps, --help, progress lines, and one-line failures with a
 non-zero exit status for bad input."""

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """The detailmapping package imports, its classes are VTK objects, and a round trip
 through the wrapped writer and reader keeps a 16-bit image exactly."""
 import os

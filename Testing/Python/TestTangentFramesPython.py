@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkTangentFrames from Python: its options are wrapped and its arrays arrive."""
 from vtkmodules.test import Testing
 from vtkmodules.vtkFiltersSources import vtkTexturedSphereSource

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """vtkWarpByHeightMap and vtkHeightFieldSampler from Python: the wrapped API, a constant
 displacement of s (h - m) along the normals, texel-centre sampling, and the Height array."""
 from vtkmodules.test import Testing

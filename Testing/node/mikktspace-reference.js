@@ -1,3 +1,5 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
 // Runs the MikkTSpace reference (npm package `mikktspace`, a WebAssembly build of it) on a
 // file of unindexed triangles and writes its tangents.
 //

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 # The pure-Python part of the `detailmapping` package, beside the wrapped modules in the
 # build tree and in the install tree. __init__.py imports every wrapped module.
 set(DETAILMAPPING_PYTHON_IMPORTS "")

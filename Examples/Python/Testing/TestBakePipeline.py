@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Regression test of the bake_pipeline example: the dense mesh, the simplified one and the
 simplified one with its baked normal map, side by side; the simplification reaches its
 target and the map is rendered as a normal map."""

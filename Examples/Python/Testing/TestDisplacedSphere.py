@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Regression test of the DisplacedSphere example: run as a user runs it, with
 --screenshot, and the picture compared with its baseline."""
 import os

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Regression test of the technique_gallery example: the same scene and baseline as the
 C++ TechniqueGallery example, and every technique rendered as itself."""
 from vtkmodules.test import Testing

@@ -1,3 +1,5 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
 """Regression test of the textured_plane example: the same scene and baseline as the C++
 TexturedPlane example."""
 import os

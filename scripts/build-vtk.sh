@@ -1,0 +1,93 @@
+#!/usr/bin/env bash
+# SPDX-License-Identifier: BSD-3-Clause
+# Builds the current-VTK lane's VTK once: the VTK 9.7.0 release source in
+# ../shared/vtk/vtk-9.7.0.tar.xz (or $DETAILMAPPING_VTK_SOURCE), with X and EGL in one library
+# (VTK >= 9.4 picks at run time and falls back to EGL when there is no DISPLAY), Python
+# wrapping for /usr/bin/python3, vtkSMPTools on std::thread, and only the modules
+# DetailMapping, its tests and examples use. The result goes to $DETAILMAPPING_VTK_PREFIX
+# (default ~/.cache/detailmapping/vtk-9.7), keyed by the source's sha256, the compiler and
+# the build options (the key is in $prefix/.detailmapping-vtk-key): a run with the same key
+# does nothing, a changed key rebuilds. Compiles go through ccache (~/.cache/ccache). The
+# first build takes about 40-50 minutes on 2 cores; its log is $prefix.log, and a failed
+# build prints the log's tail and fails.
+# Afterwards: VTK_DIR=$prefix/lib/cmake/vtk-9.7, PYTHONPATH=$prefix/lib/python3/site-packages.
+set -euo pipefail
+root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
+source_tar="${DETAILMAPPING_VTK_SOURCE:-$root/../shared/vtk/vtk-9.7.0.tar.xz}"
+prefix="${DETAILMAPPING_VTK_PREFIX:-$HOME/.cache/detailmapping/vtk-9.7}"
+work="$prefix-build"
+stamp="$prefix/.detailmapping-vtk-key"
+log="$prefix.log"
+jobs="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
+
+if [ ! -f "$source_tar" ]; then
+  echo "build-vtk: no VTK source at $source_tar (set DETAILMAPPING_VTK_SOURCE)" >&2
+  exit 1
+fi
+
+# The modules DetailMapping, its tests and examples use; VTK adds their dependencies.
+modules=(RenderingOpenGL2 RenderingUI RenderingFreeType RenderingAnnotation InteractionStyle
+  FiltersCore FiltersGeneral FiltersSources FiltersTexture FiltersModeling
+  IOImage IOXML IOPLY IOGeometry IOLegacy IOImport ImagingGeneral TestingRendering)
+vtk_args=(-G Ninja -DCMAKE_BUILD_TYPE=Release "-DCMAKE_INSTALL_PREFIX=$prefix"
+  -DBUILD_SHARED_LIBS=ON -DVTK_BUILD_TESTING=OFF -DVTK_BUILD_EXAMPLES=OFF
+  -DVTK_ENABLE_REMOTE_MODULES=OFF -DVTK_VERSIONED_INSTALL=ON
+  -DVTK_OPENGL_HAS_EGL=ON -DVTK_USE_X=ON -DVTK_USE_Wayland=OFF
+  -DVTK_SMP_IMPLEMENTATION_TYPE=STDThread
+  -DVTK_WRAP_PYTHON=ON -DPython3_EXECUTABLE=/usr/bin/python3
+  -DVTK_MODULE_ENABLE_VTK_IOSQL=NO)
+for g in Imaging MPI Qt Rendering StandAlone Views Web; do
+  vtk_args+=("-DVTK_GROUP_ENABLE_$g=DONT_WANT")
+done
+for m in "${modules[@]}"; do
+  vtk_args+=("-DVTK_MODULE_ENABLE_VTK_$m=YES")
+done
+source_hash="$(sha256sum "$source_tar" | cut -c1-16)"
+options_hash="$(printf '%s\n' "${vtk_args[@]}" | sha256sum | cut -c1-16)"
+key="vtk source $source_hash; $(c++ --version | head -1); options $options_hash"
+if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$key" ]; then
+  exit 0
+fi
+echo "build-vtk: building VTK 9.7 ($key) into $prefix; about 40-50 minutes on 2 cores the" \
+  "first time; log: $log"
+
+deps=(cmake ninja-build g++ ccache python3-dev libegl-dev libgl-dev libx11-dev libxcursor-dev)
+missing=()
+for package in "${deps[@]}"; do
+  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
+    missing+=("$package")
+done
+if ((${#missing[@]})); then
+  sudo=""
+  [ "$(id -u)" -eq 0 ] || sudo="sudo"
+  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+fi
+
+launcher=()
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
+  # VTK compiles with precompiled headers; ccache reuses them only with this sloppiness.
+  export CCACHE_SLOPPINESS="pch_defines,time_macros,include_file_mtime,include_file_ctime"
+  export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-8G}"
+  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
+
+rm -rf "$work" "$prefix"
+mkdir -p "$work"
+: >"$log"
+exec 3>&2
+failed() {
+  echo "build-vtk: FAILED; the last lines of $log:" >&3
+  tail -n 60 "$log" >&3
+}
+trap failed ERR
+{
+  tar -xJf "$source_tar" -C "$work"
+  src="$(find "$work" -mindepth 1 -maxdepth 1 -type d -name 'vtk-*' | head -1)"
+  cmake -S "$src" -B "$work/build" "${vtk_args[@]}" "${launcher[@]}"
+  cmake --build "$work/build" -j "$jobs"
+  cmake --install "$work/build"
+} >>"$log" 2>&1
+echo "$key" >"$stamp"
+rm -rf "$work"
+echo "build-vtk: done; VTK_DIR=$prefix/lib/cmake/vtk-9.7"
