@@ -73,7 +73,7 @@ int main()
   vtkNew<vtkWarpByHeightMap> warp;
   warp->SetInputConnection(triangles->GetOutputPort());
   warp->SetHeightMapData(Bumps(2048));
-  warp->SetScaleFactor(0.02);
+  warp->SetHeightScale(0.02);
   warp->Update();
   vtkPolyData* high = warp->GetOutput();
 

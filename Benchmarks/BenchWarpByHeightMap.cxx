@@ -158,16 +158,16 @@ int main()
   vtkNew<vtkWarpByHeightMap> texture;
   texture->SetInputData(withFrames);
   texture->SetHeightMapData(map);
-  texture->SetScaleFactor(0.1);
+  texture->SetHeightScale(0.1);
   vtkNew<vtkWarpByHeightMap> derived;
   derived->SetInputData(mesh);
   derived->SetHeightMapData(map);
-  derived->SetScaleFactor(0.1);
+  derived->SetHeightScale(0.1);
   vtkNew<vtkWarpByHeightMap> pointScalars;
   pointScalars->SetInputData(mesh);
   pointScalars->SetHeightSourceToPointScalars();
   pointScalars->RecomputeNormalsOff();
-  pointScalars->SetScaleFactor(0.1);
+  pointScalars->SetHeightScale(0.1);
 
   std::printf("vtkWarpByHeightMap benchmark: %lld points, %d x %d float map, SMP backend %s\n",
     static_cast<long long>(n), mapSize, mapSize, vtkSMPTools::GetBackend());

@@ -228,7 +228,7 @@ glm::dvec3 PointVector(vtkDataArray* array, vtkIdType id)
 vtkNormalMapBaker::vtkNormalMapBaker()
 {
   this->SetNumberOfInputPorts(2);
-  this->SetTangentsArrayName("Tangents");
+  this->SetTangentsArrayName("MikkTSpaceTangents");
 }
 
 //------------------------------------------------------------------------------
@@ -441,7 +441,7 @@ int vtkNormalMapBaker::RequestData(
   const int k = this->SamplesPerTexel;
   const double range = this->MaxRayDistance;
   const double start = 1e-7 * std::max(high->GetLength(), range);
-  const bool tangentSpace = this->NormalSpace == TANGENT;
+  const bool tangentSpace = this->NormalSpace == TANGENT_SPACE;
   std::vector<Texel> texels(static_cast<size_t>(w) * h);
   std::atomic<vtkIdType> rays(0);
   auto bakeRows = [&](vtkIdType rowBegin, vtkIdType rowEnd)
@@ -648,7 +648,7 @@ int vtkNormalMapBaker::RequestData(
   output->GetPointData()->SetScalars(normalArray);
   output->GetPointData()->AddArray(heightArray);
   output->GetPointData()->AddArray(coverageArray);
-  if (this->OutputFrames)
+  if (this->OutputTangentFrames)
   {
     vtkNew<vtkFloatArray> frameNormals, frameTangents;
     frameNormals->SetName("FrameNormals");
@@ -696,13 +696,13 @@ void vtkNormalMapBaker::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Resolution: " << this->Resolution[0] << " x " << this->Resolution[1] << "\n";
-  os << indent << "NormalSpace: " << (this->NormalSpace == TANGENT ? "tangent" : "object") << "\n";
+  os << indent << "NormalSpace: " << (this->NormalSpace == TANGENT_SPACE ? "tangent" : "object") << "\n";
   os << indent << "MaxRayDistance: " << this->MaxRayDistance << "\n";
   os << indent << "SamplesPerTexel: " << this->SamplesPerTexel << "\n";
   os << indent << "Padding: " << this->Padding << "\n";
   os << indent << "RayEngine: " << (this->RayEngine == EMBREE ? "Embree" : "vtkStaticCellLocator")
      << "\n";
-  os << indent << "OutputFrames: " << this->OutputFrames << "\n";
+  os << indent << "OutputTangentFrames: " << this->OutputTangentFrames << "\n";
   os << indent << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "")
      << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";

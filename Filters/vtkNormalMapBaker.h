@@ -51,8 +51,8 @@ public:
 
   enum NormalSpaces
   {
-    TANGENT = 0,
-    OBJECT = 1
+    TANGENT_SPACE = 0,
+    OBJECT_SPACE = 1
   };
   enum RayEngines
   {
@@ -80,12 +80,12 @@ public:
 
   ///@{
   /**
-   * The space the normals are stored in: TANGENT (the default) or OBJECT.
+   * The space the normals are stored in: TANGENT_SPACE (the default) or OBJECT_SPACE.
    */
-  vtkSetClampMacro(NormalSpace, int, TANGENT, OBJECT);
+  vtkSetClampMacro(NormalSpace, int, TANGENT_SPACE, OBJECT_SPACE);
   vtkGetMacro(NormalSpace, int);
-  void SetNormalSpaceToTangent() { this->SetNormalSpace(TANGENT); }
-  void SetNormalSpaceToObject() { this->SetNormalSpace(OBJECT); }
+  void SetNormalSpaceToTangent() { this->SetNormalSpace(TANGENT_SPACE); }
+  void SetNormalSpaceToObject() { this->SetNormalSpace(OBJECT_SPACE); }
   ///@}
 
   ///@{
@@ -132,14 +132,14 @@ public:
    * mean over the texel's samples; with detailmapping::OrthonormalFrame they decode a
    * tangent-space bake on the CPU. Zero where no low-poly triangle covers the texel.
    */
-  vtkSetMacro(OutputFrames, bool);
-  vtkGetMacro(OutputFrames, bool);
-  vtkBooleanMacro(OutputFrames, bool);
+  vtkSetMacro(OutputTangentFrames, bool);
+  vtkGetMacro(OutputTangentFrames, bool);
+  vtkBooleanMacro(OutputTangentFrames, bool);
   ///@}
 
   ///@{
   /**
-   * The name of the low-poly's 4-component tangent array (default "Tangents").
+   * The name of the low-poly's 4-component tangent array (default "MikkTSpaceTangents").
    */
   vtkSetStringMacro(TangentsArrayName);
   vtkGetStringMacro(TangentsArrayName);
@@ -166,12 +166,12 @@ protected:
     vtkInformationVector* outputVector) override;
 
   int Resolution[2] = { 512, 512 };
-  int NormalSpace = TANGENT;
+  int NormalSpace = TANGENT_SPACE;
   double MaxRayDistance = 0.1;
   int SamplesPerTexel = 1;
   int Padding = 4;
   int RayEngine = EMBREE;
-  bool OutputFrames = false;
+  bool OutputTangentFrames = false;
   char* TangentsArrayName = nullptr;
 
   vtkIdType NumberOfRays = 0;

@@ -1846,12 +1846,14 @@ Surface Triangulate(vtkPolyData* input)
 //------------------------------------------------------------------------------
 vtkTangentFrames::vtkTangentFrames()
 {
-  this->SetTangentsArrayName("Tangents");
+  this->SetTangentsArrayName("MikkTSpaceTangents");
+  this->SetVTKTangentsArrayName("Tangents");
 }
 
 vtkTangentFrames::~vtkTangentFrames()
 {
   this->SetTangentsArrayName(nullptr);
+  this->SetVTKTangentsArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -1860,7 +1862,7 @@ int vtkTangentFrames::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  const std::string name = this->TangentsArrayName ? this->TangentsArrayName : "Tangents";
+  const std::string name = this->TangentsArrayName ? this->TangentsArrayName : "MikkTSpaceTangents";
 
   const vtkIdType numberOfPoints = input->GetNumberOfPoints();
   if (numberOfPoints == 0)
@@ -1925,7 +1927,7 @@ int vtkTangentFrames::RequestData(
   const FloatView normalView(normals, 3);
   const FloatView tcoordView(tcoords, 2);
   const bool split = this->SplitVertices;
-  const bool derivatives = this->OutputBitangents;
+  const bool derivatives = this->OutputDerivatives;
 
   auto allocate = [numberOfPoints](int components)
   { return NewLargeArray<float>(static_cast<size_t>(components) * numberOfPoints).release(); };
@@ -2010,7 +2012,8 @@ int vtkTangentFrames::RequestData(
   grow(dv, 3, &ExtraPoint::Dv);
 
   // Arrays this filter writes replace the input's of the same names.
-  const std::string xyzName = name + "XYZ";
+  const std::string xyzName =
+    this->VTKTangentsArrayName ? this->VTKTangentsArrayName : "Tangents";
   vtkNew<vtkPointData> source;
   source->ShallowCopy(input->GetPointData());
   for (const std::string& replaced : { name, xyzName, std::string("dPdu"), std::string("dPdv") })
@@ -2110,6 +2113,8 @@ void vtkTangentFrames::PrintSelf(ostream& os, vtkIndent indent)
      << "\n";
   os << indent << "SplitVertices: " << this->SplitVertices << "\n";
   os << indent << "GenerateVTKTangents: " << this->GenerateVTKTangents << "\n";
+  os << indent << "VTKTangentsArrayName: "
+     << (this->VTKTangentsArrayName ? this->VTKTangentsArrayName : "(none)") << "\n";
   os << indent << "FlipHandedness: " << this->FlipHandedness << "\n";
-  os << indent << "OutputBitangents: " << this->OutputBitangents << "\n";
+  os << indent << "OutputDerivatives: " << this->OutputDerivatives << "\n";
 }

@@ -7,8 +7,8 @@
  * vtkTangentFrames computes the tangent frames that normal maps are baked in by Blender,
  * Substance, xNormal and glTF pipelines: the MikkTSpace frames of Morten S. Mikkelsen.
  * The input is a vtkPolyData with 2-component texture coordinates and point normals. The
- * output is the same surface with a 4-component float point array (named "Tangents" by
- * default): xyz is the unit tangent, orthogonal to the normal, and w = +-1 with
+ * output is the same surface with a 4-component float point array (named
+ * "MikkTSpaceTangents" by default): xyz is the unit tangent, orthogonal to the normal, and w = +-1 with
  * bitangent = w * cross(N, T).
  *
  * The frames are computed per triangle corner exactly as the MikkTSpace reference does
@@ -67,8 +67,9 @@ public:
 
   ///@{
   /**
-   * The name of the 4-component tangent array (default "Tangents"). An input array of
-   * that name is replaced.
+   * The name of the 4-component MikkTSpace tangent array (default "MikkTSpaceTangents"),
+   * the array vtkDetailMappingMapper, vtkWarpByHeightMap and vtkNormalMapBaker read. An
+   * input array of that name is replaced.
    */
   vtkSetStringMacro(TangentsArrayName);
   vtkGetStringMacro(TangentsArrayName);
@@ -86,13 +87,18 @@ public:
 
   ///@{
   /**
-   * Also set the xyz part as the active 3-component TANGENTS attribute (default on), named
-   * after the tangent array with "XYZ" appended ("TangentsXYZ"). VTK's own PBR normal
-   * mapping (the "normalTex" texture) reads it; it has no handedness.
+   * Also write the xyz part as the active 3-component TANGENTS attribute (default on), named
+   * VTKTangentsArrayName (default "Tangents", the name vtkPolyDataTangents gives it). VTK's
+   * own consumers read only this one: the PBR normal mapping of vtkOpenGLPolyDataMapper
+   * (the "normalTex" texture) and vtkPolyDataTangents' users; it has no handedness, so a
+   * mirrored UV half is shaded with the wrong bitangent there. vtkDetailMappingMapper,
+   * vtkWarpByHeightMap and vtkNormalMapBaker read the 4-component TangentsArrayName array.
    */
   vtkSetMacro(GenerateVTKTangents, bool);
   vtkGetMacro(GenerateVTKTangents, bool);
   vtkBooleanMacro(GenerateVTKTangents, bool);
+  vtkSetStringMacro(VTKTangentsArrayName);
+  vtkGetStringMacro(VTKTangentsArrayName);
   ///@}
 
   ///@{
@@ -111,9 +117,9 @@ public:
    * the derivatives of the triangles whose corners share that point's frame. Displacement
    * and bump mapping differentiate with them.
    */
-  vtkSetMacro(OutputBitangents, bool);
-  vtkGetMacro(OutputBitangents, bool);
-  vtkBooleanMacro(OutputBitangents, bool);
+  vtkSetMacro(OutputDerivatives, bool);
+  vtkGetMacro(OutputDerivatives, bool);
+  vtkBooleanMacro(OutputDerivatives, bool);
   ///@}
 
 protected:
@@ -123,10 +129,11 @@ protected:
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* TangentsArrayName = nullptr;
+  char* VTKTangentsArrayName = nullptr;
   bool SplitVertices = true;
   bool GenerateVTKTangents = true;
   bool FlipHandedness = false;
-  bool OutputBitangents = false;
+  bool OutputDerivatives = false;
 
 private:
   vtkTangentFrames(const vtkTangentFrames&) = delete;

@@ -543,6 +543,16 @@ vtkWarpByHeightMap::vtkWarpByHeightMap()
   this->SetNumberOfInputPorts(2);
   this->SetInputArrayToProcess(
     0, 0, 0, vtkDataObject::FIELD_ASSOCIATION_POINTS, vtkDataSetAttributes::SCALARS);
+  this->SetTangentsArrayName("MikkTSpaceTangents");
+  this->SetDPduArrayName("dPdu");
+  this->SetDPdvArrayName("dPdv");
+}
+
+vtkWarpByHeightMap::~vtkWarpByHeightMap()
+{
+  this->SetTangentsArrayName(nullptr);
+  this->SetDPduArrayName(nullptr);
+  this->SetDPdvArrayName(nullptr);
 }
 
 //------------------------------------------------------------------------------
@@ -591,7 +601,7 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   // Where the heights come from.
   WarpWork work;
   work.Texture = texture;
-  work.Scale = this->ScaleFactor;
+  work.Scale = this->HeightScale;
   work.Mid = this->MidLevel;
   vtkDataArray* tcoords = ValidPointArray(inPD->GetTCoords(), 2, numPts);
   vtkNew<vtkHeightFieldSampler> sampler;
@@ -682,11 +692,14 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     inPoints = vtkSmartPointer<vtkPoints>::New();
     inPoints->SetData(converted);
   }
+  const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
+  const char* dPduName = this->DPduArrayName ? this->DPduArrayName : "";
+  const char* dPdvName = this->DPdvArrayName ? this->DPdvArrayName : "";
   Derivatives du, dv;
   if (recompute)
   {
-    vtkDataArray* dPdu = ValidPointArray(inPD->GetArray("dPdu"), 3, numPts);
-    vtkDataArray* dPdv = ValidPointArray(inPD->GetArray("dPdv"), 3, numPts);
+    vtkDataArray* dPdu = ValidPointArray(inPD->GetArray(dPduName), 3, numPts);
+    vtkDataArray* dPdv = ValidPointArray(inPD->GetArray(dPdvName), 3, numPts);
     if (dPdu && dPdv)
     {
       work.DPdu = TupleReader(dPdu);
@@ -728,9 +741,9 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   }
   if (work.Frames)
   {
-    tangents = NewLargeDataArray<vtkFloatArray>("Tangents", 4, numPts);
-    outDPdu = NewLargeDataArray<vtkFloatArray>("dPdu", 3, numPts);
-    outDPdv = NewLargeDataArray<vtkFloatArray>("dPdv", 3, numPts);
+    tangents = NewLargeDataArray<vtkFloatArray>(tangentsName, 4, numPts);
+    outDPdu = NewLargeDataArray<vtkFloatArray>(dPduName, 3, numPts);
+    outDPdv = NewLargeDataArray<vtkFloatArray>(dPdvName, 3, numPts);
   }
   if (this->OutputHeight)
   {
@@ -823,11 +836,17 @@ void vtkWarpByHeightMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "HeightSource: " << (this->HeightSource == TEXTURE ? "Texture" : "PointScalars")
      << "\n";
   os << indent << "HeightComponent: " << this->HeightComponent << "\n";
-  os << indent << "ScaleFactor: " << this->ScaleFactor << "\n";
+  os << indent << "HeightScale: " << this->HeightScale << "\n";
   os << indent << "MidLevel: " << this->MidLevel << "\n";
   os << indent << "Interpolation: " << interpolations[this->Interpolation] << "\n";
   os << indent << "Wrap: " << wraps[this->Wrap] << "\n";
   os << indent << "RecomputeNormals: " << (this->RecomputeNormals ? "On" : "Off") << "\n";
   os << indent << "OutputTangentFrames: " << (this->OutputTangentFrames ? "On" : "Off") << "\n";
   os << indent << "OutputHeight: " << (this->OutputHeight ? "On" : "Off") << "\n";
+  os << indent << "TangentsArrayName: "
+     << (this->TangentsArrayName ? this->TangentsArrayName : "(none)") << "\n";
+  os << indent << "DPduArrayName: " << (this->DPduArrayName ? this->DPduArrayName : "(none)")
+     << "\n";
+  os << indent << "DPdvArrayName: " << (this->DPdvArrayName ? this->DPdvArrayName : "(none)")
+     << "\n";
 }

@@ -5,7 +5,7 @@
  * @brief   displace a surface along its normals by a height map, with exact normals
  *
  * vtkWarpByHeightMap is displacement mapping on the CPU: every point moves along its
- * normal N by d = ScaleFactor * (h - MidLevel), P' = P + d N, in the mesh's units (N is
+ * normal N by d = HeightScale * (h - MidLevel), P' = P + d N, in the mesh's units (N is
  * used as given, as vtkWarpScalar does: VTK's normals are unit length). The height h
  * comes from one of two sources:
  * - Texture (the default): the height map on input port 1 (a 2D vtkImageData of unsigned
@@ -15,13 +15,13 @@
  *   has its centre at ((i + 0.5) / W, (j + 0.5) / H); row 0 is v = 0.
  * - PointScalars: the active point scalars (or the array set with
  *   SetInputArrayToProcess(0, ...)), as vtkWarpScalar takes them.
- * The rendering side's vertex displacement uses the same (map, ScaleFactor, MidLevel).
+ * The rendering side's vertex displacement uses the same (map, HeightScale, MidLevel).
  *
  * With RecomputeNormals on (the default) the output normals are those of the displaced
  * surface: with P_u, P_v the unnormalized dP/du, dP/dv (the input's "dPdu" and "dPdv"
  * point arrays, as vtkTangentFrames writes them, or else the area-weighted average of the
  * triangles' derivatives around each point), made tangent to N, the displaced tangents
- * are P_u + s h_u N and P_v + s h_v N (s = ScaleFactor), and N' is their normalized cross
+ * are P_u + s h_u N and P_v + s h_v N (s = HeightScale), and N' is their normalized cross
  * product, oriented like N. This is exact for a flat base surface and, as usual, neglects
  * the change of N itself (heights small against the radius of curvature). The height
  * derivatives h_u, h_v come from the sampler in texture mode and, in point-scalar mode,
@@ -31,7 +31,7 @@
  *
  * OutputTangentFrames (off by default, needs RecomputeNormals) also writes the displaced
  * frames, so that vtkTangentFrames need not run again: "dPdu" and "dPdv" (the displaced
- * tangents above) and a 4-component "Tangents" (MikkTSpace convention: xyz unit, tangent
+ * tangents above) and a 4-component "MikkTSpaceTangents" (MikkTSpace convention: xyz unit, tangent
  * to N', w = +-1 with bitangent = w * cross(N', T)). Otherwise such input arrays pass
  * through unchanged. OutputHeight writes the sampled h as a point array "Height". All
  * other point and cell arrays pass through; output points keep the input's precision.
@@ -98,10 +98,10 @@ public:
 
   ///@{
   /**
-   * d = ScaleFactor * (h - MidLevel). Defaults: ScaleFactor 1, MidLevel 0.
+   * d = HeightScale * (h - MidLevel). Defaults: HeightScale 1, MidLevel 0.
    */
-  vtkSetMacro(ScaleFactor, double);
-  vtkGetMacro(ScaleFactor, double);
+  vtkSetMacro(HeightScale, double);
+  vtkGetMacro(HeightScale, double);
   vtkSetMacro(MidLevel, double);
   vtkGetMacro(MidLevel, double);
   ///@}
@@ -141,12 +141,28 @@ public:
 
   ///@{
   /**
-   * Output the displaced tangent frames "Tangents", "dPdu" and "dPdv" (default off).
-   * Needs RecomputeNormals.
+   * Output the displaced tangent frames (default off): the 4-component MikkTSpace tangents
+   * and dP/du, dP/dv, named TangentsArrayName, DPduArrayName and DPdvArrayName. Needs
+   * RecomputeNormals.
    */
   vtkSetMacro(OutputTangentFrames, bool);
   vtkGetMacro(OutputTangentFrames, bool);
   vtkBooleanMacro(OutputTangentFrames, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The names of the 4-component MikkTSpace tangent array written with OutputTangentFrames
+   * (default "MikkTSpaceTangents") and of the dP/du and dP/dv point arrays read from the
+   * input and written with OutputTangentFrames (defaults "dPdu" and "dPdv"): the names
+   * vtkTangentFrames writes and vtkDetailMappingMapper reads.
+   */
+  vtkSetStringMacro(TangentsArrayName);
+  vtkGetStringMacro(TangentsArrayName);
+  vtkSetStringMacro(DPduArrayName);
+  vtkGetStringMacro(DPduArrayName);
+  vtkSetStringMacro(DPdvArrayName);
+  vtkGetStringMacro(DPdvArrayName);
   ///@}
 
   ///@{
@@ -160,7 +176,7 @@ public:
 
 protected:
   vtkWarpByHeightMap();
-  ~vtkWarpByHeightMap() override = default;
+  ~vtkWarpByHeightMap() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
@@ -168,13 +184,16 @@ protected:
 
   int HeightSource = TEXTURE;
   int HeightComponent = 0;
-  double ScaleFactor = 1.0;
+  double HeightScale = 1.0;
   double MidLevel = 0.0;
   int Interpolation = vtkHeightFieldSampler::LINEAR;
   int Wrap = vtkHeightFieldSampler::REPEAT;
   bool RecomputeNormals = true;
   bool OutputTangentFrames = false;
   bool OutputHeight = false;
+  char* TangentsArrayName = nullptr;
+  char* DPduArrayName = nullptr;
+  char* DPdvArrayName = nullptr;
 
 private:
   vtkWarpByHeightMap(const vtkWarpByHeightMap&) = delete;

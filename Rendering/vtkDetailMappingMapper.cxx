@@ -86,7 +86,7 @@ void ToColumnMajor(const double m[3][3], float out[9])
 //------------------------------------------------------------------------------
 vtkDetailMappingMapper::vtkDetailMappingMapper()
 {
-  this->SetTangentsArrayName("Tangents");
+  this->SetTangentsArrayName("MikkTSpaceTangents");
   this->SetDPduArrayName("dPdu");
   this->SetDPdvArrayName("dPdv");
 }
@@ -140,15 +140,16 @@ std::string vtkDetailMappingMapper::CheckMap(vtkImageData* image, bool heightMap
     return problem.str();
   }
   const int components = scalars->GetNumberOfComponents();
-  if (heightMap && components != 1)
+  if (heightMap && this->HeightComponent >= components)
   {
-    problem << "the height map has " << components << " components, it needs 1";
+    problem << "the height map has " << components << " component"
+            << (components == 1 ? "" : "s") << ", HeightComponent is " << this->HeightComponent;
   }
   else if (!heightMap && (components < 2 || components > 4))
   {
     problem << "the normal map has " << components << " components, it needs 2, 3 or 4";
   }
-  else if (!heightMap && components == 2 && this->NormalMapSpace != TANGENT_SPACE)
+  else if (!heightMap && components == 2 && this->NormalSpace != TANGENT_SPACE)
   {
     problem << "a 2-component normal map must be in tangent space";
   }
@@ -186,7 +187,9 @@ std::string vtkDetailMappingMapper::UploadMap(
   {
     return problem;
   }
+  const int component = heightMap ? this->HeightComponent : 0;
   if (map.Texture && map.Source == image && map.SourceTime == image->GetMTime() &&
+    map.SourceComponent == component && map.SourceWrap == this->Wrap &&
     map.Texture->GetContext() == window && map.Texture->GetHandle())
   {
     return problem;
@@ -228,7 +231,8 @@ std::string vtkDetailMappingMapper::UploadMap(
   {
     for (int c = 0; c < uploaded; ++c)
     {
-      texels[i * uploaded + c] = static_cast<float>(scale * scalars->GetComponent(i, c));
+      texels[i * uploaded + c] =
+        static_cast<float>(scale * scalars->GetComponent(i, component + c));
     }
     range[0] = std::min(range[0], static_cast<double>(texels[i * uploaded]));
     range[1] = std::max(range[1], static_cast<double>(texels[i * uploaded]));
@@ -281,8 +285,10 @@ std::string vtkDetailMappingMapper::UploadMap(
     map.Texture = vtkSmartPointer<vtkTextureObject>::New();
   }
   map.Texture->SetContext(window);
-  map.Texture->SetWrapS(vtkTextureObject::Repeat);
-  map.Texture->SetWrapT(vtkTextureObject::Repeat);
+  static const int wraps[] = { vtkTextureObject::Repeat, vtkTextureObject::ClampToEdge,
+    vtkTextureObject::MirroredRepeat };
+  map.Texture->SetWrapS(wraps[this->Wrap]);
+  map.Texture->SetWrapT(wraps[this->Wrap]);
   map.Texture->SetMinificationFilter(vtkTextureObject::LinearMipmapLinear);
   map.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   if (!map.Texture->Create2DFromRaw(dims[0], dims[1], uploaded, texelType, data))
@@ -294,6 +300,8 @@ std::string vtkDetailMappingMapper::UploadMap(
   map.Texture->Deactivate();
   map.Source = image;
   map.SourceTime = image->GetMTime();
+  map.SourceComponent = component;
+  map.SourceWrap = this->Wrap;
   map.Components = uploaded;
   map.Range[0] = range[0];
   map.Range[1] = range[1];
@@ -403,7 +411,7 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
   if (technique != NONE)
   {
     state.NormalChannels = technique != BUMP && normal ? this->NormalTexture.Components : 0;
-    const bool needsTangents = !(technique == NORMAL_MAP && this->NormalMapSpace != TANGENT_SPACE);
+    const bool needsTangents = !(technique == NORMAL_MAP && this->NormalSpace != TANGENT_SPACE);
     const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
     vtkDataArray* tangents = pd->GetArray(tangentsName);
     state.Tangents = tangents && tangents->GetNumberOfComponents() == 4;
@@ -488,8 +496,8 @@ std::string vtkDetailMappingMapper::ShaderKey() const
 {
   std::ostringstream key;
   key << this->State.Technique << this->State.Tangents << this->State.Derivatives
-      << this->State.HeightMap << this->State.NormalChannels << this->NormalMapSpace
-      << this->NormalMapConvention << this->State.SelfShadowing << this->State.DepthCorrection
+      << this->State.HeightMap << this->State.NormalChannels << this->NormalSpace
+      << this->GreenConvention << this->State.SelfShadowing << this->State.DepthCorrection
       << this->State.VertexDisplacement;
   return key.str();
 }
@@ -515,9 +523,9 @@ std::string vtkDetailMappingMapper::ShaderDefines(bool overrideTCoord) const
   {
     defines << "#define DM_NORMAL_CHANNELS " << s.NormalChannels << "\n";
   }
-  define(this->NormalMapConvention == DIRECTX, "DM_NORMAL_DIRECTX");
-  define(this->NormalMapSpace == OBJECT_SPACE, "DM_NORMAL_OBJECT_SPACE");
-  define(this->NormalMapSpace == WORLD_SPACE, "DM_NORMAL_WORLD_SPACE");
+  define(this->GreenConvention == DIRECTX, "DM_NORMAL_DIRECTX");
+  define(this->NormalSpace == OBJECT_SPACE, "DM_NORMAL_OBJECT_SPACE");
+  define(this->NormalSpace == WORLD_SPACE, "DM_NORMAL_WORLD_SPACE");
   define(s.Technique == PARALLAX_OFFSET_LIMITED, "DM_OFFSET_LIMITED");
   define(s.Technique == PARALLAX_OCCLUSION, "DM_VIEW_DEPENDENT_STEPS");
   define(s.Technique == RELIEF, "DM_REFINE_BINARY");
@@ -578,7 +586,7 @@ void vtkDetailMappingMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
   vtkPointData* pd = this->CurrentInput->GetPointData();
   const bool on = this->State.Technique != NONE || this->State.VertexDisplacement;
   this->VBOs->CacheDataArray("dmTCoordMC", on ? pd->GetTCoords() : nullptr, ren, VTK_FLOAT);
-  this->VBOs->CacheDataArray("tangentMC4",
+  this->VBOs->CacheDataArray("dmTangentMC",
     on && this->State.Tangents ? pd->GetArray(this->TangentsArrayName) : nullptr, ren, VTK_FLOAT);
   const bool derivatives = on && this->State.Derivatives;
   this->VBOs->CacheDataArray(
@@ -870,7 +878,7 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
   if (s.HeightMap)
   {
     vtkTextureObject* height = this->HeightTexture.Texture;
-    program->SetUniformi("heightTex", height->GetTextureUnit());
+    program->SetUniformi("dmHeightTex", height->GetTextureUnit());
     const float texel[2] = { 1.0f / height->GetWidth(), 1.0f / height->GetHeight() };
     program->SetUniform2f("dmHeightTexelSize", texel);
     // Heights are in the mesh's units: the actor's scale (its mean, exact when uniform)
@@ -910,7 +918,7 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
   }
   if (s.NormalChannels)
   {
-    program->SetUniformi("detailNormalTex", this->NormalTexture.Texture->GetTextureUnit());
+    program->SetUniformi("dmNormalTex", this->NormalTexture.Texture->GetTextureUnit());
   }
   if (s.DepthCorrection)
   {
@@ -953,10 +961,13 @@ void vtkDetailMappingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RenderedTechnique: " << GetTechniqueAsString(this->RenderedTechnique) << "\n";
   os << indent << "HeightMap: " << this->HeightMap << "\n";
   os << indent << "NormalMap: " << this->NormalMap << "\n";
-  os << indent << "NormalMapSpace: " << SpaceNames[this->NormalMapSpace] << "\n";
-  os << indent << "NormalMapConvention: " << ConventionNames[this->NormalMapConvention] << "\n";
+  os << indent << "NormalSpace: " << SpaceNames[this->NormalSpace] << "\n";
+  os << indent << "GreenConvention: " << ConventionNames[this->GreenConvention] << "\n";
   os << indent << "HeightScale: " << this->HeightScale << "\n";
   os << indent << "MidLevel: " << this->MidLevel << "\n";
+  os << indent << "HeightComponent: " << this->HeightComponent << "\n";
+  static const char* const wraps[] = { "Repeat", "Clamp", "Mirror" };
+  os << indent << "Wrap: " << wraps[this->Wrap] << "\n";
   os << indent << "MinSteps: " << this->MinSteps << "\n";
   os << indent << "MaxSteps: " << this->MaxSteps << "\n";
   os << indent << "RefinementSteps: " << this->RefinementSteps << "\n";

@@ -32,19 +32,21 @@
  * uniform).
  *
  * Inputs the techniques need: texture coordinates; 4-component MikkTSpace tangents (a point
- * array, "Tangents" by default: xyz unit tangent, w = +-1, bitangent = w cross(N, T)) for
- * tangent-space work; a height map (one channel, uploaded as 32-bit float; 8- and 16-bit
- * integer maps are normalized to [0, 1]) and/or a normal map (2, 3 or 4 channels, linear,
- * c = 0.5 n + 0.5). Where the OpenGL context lacks what that needs, the mapper says so and
- * does what it still can (see IsContextFeatureSupported()). Both maps are sampled with repeat
- * wrapping and mipmaps, and neither enters VTK's colour-texture path. Where an input is missing or
- * wrong the mapper warns once and renders the best technique still possible (see
+ * array, "MikkTSpaceTangents" by default, as vtkTangentFrames writes it: xyz unit tangent,
+ * w = +-1, bitangent = w cross(N, T)) for tangent-space work; a height map (the channel
+ * HeightComponent, uploaded as 32-bit float; 8- and 16-bit integer maps are normalized to
+ * [0, 1]) and/or a normal map (2, 3 or 4 channels, linear, c = 0.5 n + 0.5). Where the
+ * OpenGL context lacks what that needs, the mapper says so and does what it still can (see
+ * IsContextFeatureSupported()). Both maps are sampled with mipmaps and the Wrap mode
+ * (repeat by default), and neither enters VTK's colour-texture path. Where an input is
+ * missing or wrong the mapper warns once and renders the best technique still possible (see
  * GetRenderedTechnique()); without tangents it builds frames from screen-space derivatives.
  */
 #ifndef vtkDetailMappingMapper_h
 #define vtkDetailMappingMapper_h
 
 #include "DetailMappingRenderingModule.h" // For export macro
+#include "vtkHeightFieldSampler.h"          // For the wrap modes
 #include "vtkOpenGLPolyDataMapper.h"
 #include "vtkSmartPointer.h" // For vtkSmartPointer
 
@@ -63,7 +65,7 @@ public:
   vtkTypeMacro(vtkDetailMappingMapper, vtkOpenGLPolyDataMapper);
   void PrintSelf(ostream& os, vtkIndent indent) override;
 
-  enum TechniqueType
+  enum Techniques
   {
     NONE = 0,
     BUMP,
@@ -76,14 +78,14 @@ public:
     NUMBER_OF_TECHNIQUES
   };
 
-  enum NormalMapSpaceType
+  enum NormalSpaces
   {
     TANGENT_SPACE = 0,
     OBJECT_SPACE,
     WORLD_SPACE
   };
 
-  enum NormalMapConventionType
+  enum GreenConventions
   {
     OPENGL = 0, // green is +Y (bitangent)
     DIRECTX     // green is -Y
@@ -93,7 +95,7 @@ public:
    * What the mapper needs of the OpenGL context beyond what VTK itself needs (see
    * IsContextFeatureSupported()).
    */
-  enum ContextFeatureType
+  enum ContextFeatures
   {
     FLOAT_TEXTURES = 0,         // 32-bit float textures (R32F, RG32F, RGB32F)
     NORMALIZED_16_BIT_TEXTURES, // 16-bit normalized integer textures (R16, RG16, RGB16)
@@ -129,10 +131,32 @@ public:
 
   ///@{
   /**
-   * The height map: one channel (float, or 8-/16-bit integers read as [0, 1]).
+   * The height map: float, or 8-/16-bit integers read as [0, 1]; HeightComponent picks
+   * the channel of a map with several.
    */
   virtual void SetHeightMap(vtkImageData* image);
   vtkGetObjectMacro(HeightMap, vtkImageData);
+  ///@}
+
+  ///@{
+  /**
+   * The channel of the height map that holds the heights (default 0), as in
+   * vtkWarpByHeightMap.
+   */
+  vtkSetClampMacro(HeightComponent, int, 0, VTK_INT_MAX);
+  vtkGetMacro(HeightComponent, int);
+  ///@}
+
+  ///@{
+  /**
+   * How the height and normal maps wrap outside [0, 1]: vtkHeightFieldSampler's REPEAT
+   * (the default), CLAMP or MIRROR, as in vtkWarpByHeightMap.
+   */
+  vtkSetClampMacro(Wrap, int, vtkHeightFieldSampler::REPEAT, vtkHeightFieldSampler::MIRROR);
+  vtkGetMacro(Wrap, int);
+  void SetWrapToRepeat() { this->SetWrap(vtkHeightFieldSampler::REPEAT); }
+  void SetWrapToClamp() { this->SetWrap(vtkHeightFieldSampler::CLAMP); }
+  void SetWrapToMirror() { this->SetWrap(vtkHeightFieldSampler::MIRROR); }
   ///@}
 
   ///@{
@@ -147,27 +171,27 @@ public:
   /**
    * The space the normal map's normals are in. Default TANGENT_SPACE.
    */
-  vtkSetClampMacro(NormalMapSpace, int, TANGENT_SPACE, WORLD_SPACE);
-  vtkGetMacro(NormalMapSpace, int);
-  void SetNormalMapSpaceToTangent() { this->SetNormalMapSpace(TANGENT_SPACE); }
-  void SetNormalMapSpaceToObject() { this->SetNormalMapSpace(OBJECT_SPACE); }
-  void SetNormalMapSpaceToWorld() { this->SetNormalMapSpace(WORLD_SPACE); }
+  vtkSetClampMacro(NormalSpace, int, TANGENT_SPACE, WORLD_SPACE);
+  vtkGetMacro(NormalSpace, int);
+  void SetNormalSpaceToTangent() { this->SetNormalSpace(TANGENT_SPACE); }
+  void SetNormalSpaceToObject() { this->SetNormalSpace(OBJECT_SPACE); }
+  void SetNormalSpaceToWorld() { this->SetNormalSpace(WORLD_SPACE); }
   ///@}
 
   ///@{
   /**
    * The green-channel convention of a tangent-space normal map. Default OPENGL.
    */
-  vtkSetClampMacro(NormalMapConvention, int, OPENGL, DIRECTX);
-  vtkGetMacro(NormalMapConvention, int);
-  void SetNormalMapConventionToOpenGL() { this->SetNormalMapConvention(OPENGL); }
-  void SetNormalMapConventionToDirectX() { this->SetNormalMapConvention(DIRECTX); }
+  vtkSetClampMacro(GreenConvention, int, OPENGL, DIRECTX);
+  vtkGetMacro(GreenConvention, int);
+  void SetGreenConventionToOpenGL() { this->SetGreenConvention(OPENGL); }
+  void SetGreenConventionToDirectX() { this->SetGreenConvention(DIRECTX); }
   ///@}
 
   ///@{
   /**
    * The displacement d = HeightScale * (h - MidLevel) along the normal, in the mesh's units,
-   * as in vtkWarpByHeightMap (ScaleFactor, MidLevel). Defaults 1 and 0.
+   * as in vtkWarpByHeightMap. Defaults 1 and 0.
    */
   vtkSetMacro(HeightScale, double);
   vtkGetMacro(HeightScale, double);
@@ -234,7 +258,7 @@ public:
 
   ///@{
   /**
-   * The 4-component point array of MikkTSpace tangents. Default "Tangents".
+   * The 4-component point array of MikkTSpace tangents. Default "MikkTSpaceTangents".
    */
   vtkSetStringMacro(TangentsArrayName);
   vtkGetStringMacro(TangentsArrayName);
@@ -271,7 +295,7 @@ protected:
 
   /**
    * Whether the OpenGL context of `window` (current) supports `feature`, a
-   * ContextFeatureType. The mapper asks before it uploads its maps and before it displaces
+   * ContextFeatures. The mapper asks before it uploads its maps and before it displaces
    * vertices; where the answer is no it warns once and renders the best it still can. Without
    * FLOAT_TEXTURES the maps go up as 16-bit integers (the heights spread over their range);
    * without NORMALIZED_16_BIT_TEXTURES as well, the height map cannot keep its precision, so
@@ -284,8 +308,10 @@ protected:
   int RenderedTechnique = NONE;
   vtkImageData* HeightMap = nullptr;
   vtkImageData* NormalMap = nullptr;
-  int NormalMapSpace = TANGENT_SPACE;
-  int NormalMapConvention = OPENGL;
+  int HeightComponent = 0;
+  int Wrap = vtkHeightFieldSampler::REPEAT;
+  int NormalSpace = TANGENT_SPACE;
+  int GreenConvention = OPENGL;
   double HeightScale = 1.0;
   double MidLevel = 0.0;
   int MinSteps = 8;
@@ -323,6 +349,8 @@ private:
     vtkSmartPointer<vtkTextureObject> Texture;
     vtkImageData* Source = nullptr;
     vtkMTimeType SourceTime = 0;
+    int SourceComponent = 0;
+    int SourceWrap = vtkHeightFieldSampler::REPEAT;
     int Components = 0;
     double Range[2] = { 0.0, 1.0 };
     // h = Decode[0] + Decode[1] * texel: the texels of a 16-bit height map span its range.

@@ -2,12 +2,12 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // detailmap: DetailMapping's map-making tools from the command line.
 //
-//   detailmap height2normal IN OUT [--scale S] [--size W H] [--kernel K] [--directx]
+//   detailmap height2normal IN OUT [--height-scale S] [--size W H] [--kernel K] [--directx]
 //                          [--wrap repeat|clamp|mirror] [--bits 8|16|32]
 //   detailmap bake --low LOW --high HIGH --out PREFIX [--size N] [--space tangent|object]
 //                  [--max-distance D] [--padding P] [--samples K] [--engine embree|locator]
 //   detailmap tangents IN OUT
-//   detailmap displace IN HEIGHTMAP OUT [--scale S] [--midlevel M] [--subdivide N]
+//   detailmap displace IN HEIGHTMAP OUT [--height-scale S] [--mid-level M] [--subdivide N]
 //
 // Meshes: .vtp, .vtk, .ply, .obj. Images: anything OpenImageIO reads and writes.
 // Every subcommand has --help. Progress goes to stderr: a bar with a time estimate on a
@@ -417,7 +417,7 @@ int Choice(
 
 const char* const Usage[] = {
   // height2normal
-  "usage: detailmap height2normal IN OUT [--scale S] [--size W H] [--kernel central|sobel|scharr]\n"
+  "usage: detailmap height2normal IN OUT [--height-scale S] [--size W H] [--kernel central|sobel|scharr]\n"
   "                               [--directx] [--wrap repeat|clamp|mirror] [--bits 8|16|32]\n"
   "Turns the height map IN into the tangent-space normal map OUT: the normals of a W x H surface\n"
   "(default 1 x 1) displaced by S * h (default 1). --bits 8 or 16 encode 0.5 n + 0.5 (default 8),\n"
@@ -433,7 +433,7 @@ const char* const Usage[] = {
   "usage: detailmap tangents IN OUT\n"
   "Adds MikkTSpace tangent frames (the 4-component \"Tangents\" array) to the mesh IN.\n",
   // displace
-  "usage: detailmap displace IN HEIGHTMAP OUT [--scale S] [--midlevel M] [--subdivide N]\n"
+  "usage: detailmap displace IN HEIGHTMAP OUT [--height-scale S] [--mid-level M] [--subdivide N]\n"
   "Subdivides the mesh IN N times (default 0) and moves each point by S * (h - M) along its\n"
   "normal (defaults 1 and 0), h sampled from HEIGHTMAP at its texture coordinates.\n",
 };
@@ -441,7 +441,7 @@ const char* const Usage[] = {
 int HeightToNormal(int argc, char* argv[])
 {
   Arguments args(argc, argv,
-    { { "--scale", 1 }, { "--size", 2 }, { "--kernel", 1 }, { "--directx", 0 }, { "--wrap", 1 },
+    { { "--height-scale", 1 }, { "--size", 2 }, { "--kernel", 1 }, { "--directx", 0 }, { "--wrap", 1 },
       { "--bits", 1 } });
   if (args.Help)
   {
@@ -461,7 +461,7 @@ int HeightToNormal(int argc, char* argv[])
   vtkNew<vtkHeightMapToNormalMap> filter;
   watch.On(filter);
   filter->SetInputData(ReadImage(args.Positional[0], watch));
-  filter->SetHeightScale(args.Number("--scale", 1.0));
+  filter->SetHeightScale(args.Number("--height-scale", 1.0));
   filter->SetSurfaceSize(args.Number("--size", 1.0, 0), args.Number("--size", 1.0, 1));
   filter->SetKernel(Choice("--kernel", args.String("--kernel", "central"),
     { { "central", vtkHeightMapToNormalMap::CENTRAL_DIFFERENCE },
@@ -507,7 +507,7 @@ int Bake(int argc, char* argv[])
   const int size = args.Integer("--size", 1024);
   baker->SetResolution(size, size);
   baker->SetNormalSpace(Choice("--space", args.String("--space", "tangent"),
-    { { "tangent", vtkNormalMapBaker::TANGENT }, { "object", vtkNormalMapBaker::OBJECT } }));
+    { { "tangent", vtkNormalMapBaker::TANGENT_SPACE }, { "object", vtkNormalMapBaker::OBJECT_SPACE } }));
   baker->SetMaxRayDistance(args.Number("--max-distance", 0.01 * low->GetLength()));
   baker->SetPadding(args.Integer("--padding", 4));
   const int samples = args.Integer("--samples", 1);
@@ -577,7 +577,7 @@ int Tangents(int argc, char* argv[])
 
 int Displace(int argc, char* argv[])
 {
-  Arguments args(argc, argv, { { "--scale", 1 }, { "--midlevel", 1 }, { "--subdivide", 1 } });
+  Arguments args(argc, argv, { { "--height-scale", 1 }, { "--mid-level", 1 }, { "--subdivide", 1 } });
   if (args.Help)
   {
     std::fputs(Usage[3], stdout);
@@ -611,8 +611,8 @@ int Displace(int argc, char* argv[])
   watch.On(warp);
   warp->SetInputData(mesh);
   warp->SetHeightMapData(heights);
-  warp->SetScaleFactor(args.Number("--scale", 1.0));
-  warp->SetMidLevel(args.Number("--midlevel", 0.0));
+  warp->SetHeightScale(args.Number("--height-scale", 1.0));
+  warp->SetMidLevel(args.Number("--mid-level", 0.0));
   warp->Update();
   watch.Check();
   WriteMesh(warp->GetOutput(), args.Positional[2], watch);

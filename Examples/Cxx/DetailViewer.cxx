@@ -154,7 +154,7 @@ int main(int argc, char* argv[])
   }
   vtkNew<vtkTangentFrames> frames;
   frames->SetInputData(sphere->GetOutput());
-  frames->OutputBitangentsOn();
+  frames->OutputDerivativesOn();
   frames->Update();
   // The normal map of the same surface: one brick tile spans a quarter of the equator.
   const double tile = 3.14159265358979323846 * 2.0 * 0.5 / 4.0;

@@ -117,7 +117,7 @@ int main(int argc, char* argv[])
   plane->SetPoint2(-0.5, 0.5, 0.0);
   vtkNew<vtkTangentFrames> frames;
   frames->SetInputConnection(plane->GetOutputPort());
-  frames->OutputBitangentsOn();
+  frames->OutputDerivativesOn();
   frames->Update();
 
   vtkNew<vtkRenderWindow> window;

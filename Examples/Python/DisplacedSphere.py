@@ -12,7 +12,7 @@ vertex per texel across the features that should show in the silhouette; shading
 detail between vertices comes from the recomputed normals. Try --adaptive for
 vtkAdaptiveSubdivisionFilter, which splits until no edge is longer than --max-edge.
 
-    /usr/bin/python3 DisplacedSphere.py [--height-map FILE] [--scale 0.15]
+    /usr/bin/python3 DisplacedSphere.py [--height-map FILE] [--height-scale 0.15]
         [--mid-level 0.5] [--subdivisions 2 | --adaptive --max-edge 0.02]
         [--screenshot out.png]
 
@@ -31,7 +31,7 @@ from vtkmodules.vtkFiltersSources import vtkTexturedSphereSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401
 
-from example_output import finish
+from ExampleOutput import finish
 from detailmapping import vtkOIIOImageReader, vtkWarpByHeightMap
 
 
@@ -75,7 +75,7 @@ def rock_map(width=512, height=256, octaves=5, seed=7):
 def main():
     parser = argparse.ArgumentParser(description=__doc__.split("\n")[0])
     parser.add_argument("--height-map", help="image file; default: a procedural rock map")
-    parser.add_argument("--scale", type=float, default=0.15, help="ScaleFactor")
+    parser.add_argument("--height-scale", type=float, default=0.15, help="HeightScale")
     parser.add_argument("--mid-level", type=float, default=0.5, help="MidLevel")
     parser.add_argument("--subdivisions", type=int, default=2, help="linear subdivisions")
     parser.add_argument("--adaptive", action="store_true", help="use vtkAdaptiveSubdivisionFilter")
@@ -107,7 +107,7 @@ def main():
     warp = vtkWarpByHeightMap()
     warp.SetInputConnection(subdivide.GetOutputPort())
     warp.SetHeightMapData(height_map)
-    warp.SetScaleFactor(args.scale)
+    warp.SetHeightScale(args.height_scale)
     warp.SetMidLevel(args.mid_level)
     warp.SetInterpolationToCubic()
     warp.Update()

@@ -28,7 +28,7 @@ from vtkmodules.vtkFiltersTexture import vtkTextureMapToSphere
 from vtkmodules.vtkRenderingCore import vtkActor, vtkPolyDataMapper, vtkRenderWindow, vtkRenderer
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from example_output import finish
+from ExampleOutput import finish
 from detailmapping import vtkTangentFrames
 
 NODE_SCRIPTS = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..", "..", "Testing", "node")
@@ -71,7 +71,7 @@ def frames(mesh):
     tangents.SetInputConnection(uv.GetOutputPort())
     tangents.Update()
     out = tangents.GetOutput()
-    t4 = out.GetPointData().GetArray("Tangents")
+    t4 = out.GetPointData().GetArray("MikkTSpaceTangents")
     n = out.GetPointData().GetNormals()
     bitangents = vtkFloatArray()
     bitangents.SetName("Bitangents")
@@ -114,7 +114,7 @@ def make_scene(mesh, offscreen=False):
     """The render window showing the frames of `mesh` (vtkPolyData with triangles)."""
     surface = frames(mesh)
     xyz = vtkFloatArray()  # the unit tangents as a 3-component array, for the glyphs
-    xyz.DeepCopy(surface.GetPointData().GetArray("TangentsXYZ"))
+    xyz.DeepCopy(surface.GetPointData().GetArray("Tangents"))
     xyz.SetName("T")
     surface.GetPointData().AddArray(xyz)
     bounds = surface.GetBounds()

@@ -15,7 +15,7 @@ uniform mat3 dmWCVCMatrix;       // world to view
 
 #ifdef DM_HEIGHT_MAP
 // A single full-precision channel; d = dmHeightScale * (h - dmMidLevel) along the normal.
-uniform sampler2D heightTex;
+uniform sampler2D dmHeightTex;
 uniform vec2 dmHeightTexelSize;
 uniform float dmHeightScale;
 uniform float dmMidLevel;
@@ -23,7 +23,7 @@ uniform vec2 dmHeightRange; // the smallest and largest h of the map
 uniform vec2 dmHeightDecode; // h = dmHeightDecode.x + dmHeightDecode.y * texel
 #endif
 #ifdef DM_NORMAL_MAP
-uniform sampler2D detailNormalTex; // linear, c = 0.5 n + 0.5
+uniform sampler2D dmNormalTex; // linear, c = 0.5 n + 0.5
 #endif
 #ifdef DM_DEPTH_CORRECTION
 uniform mat4 dmVCDCMatrix;
@@ -64,7 +64,7 @@ float dmSurfaceHeight = 0.0;
 // The displacement of the surface at uv, in mesh units, along the seen side's normal.
 float dmDisplacement(vec2 uv, dmFrame f)
 {
-  float h = dmHeightDecode.x + dmHeightDecode.y * textureGrad(heightTex, uv, dmUVdx, dmUVdy).r;
+  float h = dmHeightDecode.x + dmHeightDecode.y * textureGrad(dmHeightTex, uv, dmUVdx, dmUVdy).r;
   return f.Side * dmHeightScale * (h - dmMidLevel);
 }
 #endif

@@ -7,12 +7,12 @@ out vec2 dmTCoordVSOutput;
 // model to view for vectors that transform like positions (no VBO shift and scale)
 uniform mat3 dmMCVCVectorMatrix;
 #ifdef DM_TANGENTS
-in vec4 tangentMC4;
+in vec4 dmTangentMC;
 out vec4 dmTangentVCVSOutput;
 #endif
 #ifdef DM_VERTEX_DISPLACEMENT
 // The seed's displacement in the vertex shader: vertex texture fetch of the height map.
-uniform sampler2D heightTex;
+uniform sampler2D dmHeightTex;
 uniform vec2 dmHeightTexelSize;
 uniform float dmVertexHeightScale; // HeightScale, in the mesh's units
 uniform float dmMidLevel;
@@ -22,7 +22,7 @@ uniform vec2 dmHeightDecode; // h = dmHeightDecode.x + dmHeightDecode.y * texel
 // The height h at uv, from the finest level.
 float dmHeight(vec2 uv)
 {
-  return dmHeightDecode.x + dmHeightDecode.y * textureLod(heightTex, uv, 0.0).r;
+  return dmHeightDecode.x + dmHeightDecode.y * textureLod(dmHeightTex, uv, 0.0).r;
 }
 #endif
 #ifdef DM_DERIVATIVES

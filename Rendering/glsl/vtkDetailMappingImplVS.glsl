@@ -3,7 +3,7 @@
   // vtkDetailMappingMapper: pass the texture coordinates and the tangent frame on.
   dmTCoordVSOutput = dmTCoordMC;
 #ifdef DM_TANGENTS
-  dmTangentVCVSOutput = vec4(dmMCVCVectorMatrix * tangentMC4.xyz, tangentMC4.w);
+  dmTangentVCVSOutput = vec4(dmMCVCVectorMatrix * dmTangentMC.xyz, dmTangentMC.w);
 #endif
 #ifdef DM_DERIVATIVES
   dmDPduVCVSOutput = dmMCVCVectorMatrix * dPduMC;

@@ -5,10 +5,10 @@ vec3 dmShadingNormal(vec2 uv, dmFrame f)
 {
 #if DM_NORMAL_CHANNELS == 2
   vec3 n;
-  n.xy = 2.0 * textureGrad(detailNormalTex, uv, dmUVdx, dmUVdy).rg - 1.0;
+  n.xy = 2.0 * textureGrad(dmNormalTex, uv, dmUVdx, dmUVdy).rg - 1.0;
   n.z = sqrt(max(0.0, 1.0 - dot(n.xy, n.xy)));
 #else
-  vec3 n = 2.0 * textureGrad(detailNormalTex, uv, dmUVdx, dmUVdy).rgb - 1.0;
+  vec3 n = 2.0 * textureGrad(dmNormalTex, uv, dmUVdx, dmUVdy).rgb - 1.0;
 #endif
 #if defined(DM_NORMAL_OBJECT_SPACE)
   vec3 front = dmMCVCNormalMatrix * n;

@@ -211,7 +211,7 @@ inline vtkSmartPointer<vtkPolyData> Plane(int resolution, const Bricks* bricks =
   {
     return plane;
   }
-  auto tangents = AddPointArray(plane, "Tangents", 4);
+  auto tangents = AddPointArray(plane, "MikkTSpaceTangents", 4);
   auto dPdu = AddPointArray(plane, "dPdu", 3);
   auto dPdv = AddPointArray(plane, "dPdv", 3);
   for (vtkIdType i = 0; i < n; ++i)
@@ -237,7 +237,7 @@ inline vtkSmartPointer<vtkPolyData> Sphere(
   auto sphere = vtkSmartPointer<vtkPolyData>::New();
   sphere->DeepCopy(source->GetOutput());
   const vtkIdType n = sphere->GetNumberOfPoints();
-  auto tangents = AddPointArray(sphere, "Tangents", 4);
+  auto tangents = AddPointArray(sphere, "MikkTSpaceTangents", 4);
   auto dPdu = AddPointArray(sphere, "dPdu", 3);
   auto dPdv = AddPointArray(sphere, "dPdv", 3);
   vtkDataArray* tcoords = sphere->GetPointData()->GetTCoords();

@@ -104,7 +104,7 @@ int TestBakeRoundTrip(int argc, char* argv[])
   vtkNew<vtkWarpByHeightMap> warp;
   warp->SetInputConnection(triangles->GetOutputPort());
   warp->SetHeightMapData(heights);
-  warp->SetScaleFactor(0.03);
+  warp->SetHeightScale(0.03);
   warp->SetMidLevel(0.5);
   warp->Update();
 

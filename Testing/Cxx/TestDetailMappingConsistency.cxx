@@ -153,7 +153,7 @@ vtkSmartPointer<vtkPolyData> MirroredPlane(double leftW)
   vtkNew<vtkFloatArray> normals;
   normals->SetNumberOfComponents(3);
   vtkNew<vtkFloatArray> tangents;
-  tangents->SetName("Tangents");
+  tangents->SetName("MikkTSpaceTangents");
   tangents->SetNumberOfComponents(4);
   for (int half = 0; half < 2; ++half)
   {
@@ -192,7 +192,7 @@ int TestDetailMappingConsistency(int, char*[])
   {
     Pixels images[3];
     const std::vector<std::vector<const char*>> removed = { {}, { "dPdu", "dPdv" },
-      { "dPdu", "dPdv", "Tangents" } };
+      { "dPdu", "dPdv", "MikkTSpaceTangents" } };
     for (int i = 0; i < 3; ++i)
     {
       Scene scene;
@@ -239,7 +239,7 @@ int TestDetailMappingConsistency(int, char*[])
         auto mesh = vtkSmartPointer<vtkPolyData>::New();
         mesh->DeepCopy(moved->GetOutput());
         // vtkTransformPolyDataFilter moves points and normals: move the frame arrays.
-        for (const char* name : { "Tangents", "dPdu", "dPdv" })
+        for (const char* name : { "MikkTSpaceTangents", "dPdu", "dPdv" })
         {
           vtkDataArray* vectors = mesh->GetPointData()->GetArray(name);
           for (vtkIdType p = 0; p < vectors->GetNumberOfTuples(); ++p)
@@ -467,17 +467,17 @@ int TestDetailMappingConsistency(int, char*[])
     const Pixels reference = render(normal, nullptr, vtkDetailMappingMapper::NORMAL_MAP, nothing);
     const double directX = Difference(reference,
       render(transcode(3, true), nullptr, vtkDetailMappingMapper::NORMAL_MAP,
-        [](vtkDetailMappingMapper* m) { m->SetNormalMapConventionToDirectX(); }));
+        [](vtkDetailMappingMapper* m) { m->SetGreenConventionToDirectX(); }));
     const double directXAsOpenGL = Difference(
       reference, render(transcode(3, true), nullptr, vtkDetailMappingMapper::NORMAL_MAP, nothing));
     const double twoChannels = Difference(
       reference, render(transcode(2, false), nullptr, vtkDetailMappingMapper::NORMAL_MAP, nothing));
     const double objectSpace = Difference(reference,
       render(normal, nullptr, vtkDetailMappingMapper::NORMAL_MAP,
-        [](vtkDetailMappingMapper* m) { m->SetNormalMapSpaceToObject(); }));
+        [](vtkDetailMappingMapper* m) { m->SetNormalSpaceToObject(); }));
     const double worldSpace = Difference(reference,
       render(normal, nullptr, vtkDetailMappingMapper::NORMAL_MAP,
-        [](vtkDetailMappingMapper* m) { m->SetNormalMapSpaceToWorld(); }));
+        [](vtkDetailMappingMapper* m) { m->SetNormalSpaceToWorld(); }));
     std::cout << "normal maps against tangent space: DirectX " << directX << " (read as OpenGL "
               << directXAsOpenGL << "), 2 channels " << twoChannels << ", object space "
               << objectSpace << ", world space " << worldSpace << "\n";

@@ -25,8 +25,8 @@
 
 namespace
 {
-using Technique = vtkDetailMappingMapper::TechniqueType;
-using Feature = vtkDetailMappingMapper::ContextFeatureType;
+using Technique = vtkDetailMappingMapper::Techniques;
+using Feature = vtkDetailMappingMapper::ContextFeatures;
 
 // A mapper whose OpenGL context lacks the features in Missing.
 class vtkFeatureLackingMapper : public vtkDetailMappingMapper
@@ -166,9 +166,9 @@ int TestDetailMappingFallbacks(int, char*[])
 
   run("all inputs", plane, [](vtkDetailMappingMapper* m) { m->SetTechniqueToParallaxOcclusion(); },
     Technique::PARALLAX_OCCLUSION, {});
-  run("no tangents", without("Tangents", false),
+  run("no tangents", without("MikkTSpaceTangents", false),
     [](vtkDetailMappingMapper* m) { m->SetTechniqueToRelief(); }, Technique::RELIEF,
-    { "Relief", "tangents", "Tangents", "screen-space" });
+    { "Relief", "tangents", "MikkTSpaceTangents", "screen-space" });
   run("3-component tangents", plane,
     [](vtkDetailMappingMapper* m)
     {
@@ -176,11 +176,11 @@ int TestDetailMappingFallbacks(int, char*[])
       m->SetTangentsArrayName("dPdu");
     },
     Technique::NORMAL_MAP, { "NormalMap", "3 components" });
-  run("object space needs no tangents", without("Tangents", false),
+  run("object space needs no tangents", without("MikkTSpaceTangents", false),
     [](vtkDetailMappingMapper* m)
     {
       m->SetTechniqueToNormalMap();
-      m->SetNormalMapSpaceToObject();
+      m->SetNormalSpaceToObject();
     },
     Technique::NORMAL_MAP, {});
   run("no texture coordinates", without(nullptr, true),
@@ -208,14 +208,15 @@ int TestDetailMappingFallbacks(int, char*[])
       m->SetNormalMap(nullptr);
     },
     Technique::BUMP, { "NormalMap", "normal map", "Bump" });
-  run("3-component height map", plane,
+  run("HeightComponent past the height map's channels", plane,
     [&](vtkDetailMappingMapper* m)
     {
       m->SetTechniqueToBump();
       m->SetHeightMap(image(3));
+      m->SetHeightComponent(3);
       m->SetNormalMap(nullptr);
     },
-    Technique::NONE, { "Bump", "height map has 3 components", "None" });
+    Technique::NONE, { "Bump", "height map has 3 components, HeightComponent is 3", "None" });
   run("1-component normal map", plane,
     [&](vtkDetailMappingMapper* m)
     {

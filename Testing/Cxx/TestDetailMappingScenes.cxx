@@ -189,7 +189,7 @@ int TestDetailMappingScenes(int argc, char* argv[])
     auto renderer = AddView(window, 5);
     auto added = add(renderer, plane, vtkDetailMappingMapper::NORMAL_MAP, HeightScale);
     added.first->SetNormalMap(normal);
-    added.first->SetNormalMapSpaceToObject();
+    added.first->SetNormalSpaceToObject();
     AddLight(renderer, -1.0, -0.5, -0.3, 1.0, 1.0, 1.0);
     LookAt(renderer, 0.0, -1.3, -0.9);
   }

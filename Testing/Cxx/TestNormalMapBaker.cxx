@@ -68,7 +68,7 @@ vtkSmartPointer<vtkPolyData> Displace(vtkAlgorithmOutput* surface)
   vtkNew<vtkWarpByHeightMap> warp;
   warp->SetInputConnection(triangles->GetOutputPort());
   warp->SetHeightMapData(HeightMap(1024));
-  warp->SetScaleFactor(Scale);
+  warp->SetHeightScale(Scale);
   warp->Update();
   return warp->GetOutput();
 }
@@ -217,7 +217,7 @@ int TestNormalMapBaker(int, char*[])
     auto high = Displace(fineSphere->GetOutputPort());
     auto low = WithFrames(coarseSphere->GetOutputPort());
     const int w = 256, h = 128;
-    auto tangent = Bake(low, high, w, h, [](vtkNormalMapBaker* b) { b->OutputFramesOn(); });
+    auto tangent = Bake(low, high, w, h, [](vtkNormalMapBaker* b) { b->OutputTangentFramesOn(); });
     auto object = Bake(low, high, w, h, [](vtkNormalMapBaker* b) { b->SetNormalSpaceToObject(); });
     vtkDataArray* tn = tangent->GetPointData()->GetArray("Normals");
     vtkDataArray* on = object->GetPointData()->GetArray("Normals");

@@ -92,7 +92,7 @@ int TestSeamPreservingDecimation(int, char*[])
   vtkNew<vtkWarpByHeightMap> warp;
   warp->SetInputConnection(triangles->GetOutputPort());
   warp->SetHeightMapData(heights);
-  warp->SetScaleFactor(0.05);
+  warp->SetHeightScale(0.05);
   warp->Update();
   vtkPolyData* dense = warp->GetOutput();
   check(UnpairedBoundaryEdges(dense) == 0, "the dense sphere's seams are paired");

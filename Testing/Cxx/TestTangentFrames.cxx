@@ -91,14 +91,14 @@ int TestTangentFrames(int, char*[])
   // Defaults and PrintSelf.
   {
     vtkNew<vtkTangentFrames> frames;
-    check(std::string(frames->GetTangentsArrayName()) == "Tangents", "default array name");
+    check(std::string(frames->GetTangentsArrayName()) == "MikkTSpaceTangents", "default array name");
     check(frames->GetSplitVertices() && frames->GetGenerateVTKTangents() &&
-        !frames->GetFlipHandedness() && !frames->GetOutputBitangents(),
+        !frames->GetFlipHandedness() && !frames->GetOutputDerivatives(),
       "default options");
     std::ostringstream printed;
     frames->Print(printed);
     for (const char* field : { "TangentsArrayName: Tangents", "SplitVertices: 1",
-           "GenerateVTKTangents: 1", "FlipHandedness: 0", "OutputBitangents: 0" })
+           "GenerateVTKTangents: 1", "FlipHandedness: 0", "OutputDerivatives: 0" })
     {
       check(
         printed.str().find(field) != std::string::npos, std::string("PrintSelf shows ") + field);
@@ -113,14 +113,14 @@ int TestTangentFrames(int, char*[])
       t[1] = 0.5 * y;
     });
   {
-    auto out = Run(plane, [](vtkTangentFrames* f) { f->OutputBitangentsOn(); });
+    auto out = Run(plane, [](vtkTangentFrames* f) { f->OutputDerivativesOn(); });
     check(out->GetNumberOfPoints() == plane->GetNumberOfPoints(), "plane: no point is split");
-    check(AllTangents(out, "Tangents", 1, 0, 0, 1), "plane: every tangent is (1, 0, 0, +1)");
+    check(AllTangents(out, "MikkTSpaceTangents", 1, 0, 0, 1), "plane: every tangent is (1, 0, 0, +1)");
     vtkDataArray* vtkTangents = out->GetPointData()->GetTangents();
     check(vtkTangents && vtkTangents->GetNumberOfComponents() == 3 &&
-        std::string(vtkTangents->GetName()) == "TangentsXYZ" &&
+        std::string(vtkTangents->GetName()) == "Tangents" &&
         Near(vtkTangents->GetTuple3(7), 1, 0, 0),
-      "plane: active 3-component TANGENTS attribute TangentsXYZ");
+      "plane: active 3-component TANGENTS attribute Tangents");
     vtkDataArray* du = out->GetPointData()->GetArray("dPdu");
     vtkDataArray* dv = out->GetPointData()->GetArray("dPdv");
     bool derivatives =
@@ -131,7 +131,7 @@ int TestTangentFrames(int, char*[])
     }
     check(derivatives, "plane: dPdu = (0.5, 0, 0) and dPdv = (0, 2, 0), unnormalized");
     float t[4];
-    vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Tangents"))->GetTypedTuple(3, t);
+    vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("MikkTSpaceTangents"))->GetTypedTuple(3, t);
     const double n[3] = { 0, 0, 1 };
     double b[3];
     const double tangent[3] = { t[0], t[1], t[2] };
@@ -148,9 +148,9 @@ int TestTangentFrames(int, char*[])
       });
     check(AllTangents(out, "T4", 1, 0, 0, -1),
       "FlipHandedness negates w; SetTangentsArrayName names it");
-    check(!out->GetPointData()->GetTangents() && !out->GetPointData()->GetArray("Tangents") &&
+    check(!out->GetPointData()->GetTangents() && !out->GetPointData()->GetArray("MikkTSpaceTangents") &&
         !out->GetPointData()->GetArray("dPdu"),
-      "GenerateVTKTangents and OutputBitangents off: no extra arrays");
+      "GenerateVTKTangents and OutputDerivatives off: no extra arrays");
   }
   // v running the other way: left-handed mapping, w = -1.
   {
@@ -160,7 +160,7 @@ int TestTangentFrames(int, char*[])
         t[0] = x;
         t[1] = 1 - y;
       });
-    check(AllTangents(Run(flipped), "Tangents", 1, 0, 0, -1), "V down: w = -1");
+    check(AllTangents(Run(flipped), "MikkTSpaceTangents", 1, 0, 0, -1), "V down: w = -1");
   }
 
   // Mirrored u about x = 0.5: the middle column of points splits; the copies keep their
@@ -172,12 +172,12 @@ int TestTangentFrames(int, char*[])
         t[0] = std::fabs(x - 0.5);
         t[1] = y;
       });
-    auto out = Run(mirrored, [](vtkTangentFrames* f) { f->OutputBitangentsOn(); });
+    auto out = Run(mirrored, [](vtkTangentFrames* f) { f->OutputDerivativesOn(); });
     check(out->GetNumberOfPoints() == mirrored->GetNumberOfPoints() + 4,
       "mirrored: the 4 mirror-line points split");
     vtkDataArray* ids = out->GetPointData()->GetArray("PointId");
     vtkDataArray* uv = out->GetPointData()->GetTCoords();
-    vtkDataArray* tangents = out->GetPointData()->GetArray("Tangents");
+    vtkDataArray* tangents = out->GetPointData()->GetArray("MikkTSpaceTangents");
     vtkDataArray* du = out->GetPointData()->GetArray("dPdu");
     bool copied = ids && uv && tangents && du;
     for (vtkIdType i = mirrored->GetNumberOfPoints(); copied && i < out->GetNumberOfPoints(); ++i)
@@ -288,7 +288,7 @@ int TestTangentFrames(int, char*[])
         ids->GetTuple1(c) == expected[c]; // verts 0, 1, line 2, quad 3, pentagon 4, strip 5
     }
     check(cellData, "cell data follows the cells: verts, lines, then each polygon's triangles");
-    vtkDataArray* t = out->GetPointData()->GetArray("Tangents");
+    vtkDataArray* t = out->GetPointData()->GetArray("MikkTSpaceTangents");
     bool frames4 = t != nullptr;
     for (vtkIdType i = 0; frames4 && i < 12; ++i)
     {
@@ -306,7 +306,7 @@ int TestTangentFrames(int, char*[])
     sphere->SetPhiResolution(16);
     sphere->Update();
     auto out = Run(sphere->GetOutput());
-    vtkDataArray* t = out->GetPointData()->GetArray("Tangents");
+    vtkDataArray* t = out->GetPointData()->GetArray("MikkTSpaceTangents");
     vtkDataArray* n = out->GetPointData()->GetNormals();
     bool orthonormal = t && n;
     for (vtkIdType i = 0; orthonormal && i < out->GetNumberOfPoints(); ++i)
@@ -361,8 +361,8 @@ int TestTangentFrames(int, char*[])
     auto plain = Run(mesh);
     auto welded = Run(twins);
     check(welded->GetNumberOfPoints() == twins->GetNumberOfPoints(), "twins: no point is split");
-    vtkDataArray* a = plain->GetPointData()->GetArray("Tangents");
-    vtkDataArray* b = welded->GetPointData()->GetArray("Tangents");
+    vtkDataArray* a = plain->GetPointData()->GetArray("MikkTSpaceTangents");
+    vtkDataArray* b = welded->GetPointData()->GetArray("MikkTSpaceTangents");
     bool same = a && b && plain->GetNumberOfPolys() == welded->GetNumberOfPolys();
     vtkNew<vtkIdList> pa;
     vtkNew<vtkIdList> pb;

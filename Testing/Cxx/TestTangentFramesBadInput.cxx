@@ -42,7 +42,7 @@ struct Result
 Result Run(vtkPolyData* input)
 {
   vtkNew<vtkTangentFrames> frames;
-  frames->OutputBitangentsOn();
+  frames->OutputDerivativesOn();
   vtkSmartPointer<dmtest::MessageCatcher> catcher =
     vtkSmartPointer<dmtest::MessageCatcher>::Take(dmtest::MessageCatcher::New());
   catcher->Watch(frames);
@@ -75,7 +75,7 @@ bool Clean(vtkPolyData* out)
   {
     vtkDataArray* array = pd->GetArray(a);
     const std::string name = array && array->GetName() ? array->GetName() : "";
-    if (name != "Tangents" && name != "TangentsXYZ" && name != "dPdu" && name != "dPdv")
+    if (name != "MikkTSpaceTangents" && name != "Tangents" && name != "dPdu" && name != "dPdv")
     {
       continue;
     }
@@ -87,7 +87,7 @@ bool Clean(vtkPolyData* out)
       }
     }
   }
-  vtkDataArray* t = pd->GetArray("Tangents");
+  vtkDataArray* t = pd->GetArray("MikkTSpaceTangents");
   for (vtkIdType i = 0; t && i < t->GetNumberOfTuples(); ++i)
   {
     const double* v = t->GetTuple4(i);
@@ -131,8 +131,8 @@ int TestTangentFramesBadInput(int, char*[])
     mesh->GetPointData()->SetTCoords(uvw);
     const Result r = Run(mesh);
     check(r.WarningMentions("first two") && r.Errors.empty(), "3-component tcoords: a warning");
-    vtkDataArray* a = plain.Output->GetPointData()->GetArray("Tangents");
-    vtkDataArray* b = r.Output->GetPointData()->GetArray("Tangents");
+    vtkDataArray* a = plain.Output->GetPointData()->GetArray("MikkTSpaceTangents");
+    vtkDataArray* b = r.Output->GetPointData()->GetArray("MikkTSpaceTangents");
     bool same = a && b && a->GetNumberOfTuples() == b->GetNumberOfTuples();
     for (vtkIdType i = 0; same && i < a->GetNumberOfValues(); ++i)
     {
@@ -205,7 +205,7 @@ int TestTangentFramesBadInput(int, char*[])
   {
     auto mesh = Sphere();
     vtkNew<vtkFloatArray> stale;
-    stale->SetName("Tangents");
+    stale->SetName("MikkTSpaceTangents");
     stale->SetNumberOfComponents(4);
     stale->SetNumberOfTuples(mesh->GetNumberOfPoints());
     stale->Fill(7);
@@ -215,9 +215,9 @@ int TestTangentFramesBadInput(int, char*[])
     for (int a = 0; a < r.Output->GetPointData()->GetNumberOfArrays(); ++a)
     {
       const char* name = r.Output->GetPointData()->GetArrayName(a);
-      named += name && std::string(name) == "Tangents";
+      named += name && std::string(name) == "MikkTSpaceTangents";
     }
-    check(named == 1 && r.Output->GetPointData()->GetArray("Tangents") != stale.Get() &&
+    check(named == 1 && r.Output->GetPointData()->GetArray("MikkTSpaceTangents") != stale.Get() &&
         Clean(r.Output),
       "existing Tangents: replaced by fresh unit tangents");
     check(r.Errors.empty() && r.Warnings.empty(), "existing Tangents: no message needed");

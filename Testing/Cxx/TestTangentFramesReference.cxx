@@ -236,7 +236,7 @@ public:
     frames->SetSplitVertices(split);
     frames->Update();
     vtkPolyData* out = frames->GetOutput();
-    auto* tangents = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("Tangents"));
+    auto* tangents = vtkFloatArray::SafeDownCast(out->GetPointData()->GetArray("MikkTSpaceTangents"));
     const std::string what = this->Name + " (" + mode + ")";
     if (!this->Check(
           tangents && tangents->GetNumberOfComponents() == 4, what + ": 4-component Tangents") ||

@@ -51,7 +51,7 @@ bool AllFinite(vtkPolyData* mesh)
     }
   }
   vtkPointData* pd = mesh->GetPointData();
-  for (vtkDataArray* array : { pd->GetNormals(), pd->GetArray("Tangents"), pd->GetArray("dPdu"),
+  for (vtkDataArray* array : { pd->GetNormals(), pd->GetArray("MikkTSpaceTangents"), pd->GetArray("dPdu"),
          pd->GetArray("dPdv"), pd->GetArray("Height") })
   {
     for (vtkIdType v = 0; array && v < array->GetNumberOfValues(); ++v)
@@ -144,7 +144,7 @@ int TestWarpByHeightMapBadInput(int, char*[])
   {
     auto mesh = MakePlane();
     Run run(mesh, dmtest::MakeImage(1, 1, VTK_UNSIGNED_SHORT, [](int, int) { return 65535; }));
-    run.Warp->SetScaleFactor(0.25);
+    run.Warp->SetHeightScale(0.25);
     vtkPolyData* out = run.Update();
     bool constant = true;
     for (vtkIdType i = 0; i < out->GetNumberOfPoints(); ++i)

@@ -66,7 +66,7 @@ int TestWarpByHeightMapImage(int argc, char* argv[])
   vtkNew<vtkWarpByHeightMap> warp;
   warp->SetInputConnection(subdivide->GetOutputPort());
   warp->SetHeightMapData(map);
-  warp->SetScaleFactor(0.04);
+  warp->SetHeightScale(0.04);
   warp->SetInterpolationToCubic();
 
   vtkNew<vtkPolyDataMapper> mapper;

@@ -58,7 +58,7 @@ int TestWarpByHeightMapParity(int, char*[])
       catcher->Watch(warp);
       warp->SetInputData(input);
       warp->SetHeightSourceToPointScalars();
-      warp->SetScaleFactor(0.37);
+      warp->SetHeightScale(0.37);
       warp->SetRecomputeNormals(recompute);
       warp->Update();
       vtkPoints* points = warp->GetOutput()->GetPoints();
@@ -106,7 +106,7 @@ int TestWarpByHeightMapParity(int, char*[])
     catcher->Watch(warp);
     warp->SetInputData(input);
     warp->SetHeightSourceToPointScalars();
-    warp->SetScaleFactor(s);
+    warp->SetHeightScale(s);
     warp->Update();
     check(catcher->Errors.empty() && catcher->Warnings.empty(), "no messages");
     const glm::dvec3 exact = glm::normalize(glm::dvec3(-s * a, -s * b, 1.0));

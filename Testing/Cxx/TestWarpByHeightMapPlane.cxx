@@ -184,7 +184,7 @@ int TestWarpByHeightMapPlane(int, char*[])
     catcher->Watch(warp);
     warp->SetInputData(input);
     warp->SetHeightMapData(map);
-    warp->SetScaleFactor(s);
+    warp->SetHeightScale(s);
     warp->SetMidLevel(m);
     warp->SetInterpolation(mode);
     warp->OutputTangentFramesOn();
@@ -228,7 +228,7 @@ int TestWarpByHeightMapPlane(int, char*[])
     // The displaced frames: unit tangent normal to N', w = +1 (UV = xy is right-handed),
     // dPdu = (1, 0, s h_u) and dPdv = (0, 1, s h_v), whose cross product is along N'.
     vtkPointData* pd = out->GetPointData();
-    vtkDataArray* tangents = pd->GetArray("Tangents");
+    vtkDataArray* tangents = pd->GetArray("MikkTSpaceTangents");
     vtkDataArray* dPdu = pd->GetArray("dPdu");
     vtkDataArray* dPdv = pd->GetArray("dPdv");
     vtkDataArray* height = pd->GetArray("Height");
@@ -274,7 +274,7 @@ int TestWarpByHeightMapPlane(int, char*[])
     vtkNew<vtkWarpByHeightMap> warp2;
     warp2->SetInputData(withFrames);
     warp2->SetHeightMapData(map);
-    warp2->SetScaleFactor(s);
+    warp2->SetHeightScale(s);
     warp2->SetMidLevel(m);
     warp2->SetInterpolation(mode);
     warp2->Update();
@@ -287,7 +287,7 @@ int TestWarpByHeightMapPlane(int, char*[])
     }
     check(worst < 1e-6, "input dPdu/dPdv give the normals derived from the triangles");
     check(warp2->GetOutput()->GetPointData()->GetArray("dPdu") &&
-        !warp2->GetOutput()->GetPointData()->GetArray("Tangents"),
+        !warp2->GetOutput()->GetPointData()->GetArray("MikkTSpaceTangents"),
       "without OutputTangentFrames the input dPdu passes through and no Tangents appear");
 
     // Pass-through.

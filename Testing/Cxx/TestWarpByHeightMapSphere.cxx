@@ -60,7 +60,7 @@ int TestWarpByHeightMapSphere(int, char*[])
         catcher->Watch(warp);
         warp->SetInputData(input);
         warp->SetHeightMapData(map);
-        warp->SetScaleFactor(s);
+        warp->SetHeightScale(s);
         warp->SetMidLevel(m);
         warp->SetInterpolation(mode);
         warp->SetWrap(wrap);

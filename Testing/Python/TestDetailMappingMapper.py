@@ -33,7 +33,7 @@ def plane():
     source.Update()
     mesh = source.GetOutput()
     tangents = vtkFloatArray()
-    tangents.SetName("Tangents")
+    tangents.SetName("MikkTSpaceTangents")
     tangents.SetNumberOfComponents(4)
     for _ in range(mesh.GetNumberOfPoints()):
         tangents.InsertNextTuple4(1.0, 0.0, 0.0, 1.0)
@@ -68,7 +68,7 @@ class TestDetailMappingMapper(Testing.vtkTest):
         mapper.SetTechniqueToRelief()
         self.assertEqual(mapper.GetTechnique(), vtkDetailMappingMapper.RELIEF)
         self.assertEqual(vtkDetailMappingMapper.GetTechniqueAsString(mapper.GetTechnique()), "Relief")
-        self.assertEqual(mapper.GetTangentsArrayName(), "Tangents")
+        self.assertEqual(mapper.GetTangentsArrayName(), "MikkTSpaceTangents")
 
     def testRender(self):
         mapper = vtkDetailMappingMapper()
@@ -83,6 +83,7 @@ class TestDetailMappingMapper(Testing.vtkTest):
         mapper = vtkDetailMappingMapper()
         mapper.SetInputData(plane())
         mapper.SetHeightMap(height_map(8, 3))
+        mapper.SetHeightComponent(3)
         mapper.SetTechniqueToBump()
         self.assertEqual(len(self.render(mapper)), 1)
         self.assertEqual(mapper.GetRenderedTechnique(), vtkDetailMappingMapper.NONE)

@@ -76,7 +76,7 @@ class TestDetailmapTool(Testing.vtkTest):
 
     def testHeightToNormal(self):
         out = temp("normal.png")
-        code, _, err = run("height2normal", data("bricks-height.png"), out, "--scale", "0.02",
+        code, _, err = run("height2normal", data("bricks-height.png"), out, "--height-scale", "0.02",
                            "--kernel", "sobel", "--bits", "16")
         self.assertEqual(code, 0, err)
         # Not on a terminal: plain progress lines.
@@ -100,7 +100,7 @@ class TestDetailmapTool(Testing.vtkTest):
         framed = temp("framed.vtp")
         code, _, err = run("tangents", plane, framed)
         self.assertEqual(code, 0, err)
-        tangents = read_mesh(framed).GetPointData().GetArray("Tangents")
+        tangents = read_mesh(framed).GetPointData().GetArray("MikkTSpaceTangents")
         self.assertIsNotNone(tangents)
         self.assertEqual(tangents.GetNumberOfComponents(), 4)
         for t in range(tangents.GetNumberOfTuples()):
@@ -109,14 +109,14 @@ class TestDetailmapTool(Testing.vtkTest):
 
         displaced = temp("displaced.vtp")
         code, _, err = run("displace", plane, data("bricks-height.png"), displaced,
-                           "--scale", "0.1", "--midlevel", "0.5", "--subdivide", "2")
+                           "--height-scale", "0.1", "--mid-level", "0.5", "--subdivide", "2")
         self.assertEqual(code, 0, err)
         mesh = read_mesh(displaced)
         self.assertEqual(mesh.GetNumberOfPolys(), 4 * 4 * 2 * 16)
         warp = vtkWarpByHeightMap()
         warp.SetInputData(read_mesh(plane))
         warp.SetHeightMapData(read_image(data("bricks-height.png")))
-        warp.SetScaleFactor(0.1)
+        warp.SetHeightScale(0.1)
         warp.SetMidLevel(0.5)
         warp.Update()
         # The plane's own points are kept by the subdivision: they moved as the filter moves them.

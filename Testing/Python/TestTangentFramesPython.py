@@ -13,7 +13,7 @@ class TestTangentFramesPython(Testing.vtkTest):
         frames = vtkTangentFrames()
         frames.SetInputConnection(sphere.GetOutputPort())
         frames.SetTangentsArrayName("T4")
-        frames.OutputBitangentsOn()
+        frames.OutputDerivativesOn()
         frames.SetFlipHandedness(flip)
         frames.Update()
         return frames.GetOutput().GetPointData()

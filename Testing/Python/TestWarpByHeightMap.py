@@ -44,7 +44,7 @@ class TestWarpByHeightMap(Testing.vtkTest):
         warp = vtkWarpByHeightMap()
         warp.SetInputConnection(plane.GetOutputPort())
         warp.SetHeightMapData(make_map([52428] * 9, 3, 3))  # 52428 / 65535 = 0.8
-        warp.SetScaleFactor(0.5)
+        warp.SetHeightScale(0.5)
         warp.SetMidLevel(0.2)
         warp.OutputHeightOn()
         warp.SetInterpolationToCubic()
@@ -58,7 +58,7 @@ class TestWarpByHeightMap(Testing.vtkTest):
                                    places=6)
             self.assertAlmostEqual(out.GetPointData().GetNormals().GetComponent(i, 2), 1.0,
                                    places=6)
-        self.assertIn("ScaleFactor: 0.5", str(warp))
+        self.assertIn("HeightScale: 0.5", str(warp))
 
 
 if __name__ == "__main__":

@@ -1,17 +1,17 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""Regression test of the bake_pipeline example: the dense mesh, the simplified one and the
+"""Regression test of the BakePipeline example: the dense mesh, the simplified one and the
 simplified one with its baked normal map, side by side; the simplification reaches its
 target and the map is rendered as a normal map."""
 from vtkmodules.test import Testing
 
-import bake_pipeline
+import BakePipeline
 from detailmapping import vtkDetailMappingMapper
 
 
 class TestBakePipeline(Testing.vtkTest):
     def testPipeline(self):
-        window, mapper = bake_pipeline.make_scene(1000, width=400)
+        window, mapper = BakePipeline.make_scene(1000, width=400)
         window.Render()
         low = mapper.GetInput().GetNumberOfPolys()
         self.assertTrue(900 <= low <= 1100, low)

@@ -1,26 +1,26 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""Regression test of the technique_gallery example: the same scene and baseline as the
+"""Regression test of the TechniqueGallery example: the same scene and baseline as the
 C++ TechniqueGallery example, and every technique rendered as itself."""
 from vtkmodules.test import Testing
 
-import technique_gallery
+import TechniqueGallery
 
 
 class TestTechniqueGallery(Testing.vtkTest):
     def testGallery(self):
-        window = technique_gallery.make_gallery(Testing.VTK_DATA_ROOT, tile=100)
+        window = TechniqueGallery.make_gallery(Testing.VTK_DATA_ROOT, tile=100)
         self.assertIsNotNone(window)
         window.Render()
         renderers = window.GetRenderers()
         renderers.InitTraversal()
-        for technique in technique_gallery.TECHNIQUES:
+        for technique in TechniqueGallery.TECHNIQUES:
             mapper = renderers.GetNextItem().GetActors().GetLastActor().GetMapper()
             self.assertEqual(mapper.GetRenderedTechnique(), technique)
         Testing.compareImage(window, Testing.getAbsImagePath("TechniqueGallery.png"))
 
     def testMissingData(self):
-        self.assertIsNone(technique_gallery.make_gallery("/no/such/folder"))
+        self.assertIsNone(TechniqueGallery.make_gallery("/no/such/folder"))
 
 
 if __name__ == "__main__":

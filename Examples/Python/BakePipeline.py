@@ -1,6 +1,6 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""bake_pipeline: the lecture's "Creating Normal Maps", end to end.
+"""BakePipeline: the lecture's "Creating Normal Maps", end to end.
 
 A dense, displaced sphere (vtkWarpByHeightMap on a subdivided sphere, about 590,000
 triangles) is simplified to about 1,000 triangles with its UV seams kept
@@ -8,9 +8,9 @@ triangles) is simplified to about 1,000 triangles with its UV seams kept
 baked into a normal map (vtkNormalMapBaker). Three views side by side: the dense mesh, the
 simplified mesh, and the simplified mesh with the baked map (vtkDetailMappingMapper).
 
-    /usr/bin/python3 bake_pipeline.py                      interactive window
-    /usr/bin/python3 bake_pipeline.py --output F.png       render offscreen to a file
-    /usr/bin/python3 bake_pipeline.py --maps PREFIX        also write PREFIX-normal.png,
+    /usr/bin/python3 BakePipeline.py                      interactive window
+    /usr/bin/python3 BakePipeline.py --output F.png       render offscreen to a file
+    /usr/bin/python3 BakePipeline.py --maps PREFIX        also write PREFIX-normal.png,
                                                            PREFIX-height.exr
 
 Needs the detailmapping package on PYTHONPATH (see README.md).
@@ -34,7 +34,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 from detailmapping import (vtkDetailMappingMapper, vtkNormalMapBaker, vtkOIIOImageWriter,
                            vtkSeamPreservingDecimation, vtkTangentFrames, vtkWarpByHeightMap)
 
-from example_output import finish
+from ExampleOutput import finish
 
 
 def ridges(width=1024, height=512):
@@ -66,7 +66,7 @@ def build(target_triangles=1000, resolution=1024):
     dense = vtkWarpByHeightMap()
     dense.SetInputConnection(subdivide.GetOutputPort())
     dense.SetHeightMapData(ridges())
-    dense.SetScaleFactor(0.04)
+    dense.SetHeightScale(0.04)
     dense.SetMidLevel(0.5)
     dense.SetInterpolationToCubic()
     dense.Update()
@@ -76,7 +76,7 @@ def build(target_triangles=1000, resolution=1024):
     simplify.SetTargetNumberOfTriangles(target_triangles)
     frames = vtkTangentFrames()
     frames.SetInputConnection(simplify.GetOutputPort())
-    frames.OutputBitangentsOn()
+    frames.OutputDerivativesOn()
     frames.Update()
 
     baker = vtkNormalMapBaker()

@@ -1,9 +1,9 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""textured_plane: read a texture with vtkOIIOImageReader and show it on a plane.
+"""TexturedPlane: read a texture with vtkOIIOImageReader and show it on a plane.
 
-    /usr/bin/python3 textured_plane.py TEXTURE                 interactive window
-    /usr/bin/python3 textured_plane.py TEXTURE --output F.png  render offscreen to a file
+    /usr/bin/python3 TexturedPlane.py TEXTURE                 interactive window
+    /usr/bin/python3 TexturedPlane.py TEXTURE --output F.png  render offscreen to a file
 
 Needs the detailmapping package on PYTHONPATH (see README.md).
 """
@@ -15,7 +15,7 @@ from vtkmodules.vtkRenderingCore import (vtkActor, vtkPolyDataMapper, vtkRenderW
                                          vtkRenderer, vtkTexture)
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 
-from example_output import finish
+from ExampleOutput import finish
 from detailmapping import vtkOIIOImageReader
 
 

@@ -1,11 +1,11 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""technique_gallery: every technique of vtkDetailMappingMapper side by side, a labelled
+"""TechniqueGallery: every technique of vtkDetailMappingMapper side by side, a labelled
 viewport each, on the brick maps: a flat plane of two triangles, lit by a grazing
 directional light and the headlight, the brick colour texture on top.
 
-    /usr/bin/python3 technique_gallery.py DATA                 interactive window
-    /usr/bin/python3 technique_gallery.py DATA --output F.png  render offscreen to a file
+    /usr/bin/python3 TechniqueGallery.py DATA                 interactive window
+    /usr/bin/python3 TechniqueGallery.py DATA --output F.png  render offscreen to a file
 
 DATA is the folder with bricks-height.png and bricks-albedo.png (Testing/Data). The same
 scene as Examples/Cxx/TechniqueGallery.cxx. Needs the detailmapping package on PYTHONPATH.
@@ -24,7 +24,7 @@ import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL render window)
 from detailmapping import (vtkDetailMappingMapper, vtkHeightMapToNormalMap,
                            vtkOIIOImageReader, vtkTangentFrames)
 
-from example_output import finish
+from ExampleOutput import finish
 
 HEIGHT_SCALE = 0.05  # world height of h = 1 on the unit plane
 MID_LEVEL = 1.0      # the brick faces stay in the plane; mortar sinks
@@ -90,7 +90,7 @@ def make_gallery(data, tile=256, offscreen=False):
     plane.SetPoint2(-0.5, 0.5, 0.0)
     frames = vtkTangentFrames()
     frames.SetInputConnection(plane.GetOutputPort())
-    frames.OutputBitangentsOn()
+    frames.OutputDerivativesOn()
     frames.Update()
 
     window = vtkRenderWindow()
