@@ -1,6 +1,6 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18) # find_program(... REQUIRED) needs 3.18
 # C is enabled because Debian's VTK exports VTK::mpi, whose link interface names MPI::MPI_C.
 project(DetailMapping VERSION 0.1.0 LANGUAGES C CXX)
 

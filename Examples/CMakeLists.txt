@@ -4,7 +4,7 @@
 #   cmake -S Examples -B build-examples -DDetailMapping_DIR=<prefix>/lib/cmake/DetailMapping
 # Each example is also a regression image test when the project's Testing/ folder is
 # given with -DDETAILMAPPING_TESTING_DIR=<source>/Testing.
-cmake_minimum_required(VERSION 3.16)
+cmake_minimum_required(VERSION 3.18) # find_program(... REQUIRED) needs 3.18
 # C is enabled because Debian's VTK exports VTK::mpi, whose link interface names MPI::MPI_C.
 project(DetailMappingExamples LANGUAGES C CXX)
 set(CMAKE_CXX_STANDARD 17)

@@ -41,6 +41,29 @@ bool TriangleDerivatives(const V& p0, const V& p1, const V& p2, const glm::tvec2
 }
 
 /**
+ * The largest |n.x| of a unit vector n that AnyPerpendicular() still crosses with the x axis;
+ * above it n is within about 26 degrees of that axis, where the cross product loses
+ * precision, so it crosses with the y axis instead. The GLSL frame code uses the same value.
+ */
+constexpr double AnyPerpendicularAxisLimit = 0.9;
+
+/**
+ * Some unit vector perpendicular to the unit vector n: the normalized cross product of n with
+ * the x axis, or with the y axis where n is close to x (see AnyPerpendicularAxisLimit).
+ * (1, 0, 0) when n is zero or not finite. The one rule for "any tangent" where a frame has
+ * no direction of its own (degenerate UVs, a tangent parallel to the normal).
+ */
+template <typename T>
+glm::tvec3<T> AnyPerpendicular(const glm::tvec3<T>& n)
+{
+  const glm::tvec3<T> c = glm::cross(n,
+    std::abs(n.x) < T(AnyPerpendicularAxisLimit) ? glm::tvec3<T>(1, 0, 0)
+                                                 : glm::tvec3<T>(0, 1, 0));
+  const T cl = glm::length(c);
+  return cl > T(0) && std::isfinite(cl) ? c / cl : glm::tvec3<T>(1, 0, 0);
+}
+
+/**
  * The bitangent of a MikkTSpace frame: w * cross(N, T).
  */
 template <typename T>
