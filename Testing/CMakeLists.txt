@@ -11,6 +11,10 @@ file(MAKE_DIRECTORY "${DETAILMAPPING_TEMP_DIR}")
 find_program(DETAILMAPPING_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 find_program(DETAILMAPPING_PYTHON_EXECUTABLE NAMES python3)
 set(DETAILMAPPING_PYTHONPATH "${CMAKE_BINARY_DIR}/${detailmapping_python_destination}")
+# VTK's own Python modules, for a VTK that Python does not find by itself (the VTK 9.7 lane).
+if (VTK_PYTHONPATH AND VTK_PREFIX_PATH)
+  string(APPEND DETAILMAPPING_PYTHONPATH ":${VTK_PREFIX_PATH}/${VTK_PYTHONPATH}")
+endif ()
 
 add_subdirectory(Cxx)
 if (DETAILMAPPING_WRAP_PYTHON)

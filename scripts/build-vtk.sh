@@ -45,6 +45,10 @@ done
 source_hash="$(sha256sum "$source_tar" | cut -c1-16)"
 options_hash="$(printf '%s\n' "${vtk_args[@]}" | sha256sum | cut -c1-16)"
 key="vtk source $source_hash; $(c++ --version | head -1); options $options_hash"
+# One build at a time: a second run waits for the first, then finds its result.
+mkdir -p "$(dirname "$prefix")"
+exec 9>"$prefix.lock"
+flock 9
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$key" ]; then
   exit 0
 fi

@@ -3,7 +3,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The main job: sets up what is missing, builds, and renders the gallery of what
 # DetailMapping can render, on the built-in procedural data (Testing/Data), to PNG files
-# in gallery/ (or $DETAILMAPPING_GALLERY_DIR). Headless: it provides its own Xvfb.
+# in gallery/ (or $DETAILMAPPING_GALLERY_DIR). Headless: it provides its own Xvfb
+# (scripts/with-xvfb.sh).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
@@ -39,7 +40,7 @@ for entry in "${pictures[@]}"; do
   name="${entry%%|*}"
   command="${entry#*|}"
   # shellcheck disable=SC2086 # the command line is split on purpose
-  xvfb-run -a -s "-screen 0 1280x1024x24" $command "$out/$name"
+  "$root/scripts/with-xvfb.sh" $command "$out/$name"
   echo "gallery: $out/$name"
 done
 echo "The gallery is in $out"

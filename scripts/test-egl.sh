@@ -1,35 +1,46 @@
 #!/usr/bin/env bash
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-# The EGL lane: DetailMapping built against the EGL VTK that scripts/build-egl-vtk.sh makes,
-# and its C++ tests and C++ examples run with no X server at all (DISPLAY unset). It proves
-# the window system first (the render window must be a vtkEGLRenderWindow; the OpenGL vendor,
-# version and renderer strings are printed), and writes the technique gallery, rendered
-# through EGL by the TechniqueGallery example, to $build/technique-gallery-egl.png. Python
-# wrapping is off: that VTK has none. Extra arguments go to ctest.
-# Another headless VTK instead (the user's own EGL or OSMesa build): set
-# DETAILMAPPING_EGL_VTK_DIR to its lib/cmake/vtk-9.x folder, and DETAILMAPPING_RENDER_WINDOW
-# to the class it must render through (vtkOSOpenGLRenderWindow for OSMesa).
+# The current-VTK lane: DetailMapping built against VTK 9.7 (scripts/build-vtk.sh builds it
+# once into a cache outside the clone), installed, Examples/ built against the install, and
+# every C++ and Python test and example run headless through EGL, with DISPLAY unset and no
+# X server at all. It proves the window system first (TestRenderWindowSystem: the render
+# window must be a vtkEGLRenderWindow; the OpenGL vendor, version and renderer strings are
+# printed), and writes the technique gallery, rendered through EGL by the TechniqueGallery
+# example, to $build/technique-gallery-egl.png.
+#   scripts/test-egl.sh [--no-setup] [ctest arguments...]
+# Another VTK instead (the user's own EGL or OSMesa build): set DETAILMAPPING_EGL_VTK_DIR to
+# its lib/cmake/vtk-9.x folder, DETAILMAPPING_RENDER_WINDOW to the class it must render
+# through (vtkOSOpenGLRenderWindow for OSMesa), and DETAILMAPPING_WRAP_PYTHON=OFF if it has
+# no Python wrapping.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-prefix="${DETAILMAPPING_EGL_PREFIX:-$HOME/.cache/detailmapping/egl}"
+vtk_prefix="${DETAILMAPPING_VTK_PREFIX:-$HOME/.cache/detailmapping/vtk-9.7}"
 build="${DETAILMAPPING_EGL_BUILD_DIR:-$root/build-egl}"
-vtk_dir="${DETAILMAPPING_EGL_VTK_DIR:-$prefix/vtk/lib/cmake/vtk-9.1}"
+vtk_dir="${DETAILMAPPING_EGL_VTK_DIR:-$vtk_prefix/lib/cmake/vtk-9.7}"
 window="${DETAILMAPPING_RENDER_WINDOW:-vtkEGLRenderWindow}"
+python="${DETAILMAPPING_WRAP_PYTHON:-ON}"
 
-"$root/scripts/setup.sh"
-[ -n "${DETAILMAPPING_EGL_VTK_DIR:-}" ] || "$root/scripts/build-egl-vtk.sh"
-args=(-S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release -DDETAILMAPPING_WRAP_PYTHON=OFF
-  "-DVTK_DIR=$vtk_dir" "-DDETAILMAPPING_EXPECTED_RENDER_WINDOW=$window")
-command -v ccache >/dev/null 2>&1 &&
+if [ "${1:-}" = "--no-setup" ]; then
+  shift
+else
+  "$root/scripts/setup.sh"
+fi
+[ -n "${DETAILMAPPING_EGL_VTK_DIR:-}" ] || "$root/scripts/build-vtk.sh"
+args=(-S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "-DVTK_DIR=$vtk_dir"
+  "-DDETAILMAPPING_WRAP_PYTHON=$python" "-DDETAILMAPPING_EXPECTED_RENDER_WINDOW=$window")
+if command -v ccache >/dev/null 2>&1; then
+  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
   args+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+fi
 cmake "${args[@]}" >/dev/null
 cmake --build "$build"
-"$root/scripts/build-examples.sh" "$build"
+"$root/scripts/build-examples.sh" "$build" "-DVTK_DIR=$vtk_dir"
 
-export LD_LIBRARY_PATH="$prefix/vtk/lib:$prefix/glew/lib:$prefix/glew/lib64${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
+vtk_lib="$(cd "$vtk_dir/../.." && pwd)"
+export LD_LIBRARY_PATH="$vtk_lib${LD_LIBRARY_PATH:+:$LD_LIBRARY_PATH}"
 unset DISPLAY
-echo "EGL lane: the window system"
+echo "EGL lane ($vtk_dir): the window system"
 "$build/bin/DetailMappingCxxTests" TestRenderWindowSystem -WINDOW "$window"
 status=0
 ctest --test-dir "$build" --output-on-failure -j2 "$@" || status=1
