@@ -23,7 +23,7 @@ set(cxx_examples TexturedPlane TechniqueGallery DetailViewer)
 foreach (example IN LISTS cxx_examples)
   add_executable(${example} Cxx/${example}.cxx)
   target_link_libraries(${example} PRIVATE
-    DetailMapping::Core DetailMapping::Filters DetailMapping::Rendering
+    DetailMapping::Core DetailMapping::Filters DetailMapping::IO DetailMapping::Rendering
     VTK::FiltersSources VTK::InteractionStyle VTK::RenderingCore VTK::RenderingFreeType
     VTK::RenderingOpenGL2 VTK::TestingRendering)
   vtk_module_autoinit(TARGETS ${example}

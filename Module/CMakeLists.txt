@@ -1,11 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
-  vtkHeightFieldSampler
-  vtkOIIOImageReader
-  vtkOIIOImageWriter)
+  vtkHeightFieldSampler)
 
-vtk_module_find_package(PACKAGE OpenImageIO)
 vtk_module_find_package(PACKAGE glm)
 
 # Helpers used from C++, not wrapped: header-only GLM math, and the large-block allocator
@@ -21,5 +18,4 @@ vtk_module_add_module(DetailMapping::Core
   SOURCES DetailMappingLargeArray.cxx
   NOWRAP_HEADERS ${nowrap_headers})
 vtk_module_link(DetailMapping::Core
-  PRIVATE OpenImageIO::OpenImageIO
-  PUBLIC  glm::glm)
+  PUBLIC glm::glm)

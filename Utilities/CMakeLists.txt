@@ -3,7 +3,7 @@
 # detailmap: the command-line map-making tool (height2normal, bake, tangents, displace).
 add_executable(detailmap detailmap.cxx)
 target_link_libraries(detailmap PRIVATE
-  DetailMapping::Core DetailMapping::Filters
+  DetailMapping::Core DetailMapping::Filters DetailMapping::IO
   VTK::CommonCore VTK::CommonSystem VTK::FiltersCore VTK::FiltersModeling VTK::ImagingCore
   VTK::IOGeometry VTK::IOLegacy VTK::IOPLY VTK::IOXML)
 install(TARGETS detailmap RUNTIME DESTINATION "${CMAKE_INSTALL_BINDIR}")

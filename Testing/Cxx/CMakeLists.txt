@@ -47,6 +47,7 @@ target_link_libraries(DetailMappingCxxTests PRIVATE
   VTK::FiltersSources VTK::FiltersTexture
   VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)
+target_link_libraries(DetailMappingCxxTests PRIVATE DetailMapping::IO)
 vtk_module_autoinit(TARGETS DetailMappingCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 foreach (test IN LISTS detailmapping_unit_tests)

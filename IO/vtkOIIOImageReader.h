@@ -25,12 +25,12 @@
 #ifndef vtkOIIOImageReader_h
 #define vtkOIIOImageReader_h
 
-#include "DetailMappingCoreModule.h" // For export macro
+#include "DetailMappingIOModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
 
 #include <string> // For std::string
 
-class DETAILMAPPINGCORE_EXPORT vtkOIIOImageReader : public vtkImageAlgorithm
+class DETAILMAPPINGIO_EXPORT vtkOIIOImageReader : public vtkImageAlgorithm
 {
 public:
   static vtkOIIOImageReader* New();

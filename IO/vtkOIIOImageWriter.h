@@ -29,12 +29,12 @@
 #ifndef vtkOIIOImageWriter_h
 #define vtkOIIOImageWriter_h
 
-#include "DetailMappingCoreModule.h" // For export macro
+#include "DetailMappingIOModule.h" // For export macro
 #include "vtkWriter.h"
 
 class vtkImageData;
 
-class DETAILMAPPINGCORE_EXPORT vtkOIIOImageWriter : public vtkWriter
+class DETAILMAPPINGIO_EXPORT vtkOIIOImageWriter : public vtkWriter
 {
 public:
   static vtkOIIOImageWriter* New();
