@@ -5,8 +5,11 @@
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
+#include "vtkImageReader2Collection.h"
+#include "vtkImageReader2Factory.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkSMPTools.h"
@@ -14,7 +17,11 @@
 
 #include <OpenImageIO/imageio.h>
 
+#include <algorithm>
 #include <cmath>
+#include <mutex>
+#include <set>
+#include <string>
 
 vtkStandardNewMacro(vtkOIIOImageReader);
 
@@ -69,27 +76,74 @@ std::unique_ptr<OIIO::ImageInput> OpenAsStored(const char* fileName)
 }
 
 //------------------------------------------------------------------------------
-vtkOIIOImageReader::vtkOIIOImageReader()
-{
-  this->SetNumberOfInputPorts(0);
-}
+vtkOIIOImageReader::vtkOIIOImageReader() = default;
 
 //------------------------------------------------------------------------------
-vtkOIIOImageReader::~vtkOIIOImageReader()
-{
-  this->SetFileName(nullptr);
-}
+vtkOIIOImageReader::~vtkOIIOImageReader() = default;
 
 //------------------------------------------------------------------------------
-bool vtkOIIOImageReader::CanReadFile(const char* fileName)
+int vtkOIIOImageReader::CanReadFile(const char* fileName)
 {
   if (!fileName || !*fileName)
   {
-    return false;
+    return 0;
   }
   auto input = OpenAsStored(fileName);
   OIIO::geterror(); // discard the message of a failed open
-  return input != nullptr;
+  return input ? 3 : 0;
+}
+
+//------------------------------------------------------------------------------
+const char* vtkOIIOImageReader::GetFileExtensions()
+{
+  // OpenImageIO lists "format:ext,ext,...;format:ext,...", one entry a format it reads or
+  // writes; the list does not change while the program runs.
+  static const std::string extensions = []()
+  {
+    std::string result;
+    std::set<std::string> seen;
+    const std::string list = OIIO::get_string_attribute("extension_list");
+    for (const auto& format : OIIO::Strutil::splits(list, ";"))
+    {
+      const size_t colon = format.find(':');
+      const std::string exts = colon == std::string::npos ? format : format.substr(colon + 1);
+      for (const auto& ext : OIIO::Strutil::splits(exts, ","))
+      {
+        if (!ext.empty() && seen.insert(ext).second)
+        {
+          result += (result.empty() ? "." : " .") + ext;
+        }
+      }
+    }
+    return result;
+  }();
+  return extensions.c_str();
+}
+
+//------------------------------------------------------------------------------
+const char* vtkOIIOImageReader::GetDescriptiveName()
+{
+  return "OpenImageIO";
+}
+
+//------------------------------------------------------------------------------
+void vtkOIIOImageReader::RegisterWithFactory()
+{
+  static std::mutex mutex;
+  const std::lock_guard<std::mutex> lock(mutex);
+  vtkNew<vtkImageReader2Collection> readers;
+  vtkImageReader2Factory::GetRegisteredReaders(readers);
+  vtkCollectionSimpleIterator it;
+  readers->InitTraversal(it);
+  while (vtkImageReader2* reader = readers->GetNextImageReader2(it))
+  {
+    if (reader->IsA("vtkOIIOImageReader"))
+    {
+      return;
+    }
+  }
+  vtkNew<vtkOIIOImageReader> reader;
+  vtkImageReader2Factory::RegisterReader(reader);
 }
 
 //------------------------------------------------------------------------------
@@ -172,6 +226,12 @@ int vtkOIIOImageReader::RequestInformation(
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, scalarType, spec.nchannels);
+  // vtkImageReader2's description of the output (set directly: this is no modification).
+  std::copy(extent, extent + 6, this->DataExtent);
+  std::copy(spacing, spacing + 3, this->DataSpacing);
+  std::copy(origin, origin + 3, this->DataOrigin);
+  this->DataScalarType = scalarType;
+  this->NumberOfScalarComponents = spec.nchannels;
   this->InformationValid = true;
   return 1;
 }
@@ -262,7 +322,6 @@ int vtkOIIOImageReader::RequestData(
 void vtkOIIOImageReader::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "FileName: " << (this->FileName ? this->FileName : "(none)") << "\n";
   os << indent << "SubImage: " << this->SubImage << "\n";
   os << indent << "MipLevel: " << this->MipLevel << "\n";
   os << indent << "ConvertSRGBToLinear: " << this->ConvertSRGBToLinear << "\n";

@@ -21,29 +21,28 @@
  *
  * On a file that cannot be read the reader reports OpenImageIO's message and the file
  * name through vtkErrorMacro, sets ErrorCode, and produces an empty image.
+ *
+ * It is a vtkImageReader2: the file is vtkImageReader2's FileName (FileNames, FilePrefix,
+ * FilePattern and MemoryBuffer are not used), and after UpdateInformation() the
+ * DataExtent, DataScalarType and NumberOfScalarComponents describe the output.
+ * RegisterWithFactory() makes vtkImageReader2Factory return one for every file that
+ * OpenImageIO reads and no reader registered before it claims (VTK's own readers come
+ * first, so a PNG still gets vtkPNGReader; an OpenEXR file gets this reader).
  */
 #ifndef vtkOIIOImageReader_h
 #define vtkOIIOImageReader_h
 
 #include "DetailMappingIOModule.h" // For export macro
-#include "vtkImageAlgorithm.h"
+#include "vtkImageReader2.h"
 
 #include <string> // For std::string
 
-class DETAILMAPPINGIO_EXPORT vtkOIIOImageReader : public vtkImageAlgorithm
+class DETAILMAPPINGIO_EXPORT vtkOIIOImageReader : public vtkImageReader2
 {
 public:
   static vtkOIIOImageReader* New();
-  vtkTypeMacro(vtkOIIOImageReader, vtkImageAlgorithm);
+  vtkTypeMacro(vtkOIIOImageReader, vtkImageReader2);
   void PrintSelf(ostream& os, vtkIndent indent) override;
-
-  ///@{
-  /**
-   * The file to read.
-   */
-  vtkSetStringMacro(FileName);
-  vtkGetStringMacro(FileName);
-  ///@}
 
   ///@{
   /**
@@ -66,9 +65,29 @@ public:
   ///@}
 
   /**
-   * Whether OpenImageIO can open the file for reading.
+   * 3 when OpenImageIO can open the file for reading, 0 otherwise (a missing file, a
+   * directory, a format OpenImageIO does not know).
    */
-  static bool CanReadFile(const char* fileName);
+  int CanReadFile(VTK_FILEPATH const char* fileName) override;
+
+  /**
+   * The extensions of every format OpenImageIO reads, with their dots, separated by spaces
+   * (".tif .tiff .jpg ... .exr ... .png ...").
+   */
+  const char* GetFileExtensions() override;
+
+  /**
+   * "OpenImageIO".
+   */
+  const char* GetDescriptiveName() override;
+
+  /**
+   * Registers a vtkOIIOImageReader with vtkImageReader2Factory, so that its
+   * CreateImageReader2() and CreateImageReader2FromExtension() return one for the files
+   * OpenImageIO reads. Calling it again does nothing. VTK 9.1's factory has no way to
+   * remove a reader, so there is no counterpart.
+   */
+  static void RegisterWithFactory();
 
   ///@{
   /**
@@ -94,7 +113,6 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
-  char* FileName = nullptr;
   int SubImage = 0;
   int MipLevel = 0;
   bool ConvertSRGBToLinear = false;

@@ -93,8 +93,7 @@ int TestOIIOImageBadInput(int argc, char* argv[])
     check(catcher->ErrorMentions({ path }), "the error names " + path);
     check(reader->GetErrorCode() != 0, "ErrorCode is set for " + path);
     check(reader->GetOutput()->GetNumberOfPoints() == 0, "empty output for " + path);
-    check(
-      !vtkOIIOImageReader::CanReadFile(path.c_str()) || path.find("truncated") != std::string::npos,
+    check(!reader->CanReadFile(path.c_str()) || path.find("truncated") != std::string::npos,
       "CanReadFile refuses " + path);
   }
   {
