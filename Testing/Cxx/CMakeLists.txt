@@ -7,6 +7,7 @@ set(detailmapping_unit_tests
   TestOIIOImageRoundTrip
   TestOIIOImageOrientation
   TestOIIOImageBadInput
+  TestOIIOImageReaderFactory
   TestBakeRoundTrip
   TestHeightFieldSampler
   TestLargeArray

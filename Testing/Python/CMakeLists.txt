@@ -7,6 +7,7 @@
 set(detailmapping_python_unit_tests
   TestDetailmapTool
   TestPythonImport
+  TestOIIOImageReaderFactory
   TestDetailMappingMapper
   TestTangentFramesPython
   TestWarpByHeightMap)
