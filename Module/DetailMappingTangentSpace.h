@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Tangent-space math shared by Filters and Rendering's CPU side (GLM, header only).
 //
-// The conventions of the whole project: a tangent frame is MikkTSpace's, a 4-component
-// tangent (xyz unit, w = +-1) with bitangent = w * cross(N, T); the unnormalized surface
-// derivatives dP/du and dP/dv are what displacement and bump mapping differentiate with.
+// The conventions of the whole project: a tangent frame is MikkTSpace's (Mikkelsen 2008,
+// "Simulation of Wrinkled Surfaces Revisited"), a 4-component tangent (xyz unit, w = +-1)
+// with bitangent = w * cross(N, T); the unnormalized surface derivatives dP/du and dP/dv are
+// what displacement and bump mapping (Blinn 1978, "Simulation of Wrinkled Surfaces")
+// differentiate with.
 #ifndef DetailMappingTangentSpace_h
 #define DetailMappingTangentSpace_h
 
@@ -57,11 +59,17 @@ template <typename T>
 glm::tvec3<T> AnyPerpendicular(const glm::tvec3<T>& n)
 {
   const glm::tvec3<T> c = glm::cross(n,
-    std::abs(n.x) < T(AnyPerpendicularAxisLimit) ? glm::tvec3<T>(1, 0, 0)
-                                                 : glm::tvec3<T>(0, 1, 0));
+    std::abs(n.x) < T(AnyPerpendicularAxisLimit) ? glm::tvec3<T>(1, 0, 0) : glm::tvec3<T>(0, 1, 0));
   const T cl = glm::length(c);
   return cl > T(0) && std::isfinite(cl) ? c / cl : glm::tvec3<T>(1, 0, 0);
 }
+
+/**
+ * The squared length below which the part of a tangent orthogonal to the normal counts as
+ * zero in OrthonormalFrame(): (1e-15)^2, a few ulps of a unit double vector, so that only a
+ * tangent parallel to the normal (up to rounding) falls back to AnyPerpendicular().
+ */
+constexpr double OrthonormalFrameMinTangentLength2 = 1e-30;
 
 /**
  * The bitangent of a MikkTSpace frame: w * cross(N, T).
@@ -95,21 +103,19 @@ struct Frame
 /**
  * The frame vtkDetailMappingMapper decodes tangent-space normals with, from an
  * interpolated normal and an interpolated MikkTSpace tangent (xyz, w): N normalized, T the
- * tangent made orthogonal to N and normalized, B = sign(w) cross(N, T). A bake that
- * encodes with this frame decodes exactly in the renderer.
+ * tangent made orthogonal to N and normalized (AnyPerpendicular(N) where the tangent is
+ * parallel to N), B = sign(w) cross(N, T). A bake that encodes with this frame decodes
+ * exactly in the renderer.
  */
 template <typename T>
 Frame<T> OrthonormalFrame(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
 {
   Frame<T> f;
   f.Normal = glm::normalize(normal);
-  glm::tvec3<T> t = glm::tvec3<T>(tangent) - f.Normal * glm::dot(f.Normal, glm::tvec3<T>(tangent));
-  if (!(glm::dot(t, t) > T(1e-30)))
-  {
-    t = glm::cross(
-      f.Normal, std::abs(f.Normal.x) < T(0.9) ? glm::tvec3<T>(1, 0, 0) : glm::tvec3<T>(0, 1, 0));
-  }
-  f.Tangent = glm::normalize(t);
+  const glm::tvec3<T> t =
+    glm::tvec3<T>(tangent) - f.Normal * glm::dot(f.Normal, glm::tvec3<T>(tangent));
+  f.Tangent = glm::dot(t, t) > T(OrthonormalFrameMinTangentLength2) ? glm::normalize(t)
+                                                                    : AnyPerpendicular(f.Normal);
   f.Bitangent = (tangent.w < T(0) ? T(-1) : T(1)) * glm::cross(f.Normal, f.Tangent);
   return f;
 }
