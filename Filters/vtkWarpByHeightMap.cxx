@@ -5,6 +5,7 @@
 #include "DetailMappingHeightField.h"
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
+#include "DetailMappingTupleReader.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -37,69 +38,17 @@ vtkStandardNewMacro(vtkWarpByHeightMap);
 
 namespace
 {
-// Reads the tuples of a float or double array without virtual calls; any other array is
-// converted to double once. Get<float>() and the like may be used on a float array only,
-// and read it without testing the type.
-class TupleReader
-{
-public:
-  TupleReader() = default;
-  explicit TupleReader(vtkDataArray* array)
-  {
-    if (!array)
-    {
-      return;
-    }
-    if (auto* floats = vtkFloatArray::SafeDownCast(array))
-    {
-      this->Floats = floats->GetPointer(0);
-    }
-    else if (auto* doubles = vtkDoubleArray::SafeDownCast(array))
-    {
-      this->Doubles = doubles->GetPointer(0);
-    }
-    else
-    {
-      this->Converted = vtkSmartPointer<vtkDoubleArray>::New();
-      this->Converted->DeepCopy(array);
-      this->Doubles = this->Converted->GetPointer(0);
-    }
-    this->Components = array->GetNumberOfComponents();
-  }
+using detailmapping::TupleReader;
 
-  explicit operator bool() const { return this->Floats || this->Doubles; }
+// The displaced tangents count as parallel (or zero) where |P' x Q'|^2 <= this times
+// |P'|^2 |Q'|^2, a sine of 1e-12: below it P' x Q' is mostly rounding error.
+constexpr double ParallelTangentsSine2 = 1e-24;
 
-  // True for an empty reader or one of a float array.
-  bool EmptyOrFloat() const { return !this->Doubles; }
-
-  template <typename ValueT = void>
-  double Get(vtkIdType tuple, int component) const
-  {
-    const vtkIdType k = tuple * this->Components + component;
-    if constexpr (std::is_same<ValueT, float>::value)
-    {
-      return this->Floats[k];
-    }
-    return this->Floats ? this->Floats[k] : this->Doubles[k];
-  }
-  template <typename ValueT = void>
-  glm::dvec2 Vec2(vtkIdType tuple) const
-  {
-    return { this->Get<ValueT>(tuple, 0), this->Get<ValueT>(tuple, 1) };
-  }
-  template <typename ValueT = void>
-  glm::dvec3 Vec3(vtkIdType tuple) const
-  {
-    return { this->Get<ValueT>(tuple, 0), this->Get<ValueT>(tuple, 1),
-      this->Get<ValueT>(tuple, 2) };
-  }
-
-private:
-  const float* Floats = nullptr;
-  const double* Doubles = nullptr;
-  int Components = 0;
-  vtkSmartPointer<vtkDoubleArray> Converted;
-};
+// Progress is reported and abort checked this many times over the points, ...
+constexpr vtkIdType ProgressSteps = 10;
+// ... in blocks of at least this many points, so that small inputs run as one block and a
+// block keeps both threads busy for longer than it takes to start them.
+constexpr vtkIdType MinimumBlockSize = 65536;
 
 // The point array if it has at least `components` components and a tuple for every point.
 vtkDataArray* ValidPointArray(vtkDataArray* array, int components, vtkIdType numberOfPoints)
@@ -213,15 +162,6 @@ bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
   return true;
 }
 
-// Some unit vector perpendicular to the unit vector n ((1, 0, 0) when n is zero).
-glm::dvec3 AnyPerpendicular(const glm::dvec3& n)
-{
-  const glm::dvec3 c =
-    glm::cross(n, std::abs(n.x) < 0.9 ? glm::dvec3(1, 0, 0) : glm::dvec3(0, 1, 0));
-  const double cl = glm::length(c);
-  return cl > 0.0 && std::isfinite(cl) ? c / cl : glm::dvec3(1, 0, 0);
-}
-
 // Everything the per-point work reads and writes.
 struct WarpWork
 {
@@ -256,7 +196,8 @@ struct WarpWork
   //   |N|^4 (a x b) = P' x Q' + |N| s (h_v P' x N - h_u Q' x N),
   // which needs one square root before the final normalization and no division. Where
   // the tangents are (nearly) parallel or zero in the tangent plane,
-  // |P' x Q'| <= 1e-12 |P'| |Q'|, the normal is n; where N is zero or not finite, it is N.
+  // |P' x Q'| <= 1e-12 |P'| |Q'| (see ParallelTangentsSine2), the normal is n; where N is
+  // zero or not finite, it is N.
   struct FrameBatch
   {
     static constexpr int Size = detailmapping::HeightField::BatchSize;
@@ -375,7 +316,7 @@ struct WarpWork
       const double qq = qx * qx + qy * qy + qz * qz;
       const double aa = ax * ax + ay * ay + az * az;
       const bool valid = (nn > 0.0) & (nn <= huge);
-      const bool tilted = valid & (aa > 1e-24 * pp * qq) & (cc <= huge);
+      const bool tilted = valid & (aa > ParallelTangentsSine2 * pp * qq) & (cc <= huge);
       const double handedness = ax * nx + ay * ny + az * nz < 0.0 ? -1.0 : 1.0;
       f.Normal[0][k] = tilted ? cx : nx;
       f.Normal[1][k] = tilted ? cy : ny;
@@ -427,7 +368,8 @@ struct WarpWork
       }
       const glm::dvec3 flat = a - glm::dot(a, normal) * normal;
       const double fl = glm::length(flat);
-      const glm::dvec3 t = fl > 0.0 && std::isfinite(fl) ? flat / fl : AnyPerpendicular(normal);
+      const glm::dvec3 t =
+        fl > 0.0 && std::isfinite(fl) ? flat / fl : detailmapping::AnyPerpendicular(normal);
       float* ot = this->OutTangents + 4 * id;
       float* ou = this->OutDPdu + 3 * id;
       float* ov = this->OutDPdv + 3 * id;
@@ -535,6 +477,292 @@ vtkSmartPointer<ArrayT> NewLargeDataArray(const char* name, int components, vtkI
   return detailmapping::AdoptLarge<ArrayT>(memory, n, components, name);
 }
 
+// The steps of vtkWarpByHeightMap::RequestData, in order. Each one that can fail reports why
+// (on `self`) and returns false.
+
+// Texture mode: the height map on port 1, read through `sampler`, at the texture
+// coordinates. Point-scalar mode: the scalars. Into `work`.
+bool SetUpHeightSource(vtkWarpByHeightMap* self, vtkImageData* image, vtkDataArray* tcoords,
+  vtkDataArray* scalars, vtkHeightFieldSampler* sampler, WarpWork& work)
+{
+  work.Texture = self->GetHeightSource() == vtkWarpByHeightMap::TEXTURE;
+  work.Scale = self->GetHeightScale();
+  work.Mid = self->GetMidLevel();
+  if (!work.Texture)
+  {
+    if (!scalars)
+    {
+      vtkErrorWithObjectMacro(self,
+        "Point-scalar mode: the input has no point scalars (one per point) to "
+        "take the heights from.");
+      return false;
+    }
+    return true;
+  }
+  if (!image)
+  {
+    vtkErrorWithObjectMacro(self,
+      "No height map on input port 1: connect one with SetHeightMapConnection() or "
+      "SetHeightMapData(), or use SetHeightSourceToPointScalars().");
+    return false;
+  }
+  if (!tcoords)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The input has no texture coordinates (2 components, one per point) to "
+      "sample the height map at.");
+    return false;
+  }
+  sampler->SetComponent(self->GetHeightComponent());
+  sampler->SetInterpolation(self->GetInterpolation());
+  sampler->SetWrap(self->GetWrap());
+  sampler->SetNaNReplacement(self->GetMidLevel());
+  if (!sampler->SetImage(image, self))
+  {
+    return false;
+  }
+  if (sampler->GetNumberOfNaNTexels() > 0)
+  {
+    vtkWarningWithObjectMacro(self,
+      "The height map has " << sampler->GetNumberOfNaNTexels()
+                            << " NaN texel(s): they are treated as MidLevel ("
+                            << self->GetMidLevel() << ").");
+  }
+  work.Field = sampler->GetField();
+  return true;
+}
+
+// The input's point normals, or else normals computed with vtkPolyDataNormals (null, after
+// an error, when there are no polygons to compute them from).
+vtkSmartPointer<vtkDataArray> BaseNormals(vtkWarpByHeightMap* self, vtkPolyData* input)
+{
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  vtkSmartPointer<vtkDataArray> normals =
+    ValidPointArray(input->GetPointData()->GetNormals(), 3, numPts);
+  if (normals)
+  {
+    return normals;
+  }
+  vtkWarningWithObjectMacro(
+    self, "The input has no point normals: computing them with vtkPolyDataNormals.");
+  vtkNew<vtkPolyData> copy;
+  copy->ShallowCopy(input);
+  vtkNew<vtkPolyDataNormals> computer;
+  computer->SetInputData(copy);
+  computer->SplittingOff();
+  computer->ConsistencyOff();
+  computer->ComputeCellNormalsOff();
+  computer->Update();
+  normals = ValidPointArray(computer->GetOutput()->GetPointData()->GetNormals(), 3, numPts);
+  if (!normals)
+  {
+    vtkErrorWithObjectMacro(
+      self, "The input has no point normals and no polygons to compute them from.");
+    return nullptr;
+  }
+  normals->SetName("Normals");
+  return normals;
+}
+
+// Whether the displaced normals can be computed: RecomputeNormals, and texture coordinates
+// in point-scalar mode (warnings where a setting cannot be honoured).
+bool CanRecomputeNormals(vtkWarpByHeightMap* self, bool texture, vtkDataArray* tcoords)
+{
+  bool recompute = self->GetRecomputeNormals();
+  if (recompute && !texture && !tcoords)
+  {
+    vtkWarningWithObjectMacro(self,
+      "Point-scalar mode without texture coordinates: the normals of the displaced "
+      "surface cannot be computed; the input normals pass through.");
+    recompute = false;
+  }
+  if (self->GetOutputTangentFrames() && !recompute)
+  {
+    vtkWarningWithObjectMacro(self,
+      "OutputTangentFrames needs RecomputeNormals (and, in point-scalar mode, "
+      "texture coordinates): no tangent frames are written.");
+  }
+  return recompute;
+}
+
+// The input's points if they are a float or double array, or else a double copy: the
+// points are worked on, and output, in that type.
+vtkSmartPointer<vtkPoints> FloatOrDoublePoints(vtkPolyData* input)
+{
+  vtkSmartPointer<vtkPoints> points = input->GetPoints();
+  if (vtkFloatArray::SafeDownCast(points->GetData()) ||
+    vtkDoubleArray::SafeDownCast(points->GetData()))
+  {
+    return points;
+  }
+  vtkNew<vtkDoubleArray> converted;
+  converted->DeepCopy(points->GetData());
+  points = vtkSmartPointer<vtkPoints>::New();
+  points->SetData(converted);
+  return points;
+}
+
+// What normal recomputation reads: the input's dP/du and dP/dv where it has both (texture
+// mode), or else the triangles' averages (with h_u, h_v for point scalars) in du, dv.
+bool SetUpDerivatives(vtkWarpByHeightMap* self, vtkPolyData* input, vtkPoints* inPoints,
+  vtkDataArray* tcoords, vtkDataArray* scalars, const char* dPduName, const char* dPdvName,
+  WarpWork& work, Derivatives& du, Derivatives& dv)
+{
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  vtkPointData* inPD = input->GetPointData();
+  vtkDataArray* dPdu = ValidPointArray(inPD->GetArray(dPduName), 3, numPts);
+  vtkDataArray* dPdv = ValidPointArray(inPD->GetArray(dPdvName), 3, numPts);
+  if (dPdu && dPdv)
+  {
+    work.DPdu = TupleReader(dPdu);
+    work.DPdv = TupleReader(dPdv);
+  }
+  if (dPdu && dPdv && work.Texture)
+  {
+    return true;
+  }
+  if (!AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
+        TupleReader(scalars), self->GetMidLevel(), du, dv))
+  {
+    vtkErrorWithObjectMacro(self, "Out of memory for the tangents of " << numPts << " points.");
+    return false;
+  }
+  work.DU = du.get();
+  work.DV = dv.get();
+  return true;
+}
+
+// The new arrays the warp writes.
+struct WarpOutput
+{
+  vtkSmartPointer<vtkPoints> Points;
+  vtkSmartPointer<vtkFloatArray> Normals, Tangents, DPdu, DPdv, Height;
+};
+
+// Allocates the output arrays (from detailmapping::AllocateLarge) and points `work` at them.
+bool AllocateOutput(vtkWarpByHeightMap* self, vtkIdType numPts, int pointType,
+  const char* normalsName, const char* tangentsName, const char* dPduName, const char* dPdvName,
+  WarpWork& work, WarpOutput& out)
+{
+  vtkSmartPointer<vtkDataArray> points;
+  if (pointType == VTK_FLOAT)
+  {
+    points = NewLargeDataArray<vtkFloatArray>("Points", 3, numPts);
+  }
+  else
+  {
+    points = NewLargeDataArray<vtkDoubleArray>("Points", 3, numPts);
+  }
+  if (work.Recompute)
+  {
+    out.Normals = NewLargeDataArray<vtkFloatArray>(normalsName, 3, numPts);
+  }
+  if (work.Frames)
+  {
+    out.Tangents = NewLargeDataArray<vtkFloatArray>(tangentsName, 4, numPts);
+    out.DPdu = NewLargeDataArray<vtkFloatArray>(dPduName, 3, numPts);
+    out.DPdv = NewLargeDataArray<vtkFloatArray>(dPdvName, 3, numPts);
+  }
+  if (self->GetOutputHeight())
+  {
+    out.Height = NewLargeDataArray<vtkFloatArray>("Height", 1, numPts);
+  }
+  if (!points || (work.Recompute && !out.Normals) ||
+    (work.Frames && !(out.Tangents && out.DPdu && out.DPdv)) ||
+    (self->GetOutputHeight() && !out.Height))
+  {
+    vtkErrorWithObjectMacro(self, "Out of memory for the output of " << numPts << " points.");
+    return false;
+  }
+  out.Points = vtkSmartPointer<vtkPoints>::New();
+  out.Points->SetData(points);
+  work.OutNormals = out.Normals ? out.Normals->GetPointer(0) : nullptr;
+  work.OutTangents = out.Tangents ? out.Tangents->GetPointer(0) : nullptr;
+  work.OutDPdu = out.DPdu ? out.DPdu->GetPointer(0) : nullptr;
+  work.OutDPdv = out.DPdv ? out.DPdv->GetPointer(0) : nullptr;
+  work.OutHeight = out.Height ? out.Height->GetPointer(0) : nullptr;
+  return true;
+}
+
+// Runs the work over all points with vtkSMPTools, in blocks between which progress is
+// reported and abort is checked. False when aborted.
+bool WarpInBlocks(
+  vtkWarpByHeightMap* self, WarpWork& work, vtkPoints* inPoints, vtkPoints* outPoints)
+{
+  const vtkIdType numPts = inPoints->GetNumberOfPoints();
+  const vtkIdType block = std::max<vtkIdType>(numPts / ProgressSteps + 1, MinimumBlockSize);
+  for (vtkIdType begin = 0; begin < numPts; begin += block)
+  {
+    const vtkIdType end = std::min(numPts, begin + block);
+    auto run = [&](auto* in, auto* out)
+    {
+      vtkSMPTools::For(
+        begin, end, [&](vtkIdType first, vtkIdType last) { work.Run(in, out, first, last); });
+    };
+    if (inPoints->GetDataType() == VTK_FLOAT)
+    {
+      run(vtkFloatArray::SafeDownCast(inPoints->GetData())->GetPointer(0),
+        vtkFloatArray::SafeDownCast(outPoints->GetData())->GetPointer(0));
+    }
+    else
+    {
+      run(vtkDoubleArray::SafeDownCast(inPoints->GetData())->GetPointer(0),
+        vtkDoubleArray::SafeDownCast(outPoints->GetData())->GetPointer(0));
+    }
+    self->UpdateProgress(static_cast<double>(end) / numPts);
+    if (self->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// Warnings for the points whose height was replaced by MidLevel.
+void ReportNonFinite(vtkWarpByHeightMap* self, const WarpWork& work)
+{
+  if (work.NonFiniteCoordinates > 0)
+  {
+    vtkWarningWithObjectMacro(
+      self, << work.NonFiniteCoordinates
+            << " point(s) have non-finite texture coordinates: their height is MidLevel ("
+            << self->GetMidLevel() << ").");
+  }
+  if (work.NonFiniteHeights > 0)
+  {
+    vtkWarningWithObjectMacro(self, << work.NonFiniteHeights
+                                    << " point(s) have non-finite heights: they are "
+                                       "treated as MidLevel ("
+                                    << self->GetMidLevel() << ").");
+  }
+}
+
+// The output: the input's cells and data, the displaced points, and the new arrays.
+void AssembleOutput(vtkPolyData* input, vtkDataArray* normals, const WarpWork& work,
+  const WarpOutput& out, vtkPolyData* output)
+{
+  output->CopyStructure(input);
+  output->SetPoints(out.Points);
+  vtkPointData* outPD = output->GetPointData();
+  outPD->CopyNormalsOff();
+  outPD->PassData(input->GetPointData());
+  outPD->SetNormals(work.Recompute ? out.Normals.GetPointer() : normals);
+  if (work.Frames)
+  {
+    for (vtkFloatArray* array :
+      { out.Tangents.GetPointer(), out.DPdu.GetPointer(), out.DPdv.GetPointer() })
+    {
+      outPD->RemoveArray(array->GetName());
+      outPD->AddArray(array);
+    }
+  }
+  if (out.Height)
+  {
+    outPD->RemoveArray("Height");
+    outPD->AddArray(out.Height);
+  }
+  output->GetCellData()->PassData(input->GetCellData());
+}
 }
 
 //------------------------------------------------------------------------------
@@ -596,234 +824,52 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     return 1;
   }
   vtkPointData* inPD = input->GetPointData();
-  const bool texture = this->HeightSource == TEXTURE;
-
-  // Where the heights come from.
-  WarpWork work;
-  work.Texture = texture;
-  work.Scale = this->HeightScale;
-  work.Mid = this->MidLevel;
   vtkDataArray* tcoords = ValidPointArray(inPD->GetTCoords(), 2, numPts);
-  vtkNew<vtkHeightFieldSampler> sampler;
-  if (texture)
-  {
-    if (!image)
-    {
-      vtkErrorMacro("No height map on input port 1: connect one with SetHeightMapConnection() or "
-                    "SetHeightMapData(), or use SetHeightSourceToPointScalars().");
-      return 0;
-    }
-    if (!tcoords)
-    {
-      vtkErrorMacro("The input has no texture coordinates (2 components, one per point) to "
-                    "sample the height map at.");
-      return 0;
-    }
-    sampler->SetComponent(this->HeightComponent);
-    sampler->SetInterpolation(this->Interpolation);
-    sampler->SetWrap(this->Wrap);
-    sampler->SetNaNReplacement(this->MidLevel);
-    if (!sampler->SetImage(image, this))
-    {
-      return 0;
-    }
-    if (sampler->GetNumberOfNaNTexels() > 0)
-    {
-      vtkWarningMacro("The height map has " << sampler->GetNumberOfNaNTexels()
-                                            << " NaN texel(s): they are treated as MidLevel ("
-                                            << this->MidLevel << ").");
-    }
-    work.Field = sampler->GetField();
-  }
-  vtkDataArray* scalars = nullptr;
-  if (!texture)
-  {
-    scalars = ValidPointArray(this->GetInputArrayToProcess(0, inputVector), 1, numPts);
-    if (!scalars)
-    {
-      vtkErrorMacro("Point-scalar mode: the input has no point scalars (one per point) to "
-                    "take the heights from.");
-      return 0;
-    }
-  }
+  vtkDataArray* scalars = this->HeightSource == TEXTURE
+    ? nullptr
+    : ValidPointArray(this->GetInputArrayToProcess(0, inputVector), 1, numPts);
 
-  // The base normals.
-  vtkSmartPointer<vtkDataArray> normals = ValidPointArray(inPD->GetNormals(), 3, numPts);
+  WarpWork work;
+  vtkNew<vtkHeightFieldSampler> sampler;
+  if (!SetUpHeightSource(this, image, tcoords, scalars, sampler, work))
+  {
+    return 0;
+  }
+  vtkSmartPointer<vtkDataArray> normals = BaseNormals(this, input);
   if (!normals)
   {
-    vtkWarningMacro("The input has no point normals: computing them with vtkPolyDataNormals.");
-    vtkNew<vtkPolyData> copy;
-    copy->ShallowCopy(input);
-    vtkNew<vtkPolyDataNormals> computer;
-    computer->SetInputData(copy);
-    computer->SplittingOff();
-    computer->ConsistencyOff();
-    computer->ComputeCellNormalsOff();
-    computer->Update();
-    normals = ValidPointArray(computer->GetOutput()->GetPointData()->GetNormals(), 3, numPts);
-    if (!normals)
-    {
-      vtkErrorMacro("The input has no point normals and no polygons to compute them from.");
-      return 0;
-    }
-    normals->SetName("Normals");
+    return 0;
   }
-
-  // What normal recomputation needs: dP/du, dP/dv (and h_u, h_v for point scalars).
-  bool recompute = this->RecomputeNormals;
-  if (recompute && !texture && !tcoords)
-  {
-    vtkWarningMacro("Point-scalar mode without texture coordinates: the normals of the displaced "
-                    "surface cannot be computed; the input normals pass through.");
-    recompute = false;
-  }
-  if (this->OutputTangentFrames && !recompute)
-  {
-    vtkWarningMacro("OutputTangentFrames needs RecomputeNormals (and, in point-scalar mode, "
-                    "texture coordinates): no tangent frames are written.");
-  }
-  // Points other than plain float or double arrays are worked on, and output, as double.
-  vtkSmartPointer<vtkPoints> inPoints = input->GetPoints();
-  if (!vtkFloatArray::SafeDownCast(inPoints->GetData()) &&
-    !vtkDoubleArray::SafeDownCast(inPoints->GetData()))
-  {
-    vtkNew<vtkDoubleArray> converted;
-    converted->DeepCopy(inPoints->GetData());
-    inPoints = vtkSmartPointer<vtkPoints>::New();
-    inPoints->SetData(converted);
-  }
+  const bool recompute = CanRecomputeNormals(this, work.Texture, tcoords);
+  vtkSmartPointer<vtkPoints> inPoints = FloatOrDoublePoints(input);
   const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
   const char* dPduName = this->DPduArrayName ? this->DPduArrayName : "";
   const char* dPdvName = this->DPdvArrayName ? this->DPdvArrayName : "";
   Derivatives du, dv;
-  if (recompute)
+  if (recompute &&
+    !SetUpDerivatives(this, input, inPoints, tcoords, scalars, dPduName, dPdvName, work, du, dv))
   {
-    vtkDataArray* dPdu = ValidPointArray(inPD->GetArray(dPduName), 3, numPts);
-    vtkDataArray* dPdv = ValidPointArray(inPD->GetArray(dPdvName), 3, numPts);
-    if (dPdu && dPdv)
-    {
-      work.DPdu = TupleReader(dPdu);
-      work.DPdv = TupleReader(dPdv);
-    }
-    if (!(dPdu && dPdv) || !texture)
-    {
-      if (!AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
-            TupleReader(scalars), this->MidLevel, du, dv))
-      {
-        vtkErrorMacro("Out of memory for the tangents of " << numPts << " points.");
-        return 0;
-      }
-      work.DU = du.get();
-      work.DV = dv.get();
-    }
+    return 0;
   }
 
-  // The output arrays.
   work.Normals = TupleReader(normals);
   work.TCoords = TupleReader(tcoords);
   work.Scalars = TupleReader(scalars);
   work.Recompute = recompute;
   work.Frames = recompute && this->OutputTangentFrames;
-  vtkSmartPointer<vtkDataArray> outPointData;
-  if (inPoints->GetDataType() == VTK_FLOAT)
+  WarpOutput out;
+  if (!AllocateOutput(this, numPts, inPoints->GetDataType(),
+        normals->GetName() ? normals->GetName() : "Normals", tangentsName, dPduName, dPdvName, work,
+        out))
   {
-    outPointData = NewLargeDataArray<vtkFloatArray>("Points", 3, numPts);
-  }
-  else
-  {
-    outPointData = NewLargeDataArray<vtkDoubleArray>("Points", 3, numPts);
-  }
-  vtkSmartPointer<vtkFloatArray> outNormals, tangents, outDPdu, outDPdv, heights;
-  if (recompute)
-  {
-    outNormals = NewLargeDataArray<vtkFloatArray>(
-      normals->GetName() ? normals->GetName() : "Normals", 3, numPts);
-  }
-  if (work.Frames)
-  {
-    tangents = NewLargeDataArray<vtkFloatArray>(tangentsName, 4, numPts);
-    outDPdu = NewLargeDataArray<vtkFloatArray>(dPduName, 3, numPts);
-    outDPdv = NewLargeDataArray<vtkFloatArray>(dPdvName, 3, numPts);
-  }
-  if (this->OutputHeight)
-  {
-    heights = NewLargeDataArray<vtkFloatArray>("Height", 1, numPts);
-  }
-  if (!outPointData || (recompute && !outNormals) ||
-    (work.Frames && !(tangents && outDPdu && outDPdv)) || (this->OutputHeight && !heights))
-  {
-    vtkErrorMacro("Out of memory for the output of " << numPts << " points.");
     return 0;
   }
-  vtkNew<vtkPoints> outPoints;
-  outPoints->SetData(outPointData);
-  work.OutNormals = outNormals ? outNormals->GetPointer(0) : nullptr;
-  work.OutTangents = tangents ? tangents->GetPointer(0) : nullptr;
-  work.OutDPdu = outDPdu ? outDPdu->GetPointer(0) : nullptr;
-  work.OutDPdv = outDPdv ? outDPdv->GetPointer(0) : nullptr;
-  work.OutHeight = heights ? heights->GetPointer(0) : nullptr;
-
-  // The work, in blocks between which progress is reported and abort is checked.
-  const vtkIdType block = std::max<vtkIdType>(numPts / 10 + 1, 65536);
-  for (vtkIdType begin = 0; begin < numPts; begin += block)
+  if (!WarpInBlocks(this, work, inPoints, out.Points))
   {
-    const vtkIdType end = std::min(numPts, begin + block);
-    auto run = [&](auto* in, auto* out)
-    {
-      vtkSMPTools::For(
-        begin, end, [&](vtkIdType first, vtkIdType last) { work.Run(in, out, first, last); });
-    };
-    if (inPoints->GetDataType() == VTK_FLOAT)
-    {
-      run(vtkFloatArray::SafeDownCast(inPoints->GetData())->GetPointer(0),
-        vtkFloatArray::SafeDownCast(outPoints->GetData())->GetPointer(0));
-    }
-    else
-    {
-      run(vtkDoubleArray::SafeDownCast(inPoints->GetData())->GetPointer(0),
-        vtkDoubleArray::SafeDownCast(outPoints->GetData())->GetPointer(0));
-    }
-    this->UpdateProgress(static_cast<double>(end) / numPts);
-    if (this->GetAbortExecute())
-    {
-      return 1;
-    }
+    return 1; // aborted
   }
-  if (work.NonFiniteCoordinates > 0)
-  {
-    vtkWarningMacro(<< work.NonFiniteCoordinates
-                    << " point(s) have non-finite texture coordinates: their height is MidLevel ("
-                    << this->MidLevel << ").");
-  }
-  if (work.NonFiniteHeights > 0)
-  {
-    vtkWarningMacro(<< work.NonFiniteHeights
-                    << " point(s) have non-finite heights: they are "
-                       "treated as MidLevel ("
-                    << this->MidLevel << ").");
-  }
-
-  output->CopyStructure(input);
-  output->SetPoints(outPoints);
-  vtkPointData* outPD = output->GetPointData();
-  outPD->CopyNormalsOff();
-  outPD->PassData(inPD);
-  outPD->SetNormals(recompute ? outNormals.GetPointer() : normals.GetPointer());
-  if (work.Frames)
-  {
-    for (vtkFloatArray* array :
-      { tangents.GetPointer(), outDPdu.GetPointer(), outDPdv.GetPointer() })
-    {
-      outPD->RemoveArray(array->GetName());
-      outPD->AddArray(array);
-    }
-  }
-  if (heights)
-  {
-    outPD->RemoveArray("Height");
-    outPD->AddArray(heights);
-  }
-  output->GetCellData()->PassData(input->GetCellData());
+  ReportNonFinite(this, work);
+  AssembleOutput(input, normals, work, out, output);
   return 1;
 }
 
@@ -843,8 +889,9 @@ void vtkWarpByHeightMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "RecomputeNormals: " << (this->RecomputeNormals ? "On" : "Off") << "\n";
   os << indent << "OutputTangentFrames: " << (this->OutputTangentFrames ? "On" : "Off") << "\n";
   os << indent << "OutputHeight: " << (this->OutputHeight ? "On" : "Off") << "\n";
-  os << indent << "TangentsArrayName: "
-     << (this->TangentsArrayName ? this->TangentsArrayName : "(none)") << "\n";
+  os << indent
+     << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "(none)")
+     << "\n";
   os << indent << "DPduArrayName: " << (this->DPduArrayName ? this->DPduArrayName : "(none)")
      << "\n";
   os << indent << "DPdvArrayName: " << (this->DPdvArrayName ? this->DPdvArrayName : "(none)")

@@ -16,10 +16,15 @@ set(nowrap_headers
   DetailMappingTangentSpace.h
   DetailMappingVectorized.h)
 
+# Included from the filters' .cxx files only: not installed.
+set(private_headers
+  DetailMappingTupleReader.h)
+
 vtk_module_add_module(DetailMapping::Core
   CLASSES ${classes}
   SOURCES DetailMappingLargeArray.cxx
-  NOWRAP_HEADERS ${nowrap_headers})
+  NOWRAP_HEADERS ${nowrap_headers}
+  PRIVATE_HEADERS ${private_headers})
 vtk_module_link(DetailMapping::Core
   PRIVATE OpenImageIO::OpenImageIO
   PUBLIC  glm::glm)
