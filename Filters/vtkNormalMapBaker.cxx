@@ -21,6 +21,7 @@
 #include "vtkTriangleFilter.h"
 
 #include "DetailMappingTangentSpace.h"
+#include "DetailMappingTupleReader.h"
 
 #include <embree3/rtcore.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -37,7 +38,35 @@ vtkStandardNewMacro(vtkNormalMapBaker);
 
 namespace
 {
+using detailmapping::TupleReader;
+
+// The largest map side, in texels: the limit of common GPU textures.
 constexpr int MaxResolution = 16384;
+
+// A low-poly triangle whose texture-space edge determinant is not above this has no area
+// to rasterize: just above the smallest normal double, so that only zero or denormal UV
+// areas are skipped and the inverse edge matrix stays finite.
+constexpr double MinUVDeterminant = 1e-300;
+
+// A sample is inside a triangle when no barycentric weight is below minus this: samples on
+// an edge two triangles share go to one of them despite rounding, leaving no cracks.
+constexpr double InsideTolerance = 1e-12;
+
+// A sample is strictly inside when every weight is above this; two triangles claiming a
+// sample strictly inside both overlap in UV (a shared edge is no overlap).
+constexpr double StrictInsideMargin = 1e-6;
+
+// Each ray starts this fraction of max(high-poly size, MaxRayDistance) behind its sample,
+// about one float ulp of that size (Embree works in float), so that a high-poly surface
+// through the sample itself is hit at distance 0 both ways.
+constexpr double RayStartOffset = 1e-7;
+
+// The rows of texels are baked in blocks of 1 / BakeProgressSteps of the map, at least
+// MinimumRowsPerBlock rows (enough to keep both threads busy), with progress and an abort
+// check between blocks; baking counts for BakeProgressShare of the progress.
+constexpr int BakeProgressSteps = 20;
+constexpr vtkIdType MinimumRowsPerBlock = 8;
+constexpr double BakeProgressShare = 0.95;
 
 // Where a ray met the high-poly mesh: the triangle, the distance along the ray, and the
 // barycentric weights of the triangle's second and third corners.
@@ -216,11 +245,511 @@ struct Texel
   bool Contested = false;
 };
 
-glm::dvec3 PointVector(vtkDataArray* array, vtkIdType id)
+// The steps of vtkNormalMapBaker::RequestData, in order. Each one that can fail reports why
+// (on `self`) and returns false or null.
+
+// The settings and inputs a bake needs: a resolution in range, a positive ray distance,
+// both meshes, texture coordinates on the low-poly.
+bool CheckSettingsAndInputs(vtkNormalMapBaker* self, vtkPolyData* lowInput, vtkPolyData* highInput)
 {
-  double v[3];
-  array->GetTuple(id, v);
-  return glm::dvec3(v[0], v[1], v[2]);
+  const int w = self->GetResolution()[0];
+  const int h = self->GetResolution()[1];
+  if (w < 1 || h < 1 || w > MaxResolution || h > MaxResolution)
+  {
+    vtkErrorWithObjectMacro(self,
+      "Resolution " << w << " x " << h << " is out of range: each side must be 1 to "
+                    << MaxResolution << " texels.");
+    return false;
+  }
+  const double range = self->GetMaxRayDistance();
+  if (!(range > 0.0) || !std::isfinite(range))
+  {
+    vtkErrorWithObjectMacro(
+      self, "MaxRayDistance must be positive and finite; it is " << range << ".");
+    return false;
+  }
+  if (!lowInput || !highInput)
+  {
+    vtkErrorWithObjectMacro(
+      self, "Both the low-poly mesh (port 0) and the high-poly mesh (port 1) are needed.");
+    return false;
+  }
+  vtkDataArray* inputUV = lowInput->GetPointData()->GetTCoords();
+  if (!inputUV || inputUV->GetNumberOfComponents() < 2)
+  {
+    vtkErrorWithObjectMacro(self, "The low-poly mesh has no texture coordinates to bake into.");
+    return false;
+  }
+  return true;
+}
+
+// The low-poly as triangles with point normals and MikkTSpace tangents (computed with
+// vtkTangentFrames where missing), or null.
+vtkSmartPointer<vtkPolyData> LowPolyWithFrames(
+  vtkNormalMapBaker* self, vtkPolyData* lowInput, const std::string& tangentsName)
+{
+  vtkSmartPointer<vtkPolyData> low;
+  vtkDataArray* inputTangents = lowInput->GetPointData()->GetArray(tangentsName.c_str());
+  if (!lowInput->GetPointData()->GetNormals() || !inputTangents ||
+    inputTangents->GetNumberOfComponents() != 4)
+  {
+    vtkWarningWithObjectMacro(self,
+      "The low-poly mesh has no point normals or no 4-component \""
+        << tangentsName << "\" tangents: computing them with vtkTangentFrames.");
+    vtkNew<vtkTangentFrames> frames;
+    frames->SetInputData(lowInput);
+    frames->SetTangentsArrayName(tangentsName.c_str());
+    frames->Update();
+    low = frames->GetOutput();
+  }
+  else
+  {
+    vtkNew<vtkTriangleFilter> triangles;
+    triangles->SetInputData(lowInput);
+    triangles->PassVertsOff();
+    triangles->PassLinesOff();
+    triangles->Update();
+    low = triangles->GetOutput();
+  }
+  if (!low->GetPointData()->GetTCoords() || !low->GetPointData()->GetNormals() ||
+    !low->GetPointData()->GetArray(tangentsName.c_str()) || low->GetNumberOfPolys() == 0)
+  {
+    vtkErrorWithObjectMacro(self,
+      "The low-poly mesh has no triangles with texture coordinates, normals and "
+      "tangents to bake into.");
+    return nullptr;
+  }
+  return low;
+}
+
+// The high-poly as triangles with point normals (computed where missing), or null. A mesh
+// of triangles is used as it is: copying a million of them costs more than casting a
+// million rays.
+vtkSmartPointer<vtkPolyData> HighPolyWithNormals(vtkNormalMapBaker* self, vtkPolyData* highInput)
+{
+  vtkSmartPointer<vtkPolyData> high = highInput;
+  if (highInput->GetNumberOfStrips() > 0 || highInput->GetNumberOfVerts() > 0 ||
+    highInput->GetNumberOfLines() > 0 || highInput->GetPolys()->IsHomogeneous() != 3)
+  {
+    vtkNew<vtkTriangleFilter> highTriangles;
+    highTriangles->SetInputData(highInput);
+    highTriangles->PassVertsOff();
+    highTriangles->PassLinesOff();
+    highTriangles->Update();
+    high = highTriangles->GetOutput();
+  }
+  if (high->GetNumberOfPolys() == 0)
+  {
+    vtkErrorWithObjectMacro(self, "The high-poly mesh has no triangles to cast rays at.");
+    return nullptr;
+  }
+  if (!high->GetPointData()->GetNormals())
+  {
+    vtkWarningWithObjectMacro(
+      self, "The high-poly mesh has no point normals: computing smooth ones.");
+    vtkNew<vtkPolyDataNormals> normals;
+    normals->SetInputData(high);
+    normals->SplittingOff();
+    normals->ComputePointNormalsOn();
+    normals->Update();
+    high = normals->GetOutput();
+  }
+  return high;
+}
+
+// The three point ids of every triangle of `mesh` (all its cells are triangles).
+std::vector<vtkIdType> TriangleCorners(vtkPolyData* mesh)
+{
+  std::vector<vtkIdType> corners(3 * static_cast<size_t>(mesh->GetNumberOfPolys()));
+  vtkIdType cell = 0, npts;
+  const vtkIdType* ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
+  {
+    std::copy(ids, ids + 3, corners.begin() + 3 * cell);
+  }
+  return corners;
+}
+
+// The ray caster of the RayEngine setting on the high-poly triangles, or null.
+std::unique_ptr<RayCaster> MakeRayCaster(vtkNormalMapBaker* self, vtkPolyData* high)
+{
+  if (self->GetRayEngine() != vtkNormalMapBaker::EMBREE)
+  {
+    return std::make_unique<LocatorCaster>(high);
+  }
+  std::string error;
+  auto embree = std::make_unique<EmbreeCaster>(high, error);
+  if (!error.empty())
+  {
+    vtkErrorWithObjectMacro(self, << error);
+    return nullptr;
+  }
+  return embree;
+}
+
+// The low-poly triangles that cover texels of a map of h rows, and for each row of texels
+// the triangles whose texture-space box touches it.
+struct BinnedTriangles
+{
+  std::vector<LowTriangle> Triangles;
+  std::vector<std::vector<int>> Rows;
+};
+
+BinnedTriangles BinLowTriangles(vtkPolyData* low, const std::string& tangentsName, int h)
+{
+  const TupleReader points(low->GetPoints()->GetData());
+  const TupleReader uvs(low->GetPointData()->GetTCoords());
+  const TupleReader normals(low->GetPointData()->GetNormals());
+  const TupleReader tangents(low->GetPointData()->GetArray(tangentsName.c_str()));
+  BinnedTriangles binned;
+  binned.Rows.resize(h);
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkCellArray* polys = low->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+  {
+    LowTriangle t;
+    glm::dvec2 uv[3];
+    bool finite = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      t.P[c] = points.Vec3(ids[c]);
+      t.N[c] = normals.Vec3(ids[c]);
+      t.T[c] = tangents.Vec4(ids[c]);
+      uv[c] = uvs.Vec2(ids[c]);
+      finite = finite && std::isfinite(uv[c].x) && std::isfinite(uv[c].y);
+    }
+    const glm::dmat2 edges(uv[1] - uv[0], uv[2] - uv[0]);
+    const double det = glm::determinant(edges);
+    if (!finite || !(std::abs(det) > MinUVDeterminant))
+    {
+      continue; // no texels: zero texture area
+    }
+    t.UV0 = uv[0];
+    t.ToBarycentric = glm::inverse(edges);
+    t.Min = glm::min(uv[0], glm::min(uv[1], uv[2]));
+    t.Max = glm::max(uv[0], glm::max(uv[1], uv[2]));
+    const int j0 = std::max(0, static_cast<int>(std::floor(t.Min.y * h)));
+    const int j1 = std::min(h - 1, static_cast<int>(std::floor(t.Max.y * h)));
+    if (j0 > j1 || t.Max.x < 0.0 || t.Min.x > 1.0)
+    {
+      continue; // outside the map
+    }
+    binned.Triangles.push_back(t);
+    for (int j = j0; j <= j1; ++j)
+    {
+      binned.Rows[j].push_back(static_cast<int>(binned.Triangles.size() - 1));
+    }
+  }
+  return binned;
+}
+
+// Rasterizes the low-poly in texture space and casts the rays, a row of texels at a time.
+struct RowBaker
+{
+  // The triangle (and its barycentric weights) that a sample of a row falls in.
+  struct Claim
+  {
+    int Triangle = -1;
+    double W1 = 0.0, W2 = 0.0;
+    bool Strict = false;
+  };
+
+  const BinnedTriangles& Binned;
+  const RayCaster& Caster;
+  const std::vector<vtkIdType>& HighCorners;
+  TupleReader HighNormals;
+  int W, H, K; // map size, samples per texel each way
+  double Range, Start;
+  bool TangentSpace;
+  std::vector<Texel>& Texels;
+  std::atomic<vtkIdType> Rays{ 0 };
+
+  // Gives each of the K x K samples of the texels of row j to the last triangle that
+  // covers it; marks texels that two triangles cover strictly inside.
+  void ClaimSamples(vtkIdType j, std::vector<Claim>& claims, Texel* rowTexels) const
+  {
+    const int w = this->W, h = this->H, k = this->K;
+    for (int index : this->Binned.Rows[j])
+    {
+      const LowTriangle& t = this->Binned.Triangles[index];
+      const int i0 = std::max(0, static_cast<int>(std::floor(t.Min.x * w)));
+      const int i1 = std::min(w - 1, static_cast<int>(std::floor(t.Max.x * w)));
+      for (int i = i0; i <= i1; ++i)
+      {
+        for (int b = 0; b < k; ++b)
+        {
+          for (int a = 0; a < k; ++a)
+          {
+            const glm::dvec2 uv((i + (a + 0.5) / k) / w, (j + (b + 0.5) / k) / h);
+            const glm::dvec2 bary = t.ToBarycentric * (uv - t.UV0);
+            const double w0 = 1.0 - bary.x - bary.y;
+            if (bary.x < -InsideTolerance || bary.y < -InsideTolerance || w0 < -InsideTolerance)
+            {
+              continue;
+            }
+            Claim& claim = claims[(static_cast<size_t>(i) * k + b) * k + a];
+            const bool strict =
+              bary.x > StrictInsideMargin && bary.y > StrictInsideMargin && w0 > StrictInsideMargin;
+            if (claim.Triangle >= 0 && claim.Strict && strict)
+            {
+              rowTexels[i].Contested = true;
+            }
+            claim.Triangle = index;
+            claim.W1 = bary.x;
+            claim.W2 = bary.y;
+            claim.Strict = strict;
+          }
+        }
+      }
+    }
+  }
+
+  // Casts both ways along the low-poly normal at every claimed sample of the row and
+  // gathers the nearest hits into the row's texels. Returns the rays cast.
+  vtkIdType CastSamples(const std::vector<Claim>& claims, Texel* rowTexels) const
+  {
+    const int k = this->K;
+    vtkIdType rays = 0;
+    for (int i = 0; i < this->W; ++i)
+    {
+      Texel& texel = rowTexels[i];
+      for (int s = 0; s < k * k; ++s)
+      {
+        const Claim& claim = claims[static_cast<size_t>(i) * k * k + s];
+        if (claim.Triangle < 0)
+        {
+          continue;
+        }
+        const LowTriangle& t = this->Binned.Triangles[claim.Triangle];
+        const double w0 = 1.0 - claim.W1 - claim.W2;
+        const glm::dvec3 p = w0 * t.P[0] + claim.W1 * t.P[1] + claim.W2 * t.P[2];
+        const glm::dvec3 n = w0 * t.N[0] + claim.W1 * t.N[1] + claim.W2 * t.N[2];
+        const glm::dvec4 tangent = w0 * t.T[0] + claim.W1 * t.T[1] + claim.W2 * t.T[2];
+        if (!(glm::dot(n, n) > 0.0))
+        {
+          continue;
+        }
+        const detailmapping::Frame<double> frame = detailmapping::OrthonormalFrame(n, tangent);
+        ++texel.Covered;
+        texel.LowNormal += frame.Normal;
+        texel.LowTangent += glm::dvec4(frame.Tangent, tangent.w < 0.0 ? -1.0 : 1.0);
+        // Each ray starts a hair behind the sample, so that a high-poly surface through
+        // the sample itself is found (at distance 0) by both.
+        const double start = this->Start, range = this->Range;
+        Hit out, in;
+        const bool outward =
+          this->Caster.Cast(p - start * frame.Normal, frame.Normal, range + start, out);
+        const bool inward =
+          this->Caster.Cast(p + start * frame.Normal, -frame.Normal, range + start, in);
+        rays += 2;
+        if (!outward && !inward)
+        {
+          continue;
+        }
+        out.Distance -= start;
+        in.Distance -= start;
+        const bool useOut = outward && (!inward || out.Distance <= in.Distance);
+        const Hit& hit = useOut ? out : in;
+        const vtkIdType* corner = this->HighCorners.data() + 3 * hit.Triangle;
+        const glm::dvec3 highNormal = glm::normalize(
+          (1.0 - hit.W1 - hit.W2) * this->HighNormals.Vec3(corner[0]) +
+          hit.W1 * this->HighNormals.Vec3(corner[1]) + hit.W2 * this->HighNormals.Vec3(corner[2]));
+        texel.Normal += this->TangentSpace ? frame.ToTangent(highNormal) : highNormal;
+        texel.Height += useOut ? hit.Distance : -hit.Distance;
+        ++texel.Hits;
+      }
+    }
+    return rays;
+  }
+
+  // The rows rowBegin .. rowEnd - 1 (one thread's share).
+  void operator()(vtkIdType rowBegin, vtkIdType rowEnd)
+  {
+    std::vector<Claim> claims(static_cast<size_t>(this->W) * this->K * this->K);
+    vtkIdType rowRays = 0;
+    for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+    {
+      std::fill(claims.begin(), claims.end(), Claim());
+      Texel* rowTexels = this->Texels.data() + static_cast<size_t>(j) * this->W;
+      this->ClaimSamples(j, claims, rowTexels);
+      rowRays += this->CastSamples(claims, rowTexels);
+    }
+    this->Rays += rowRays;
+  }
+};
+
+// Bakes all rows with vtkSMPTools, in blocks with progress and abort checks between them.
+// False when aborted.
+bool BakeRowsInBlocks(vtkNormalMapBaker* self, RowBaker& baker)
+{
+  const vtkIdType h = baker.H;
+  const vtkIdType block = std::max<vtkIdType>(h / BakeProgressSteps + 1, MinimumRowsPerBlock);
+  for (vtkIdType begin = 0; begin < h; begin += block)
+  {
+    const vtkIdType end = std::min<vtkIdType>(h, begin + block);
+    vtkSMPTools::For(begin, end, 1, baker);
+    self->UpdateProgress(BakeProgressShare * end / h);
+    if (self->GetAbortExecute())
+    {
+      return false;
+    }
+  }
+  return true;
+}
+
+// The maps, one value per texel, and which texels hold a bake.
+struct Maps
+{
+  std::vector<glm::dvec3> Normals;
+  std::vector<double> Heights;
+  std::vector<float> Coverage;
+  std::vector<char> Filled;
+  vtkIdType Contested = 0;
+  vtkIdType Covered = 0;
+};
+
+// The texels' mean normals and heights; texels without hits keep (0, 0, 1) (tangent space)
+// or the low-poly normal (object space), height 0 and coverage 0.
+Maps ResolveTexels(const std::vector<Texel>& texels, int k, bool tangentSpace)
+{
+  const size_t count = texels.size();
+  Maps maps;
+  maps.Normals.assign(count, glm::dvec3(0.0, 0.0, 1.0));
+  maps.Heights.assign(count, 0.0);
+  maps.Coverage.assign(count, 0.0f);
+  maps.Filled.assign(count, 0);
+  for (size_t t = 0; t < count; ++t)
+  {
+    const Texel& texel = texels[t];
+    maps.Contested += texel.Contested ? 1 : 0;
+    if (texel.Hits > 0)
+    {
+      maps.Normals[t] = glm::normalize(texel.Normal);
+      maps.Heights[t] = texel.Height / texel.Hits;
+      maps.Coverage[t] = static_cast<float>(texel.Hits) / (k * k);
+      maps.Filled[t] = 1;
+      ++maps.Covered;
+    }
+    else if (!tangentSpace && texel.Covered > 0)
+    {
+      maps.Normals[t] = glm::normalize(texel.LowNormal);
+    }
+  }
+  return maps;
+}
+
+// Padding: `rings` times, every texel without a bake next to one with a bake takes the mean
+// of its filled neighbours, so that filtering and mipmaps don't bleed background into seams.
+void PadMaps(Maps& maps, int w, int h, int rings)
+{
+  std::vector<char>& filled = maps.Filled;
+  for (int ring = 0; ring < rings; ++ring)
+  {
+    std::vector<char> next = filled;
+    vtkSMPTools::For(0, h,
+      [&](vtkIdType rowBegin, vtkIdType rowEnd)
+      {
+        for (vtkIdType j = rowBegin; j < rowEnd; ++j)
+        {
+          for (int i = 0; i < w; ++i)
+          {
+            const size_t t = static_cast<size_t>(j) * w + i;
+            if (filled[t])
+            {
+              continue;
+            }
+            glm::dvec3 sum(0.0);
+            double heightSum = 0.0;
+            int n = 0;
+            for (int dj = -1; dj <= 1; ++dj)
+            {
+              for (int di = -1; di <= 1; ++di)
+              {
+                const int x = i + di, y = static_cast<int>(j) + dj;
+                const size_t u = static_cast<size_t>(y) * w + x;
+                if ((di || dj) && x >= 0 && x < w && y >= 0 && y < h && filled[u])
+                {
+                  sum += maps.Normals[u];
+                  heightSum += maps.Heights[u];
+                  ++n;
+                }
+              }
+            }
+            if (n > 0)
+            {
+              maps.Normals[t] = glm::normalize(sum);
+              maps.Heights[t] = heightSum / n;
+              next[t] = 1;
+            }
+          }
+        }
+      });
+    filled.swap(next);
+  }
+}
+
+// The output image: a w x h map of texel centres with "Normals" (active scalars), "Height"
+// and "Coverage".
+void WriteMaps(const Maps& maps, int w, int h, vtkImageData* output)
+{
+  const size_t count = maps.Normals.size();
+  output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
+  output->SetSpacing(1.0 / w, 1.0 / h, 1.0);
+  output->SetOrigin(0.5 / w, 0.5 / h, 0.0);
+  vtkNew<vtkFloatArray> normalArray, heightArray, coverageArray;
+  normalArray->SetName("Normals");
+  normalArray->SetNumberOfComponents(3);
+  normalArray->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  heightArray->SetName("Height");
+  heightArray->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  coverageArray->SetName("Coverage");
+  coverageArray->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  for (size_t t = 0; t < count; ++t)
+  {
+    const vtkIdType id = static_cast<vtkIdType>(t);
+    const glm::dvec3& n = maps.Normals[t];
+    normalArray->SetTypedTuple(id,
+      std::array<float, 3>{
+        static_cast<float>(n.x), static_cast<float>(n.y), static_cast<float>(n.z) }
+        .data());
+    heightArray->SetValue(id, static_cast<float>(maps.Heights[t]));
+    coverageArray->SetValue(id, maps.Coverage[t]);
+  }
+  output->GetPointData()->SetScalars(normalArray);
+  output->GetPointData()->AddArray(heightArray);
+  output->GetPointData()->AddArray(coverageArray);
+}
+
+// OutputTangentFrames: the mean low-poly frame of each texel's samples, "FrameNormals" and
+// "FrameTangents".
+void WriteFrames(const std::vector<Texel>& texels, vtkImageData* output)
+{
+  const size_t count = texels.size();
+  vtkNew<vtkFloatArray> frameNormals, frameTangents;
+  frameNormals->SetName("FrameNormals");
+  frameNormals->SetNumberOfComponents(3);
+  frameNormals->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  frameTangents->SetName("FrameTangents");
+  frameTangents->SetNumberOfComponents(4);
+  frameTangents->SetNumberOfTuples(static_cast<vtkIdType>(count));
+  for (size_t t = 0; t < count; ++t)
+  {
+    const Texel& texel = texels[t];
+    const double n = std::max(1, texel.Covered);
+    const vtkIdType id = static_cast<vtkIdType>(t);
+    for (int c = 0; c < 3; ++c)
+    {
+      frameNormals->SetComponent(id, c, texel.LowNormal[c] / n);
+    }
+    for (int c = 0; c < 4; ++c)
+    {
+      frameTangents->SetComponent(id, c, texel.LowTangent[c] / n);
+    }
+  }
+  output->GetPointData()->AddArray(frameNormals);
+  output->GetPointData()->AddArray(frameTangents);
 }
 }
 
@@ -272,407 +801,51 @@ int vtkNormalMapBaker::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
   this->NumberOfRays = this->NumberOfContestedTexels = this->NumberOfCoveredTexels = 0;
-
+  if (!CheckSettingsAndInputs(this, lowInput, highInput))
+  {
+    return 1;
+  }
   const int w = this->Resolution[0];
   const int h = this->Resolution[1];
-  if (w < 1 || h < 1 || w > MaxResolution || h > MaxResolution)
-  {
-    vtkErrorMacro("Resolution " << w << " x " << h << " is out of range: each side must be 1 to "
-                                << MaxResolution << " texels.");
-    return 1;
-  }
-  if (!(this->MaxRayDistance > 0.0) || !std::isfinite(this->MaxRayDistance))
-  {
-    vtkErrorMacro(
-      "MaxRayDistance must be positive and finite; it is " << this->MaxRayDistance << ".");
-    return 1;
-  }
-  if (!lowInput || !highInput)
-  {
-    vtkErrorMacro("Both the low-poly mesh (port 0) and the high-poly mesh (port 1) are needed.");
-    return 1;
-  }
-  vtkDataArray* inputUV = lowInput->GetPointData()->GetTCoords();
-  if (!inputUV || inputUV->GetNumberOfComponents() < 2)
-  {
-    vtkErrorMacro("The low-poly mesh has no texture coordinates to bake into.");
-    return 1;
-  }
 
-  // The low-poly as triangles with normals and MikkTSpace tangents.
-  vtkSmartPointer<vtkPolyData> low;
   const std::string tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
-  vtkDataArray* inputTangents = lowInput->GetPointData()->GetArray(tangentsName.c_str());
-  if (!lowInput->GetPointData()->GetNormals() || !inputTangents ||
-    inputTangents->GetNumberOfComponents() != 4)
+  vtkSmartPointer<vtkPolyData> low = LowPolyWithFrames(this, lowInput, tangentsName);
+  if (!low)
   {
-    vtkWarningMacro("The low-poly mesh has no point normals or no 4-component \""
-      << tangentsName << "\" tangents: computing them with vtkTangentFrames.");
-    vtkNew<vtkTangentFrames> frames;
-    frames->SetInputData(lowInput);
-    frames->SetTangentsArrayName(tangentsName.c_str());
-    frames->Update();
-    low = frames->GetOutput();
-  }
-  else
-  {
-    vtkNew<vtkTriangleFilter> triangles;
-    triangles->SetInputData(lowInput);
-    triangles->PassVertsOff();
-    triangles->PassLinesOff();
-    triangles->Update();
-    low = triangles->GetOutput();
-  }
-  vtkDataArray* lowUV = low->GetPointData()->GetTCoords();
-  vtkDataArray* lowNormals = low->GetPointData()->GetNormals();
-  vtkDataArray* lowTangents = low->GetPointData()->GetArray(tangentsName.c_str());
-  if (!lowUV || !lowNormals || !lowTangents || low->GetNumberOfPolys() == 0)
-  {
-    vtkErrorMacro("The low-poly mesh has no triangles with texture coordinates, normals and "
-                  "tangents to bake into.");
     return 1;
   }
-
-  // The high-poly as triangles with point normals (a mesh of triangles is used as it is:
-  // copying a million of them costs more than casting a million rays).
-  vtkSmartPointer<vtkPolyData> high = highInput;
-  if (highInput->GetNumberOfStrips() > 0 || highInput->GetNumberOfVerts() > 0 ||
-    highInput->GetNumberOfLines() > 0 || highInput->GetPolys()->IsHomogeneous() != 3)
+  vtkSmartPointer<vtkPolyData> high = HighPolyWithNormals(this, highInput);
+  if (!high)
   {
-    vtkNew<vtkTriangleFilter> highTriangles;
-    highTriangles->SetInputData(highInput);
-    highTriangles->PassVertsOff();
-    highTriangles->PassLinesOff();
-    highTriangles->Update();
-    high = highTriangles->GetOutput();
-  }
-  if (high->GetNumberOfPolys() == 0)
-  {
-    vtkErrorMacro("The high-poly mesh has no triangles to cast rays at.");
     return 1;
   }
-  if (!high->GetPointData()->GetNormals())
+  const std::vector<vtkIdType> highCorners = TriangleCorners(high);
+  const std::unique_ptr<RayCaster> caster = MakeRayCaster(this, high);
+  if (!caster)
   {
-    vtkWarningMacro("The high-poly mesh has no point normals: computing smooth ones.");
-    vtkNew<vtkPolyDataNormals> normals;
-    normals->SetInputData(high);
-    normals->SplittingOff();
-    normals->ComputePointNormalsOn();
-    normals->Update();
-    high = normals->GetOutput();
+    return 1;
   }
-  vtkDataArray* highNormals = high->GetPointData()->GetNormals();
-  std::vector<vtkIdType> highCorners(3 * static_cast<size_t>(high->GetNumberOfPolys()));
-  {
-    vtkIdType cell = 0, npts;
-    const vtkIdType* ids;
-    vtkCellArray* polys = high->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids); ++cell)
-    {
-      std::copy(ids, ids + 3, highCorners.begin() + 3 * cell);
-    }
-  }
+  const BinnedTriangles binned = BinLowTriangles(low, tangentsName, h);
 
-  std::unique_ptr<RayCaster> caster;
-  if (this->RayEngine == EMBREE)
-  {
-    std::string error;
-    auto embree = std::make_unique<EmbreeCaster>(high, error);
-    if (!error.empty())
-    {
-      vtkErrorMacro(<< error);
-      return 1;
-    }
-    caster = std::move(embree);
-  }
-  else
-  {
-    caster = std::make_unique<LocatorCaster>(high);
-  }
-
-  // Low-poly triangles, binned by the texel rows their texture-space box touches.
-  std::vector<LowTriangle> triangles;
-  std::vector<std::vector<int>> rows(h);
-  {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    vtkCellArray* polys = low->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
-    {
-      LowTriangle t;
-      glm::dvec2 uv[3];
-      bool finite = true;
-      for (int c = 0; c < 3; ++c)
-      {
-        t.P[c] =
-          glm::dvec3(low->GetPoint(ids[c])[0], low->GetPoint(ids[c])[1], low->GetPoint(ids[c])[2]);
-        t.N[c] = PointVector(lowNormals, ids[c]);
-        double tangent[4];
-        lowTangents->GetTuple(ids[c], tangent);
-        t.T[c] = glm::dvec4(tangent[0], tangent[1], tangent[2], tangent[3]);
-        uv[c] = glm::dvec2(lowUV->GetComponent(ids[c], 0), lowUV->GetComponent(ids[c], 1));
-        finite = finite && std::isfinite(uv[c].x) && std::isfinite(uv[c].y);
-      }
-      const glm::dmat2 edges(uv[1] - uv[0], uv[2] - uv[0]);
-      const double det = glm::determinant(edges);
-      if (!finite || !(std::abs(det) > 1e-300))
-      {
-        continue; // no texels: zero texture area
-      }
-      t.UV0 = uv[0];
-      t.ToBarycentric = glm::inverse(edges);
-      t.Min = glm::min(uv[0], glm::min(uv[1], uv[2]));
-      t.Max = glm::max(uv[0], glm::max(uv[1], uv[2]));
-      const int j0 = std::max(0, static_cast<int>(std::floor(t.Min.y * h)));
-      const int j1 = std::min(h - 1, static_cast<int>(std::floor(t.Max.y * h)));
-      if (j0 > j1 || t.Max.x < 0.0 || t.Min.x > 1.0)
-      {
-        continue; // outside the map
-      }
-      triangles.push_back(t);
-      for (int j = j0; j <= j1; ++j)
-      {
-        rows[j].push_back(static_cast<int>(triangles.size() - 1));
-      }
-    }
-  }
-
-  // Rasterize and cast, a row of texels at a time.
-  const int k = this->SamplesPerTexel;
-  const double range = this->MaxRayDistance;
-  const double start = 1e-7 * std::max(high->GetLength(), range);
-  const bool tangentSpace = this->NormalSpace == TANGENT_SPACE;
   std::vector<Texel> texels(static_cast<size_t>(w) * h);
-  std::atomic<vtkIdType> rays(0);
-  auto bakeRows = [&](vtkIdType rowBegin, vtkIdType rowEnd)
+  RowBaker baker{ binned, *caster, highCorners, TupleReader(high->GetPointData()->GetNormals()), w,
+    h, this->SamplesPerTexel, this->MaxRayDistance,
+    RayStartOffset * std::max(high->GetLength(), this->MaxRayDistance),
+    this->NormalSpace == TANGENT_SPACE, texels };
+  if (!BakeRowsInBlocks(this, baker))
   {
-    struct Claim
-    {
-      int Triangle = -1;
-      double W1 = 0.0, W2 = 0.0;
-      bool Strict = false;
-    };
-    std::vector<Claim> claims(static_cast<size_t>(w) * k * k);
-    vtkIdType rowRays = 0;
-    for (vtkIdType j = rowBegin; j < rowEnd; ++j)
-    {
-      std::fill(claims.begin(), claims.end(), Claim());
-      Texel* rowTexels = texels.data() + static_cast<size_t>(j) * w;
-      for (int index : rows[j])
-      {
-        const LowTriangle& t = triangles[index];
-        const int i0 = std::max(0, static_cast<int>(std::floor(t.Min.x * w)));
-        const int i1 = std::min(w - 1, static_cast<int>(std::floor(t.Max.x * w)));
-        for (int i = i0; i <= i1; ++i)
-        {
-          for (int b = 0; b < k; ++b)
-          {
-            for (int a = 0; a < k; ++a)
-            {
-              const glm::dvec2 uv((i + (a + 0.5) / k) / w, (j + (b + 0.5) / k) / h);
-              const glm::dvec2 bary = t.ToBarycentric * (uv - t.UV0);
-              const double w0 = 1.0 - bary.x - bary.y;
-              const double eps = 1e-12;
-              if (bary.x < -eps || bary.y < -eps || w0 < -eps)
-              {
-                continue;
-              }
-              Claim& claim = claims[(static_cast<size_t>(i) * k + b) * k + a];
-              const bool strict = bary.x > 1e-6 && bary.y > 1e-6 && w0 > 1e-6;
-              if (claim.Triangle >= 0 && claim.Strict && strict)
-              {
-                rowTexels[i].Contested = true;
-              }
-              claim.Triangle = index;
-              claim.W1 = bary.x;
-              claim.W2 = bary.y;
-              claim.Strict = strict;
-            }
-          }
-        }
-      }
-      for (int i = 0; i < w; ++i)
-      {
-        Texel& texel = rowTexels[i];
-        for (int s = 0; s < k * k; ++s)
-        {
-          const Claim& claim = claims[static_cast<size_t>(i) * k * k + s];
-          if (claim.Triangle < 0)
-          {
-            continue;
-          }
-          const LowTriangle& t = triangles[claim.Triangle];
-          const double w0 = 1.0 - claim.W1 - claim.W2;
-          const glm::dvec3 p = w0 * t.P[0] + claim.W1 * t.P[1] + claim.W2 * t.P[2];
-          const glm::dvec3 n = w0 * t.N[0] + claim.W1 * t.N[1] + claim.W2 * t.N[2];
-          const glm::dvec4 tangent = w0 * t.T[0] + claim.W1 * t.T[1] + claim.W2 * t.T[2];
-          if (!(glm::dot(n, n) > 0.0))
-          {
-            continue;
-          }
-          const detailmapping::Frame<double> frame = detailmapping::OrthonormalFrame(n, tangent);
-          ++texel.Covered;
-          texel.LowNormal += frame.Normal;
-          texel.LowTangent += glm::dvec4(frame.Tangent, tangent.w < 0.0 ? -1.0 : 1.0);
-          // Each ray starts a hair behind the sample, so that a high-poly surface through
-          // the sample itself is found (at distance 0) by both.
-          Hit out, in;
-          const bool outward =
-            caster->Cast(p - start * frame.Normal, frame.Normal, range + start, out);
-          const bool inward =
-            caster->Cast(p + start * frame.Normal, -frame.Normal, range + start, in);
-          rowRays += 2;
-          if (!outward && !inward)
-          {
-            continue;
-          }
-          out.Distance -= start;
-          in.Distance -= start;
-          const bool useOut = outward && (!inward || out.Distance <= in.Distance);
-          const Hit& hit = useOut ? out : in;
-          const vtkIdType* corner = highCorners.data() + 3 * hit.Triangle;
-          const glm::dvec3 highNormal =
-            glm::normalize((1.0 - hit.W1 - hit.W2) * PointVector(highNormals, corner[0]) +
-              hit.W1 * PointVector(highNormals, corner[1]) +
-              hit.W2 * PointVector(highNormals, corner[2]));
-          texel.Normal += tangentSpace ? frame.ToTangent(highNormal) : highNormal;
-          texel.Height += useOut ? hit.Distance : -hit.Distance;
-          ++texel.Hits;
-        }
-      }
-    }
-    rays += rowRays;
-  };
-  const vtkIdType block = std::max<vtkIdType>(h / 20 + 1, 8);
-  for (vtkIdType begin = 0; begin < h; begin += block)
-  {
-    const vtkIdType end = std::min<vtkIdType>(h, begin + block);
-    vtkSMPTools::For(begin, end, 1, bakeRows);
-    this->UpdateProgress(0.95 * end / h);
-    if (this->GetAbortExecute())
-    {
-      return 1;
-    }
+    return 1;
   }
-  this->NumberOfRays = rays;
+  this->NumberOfRays = baker.Rays;
 
-  // The maps, then padding: texels without hits take the mean of their filled neighbours,
-  // ring after ring.
-  const size_t count = texels.size();
-  std::vector<glm::dvec3> normals(count, glm::dvec3(0.0, 0.0, 1.0));
-  std::vector<double> heights(count, 0.0);
-  std::vector<float> coverage(count, 0.0f);
-  std::vector<char> filled(count, 0);
-  for (size_t t = 0; t < count; ++t)
-  {
-    const Texel& texel = texels[t];
-    this->NumberOfContestedTexels += texel.Contested ? 1 : 0;
-    if (texel.Hits > 0)
-    {
-      normals[t] = glm::normalize(texel.Normal);
-      heights[t] = texel.Height / texel.Hits;
-      coverage[t] = static_cast<float>(texel.Hits) / (k * k);
-      filled[t] = 1;
-      ++this->NumberOfCoveredTexels;
-    }
-    else if (!tangentSpace && texel.Covered > 0)
-    {
-      normals[t] = glm::normalize(texel.LowNormal);
-    }
-  }
-  for (int ring = 0; ring < this->Padding; ++ring)
-  {
-    std::vector<char> next = filled;
-    vtkSMPTools::For(0, h,
-      [&](vtkIdType rowBegin, vtkIdType rowEnd)
-      {
-        for (vtkIdType j = rowBegin; j < rowEnd; ++j)
-        {
-          for (int i = 0; i < w; ++i)
-          {
-            const size_t t = static_cast<size_t>(j) * w + i;
-            if (filled[t])
-            {
-              continue;
-            }
-            glm::dvec3 sum(0.0);
-            double heightSum = 0.0;
-            int n = 0;
-            for (int dj = -1; dj <= 1; ++dj)
-            {
-              for (int di = -1; di <= 1; ++di)
-              {
-                const int x = i + di, y = static_cast<int>(j) + dj;
-                const size_t u = static_cast<size_t>(y) * w + x;
-                if ((di || dj) && x >= 0 && x < w && y >= 0 && y < h && filled[u])
-                {
-                  sum += normals[u];
-                  heightSum += heights[u];
-                  ++n;
-                }
-              }
-            }
-            if (n > 0)
-            {
-              normals[t] = glm::normalize(sum);
-              heights[t] = heightSum / n;
-              next[t] = 1;
-            }
-          }
-        }
-      });
-    filled.swap(next);
-  }
-
-  output->SetExtent(0, w - 1, 0, h - 1, 0, 0);
-  output->SetSpacing(1.0 / w, 1.0 / h, 1.0);
-  output->SetOrigin(0.5 / w, 0.5 / h, 0.0);
-  vtkNew<vtkFloatArray> normalArray, heightArray, coverageArray;
-  normalArray->SetName("Normals");
-  normalArray->SetNumberOfComponents(3);
-  normalArray->SetNumberOfTuples(static_cast<vtkIdType>(count));
-  heightArray->SetName("Height");
-  heightArray->SetNumberOfTuples(static_cast<vtkIdType>(count));
-  coverageArray->SetName("Coverage");
-  coverageArray->SetNumberOfTuples(static_cast<vtkIdType>(count));
-  for (size_t t = 0; t < count; ++t)
-  {
-    const vtkIdType id = static_cast<vtkIdType>(t);
-    normalArray->SetTypedTuple(id,
-      std::array<float, 3>{ static_cast<float>(normals[t].x), static_cast<float>(normals[t].y),
-        static_cast<float>(normals[t].z) }
-        .data());
-    heightArray->SetValue(id, static_cast<float>(heights[t]));
-    coverageArray->SetValue(id, coverage[t]);
-  }
-  output->GetPointData()->SetScalars(normalArray);
-  output->GetPointData()->AddArray(heightArray);
-  output->GetPointData()->AddArray(coverageArray);
+  Maps maps = ResolveTexels(texels, this->SamplesPerTexel, this->NormalSpace == TANGENT_SPACE);
+  this->NumberOfContestedTexels = maps.Contested;
+  this->NumberOfCoveredTexels = maps.Covered;
+  PadMaps(maps, w, h, this->Padding);
+  WriteMaps(maps, w, h, output);
   if (this->OutputTangentFrames)
   {
-    vtkNew<vtkFloatArray> frameNormals, frameTangents;
-    frameNormals->SetName("FrameNormals");
-    frameNormals->SetNumberOfComponents(3);
-    frameNormals->SetNumberOfTuples(static_cast<vtkIdType>(count));
-    frameTangents->SetName("FrameTangents");
-    frameTangents->SetNumberOfComponents(4);
-    frameTangents->SetNumberOfTuples(static_cast<vtkIdType>(count));
-    for (size_t t = 0; t < count; ++t)
-    {
-      const Texel& texel = texels[t];
-      const double n = std::max(1, texel.Covered);
-      const vtkIdType id = static_cast<vtkIdType>(t);
-      for (int c = 0; c < 3; ++c)
-      {
-        frameNormals->SetComponent(id, c, texel.LowNormal[c] / n);
-      }
-      for (int c = 0; c < 4; ++c)
-      {
-        frameTangents->SetComponent(id, c, texel.LowTangent[c] / n);
-      }
-    }
-    output->GetPointData()->AddArray(frameNormals);
-    output->GetPointData()->AddArray(frameTangents);
+    WriteFrames(texels, output);
   }
 
   if (this->NumberOfContestedTexels > 0)
@@ -696,7 +869,8 @@ void vtkNormalMapBaker::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
   os << indent << "Resolution: " << this->Resolution[0] << " x " << this->Resolution[1] << "\n";
-  os << indent << "NormalSpace: " << (this->NormalSpace == TANGENT_SPACE ? "tangent" : "object") << "\n";
+  os << indent << "NormalSpace: " << (this->NormalSpace == TANGENT_SPACE ? "tangent" : "object")
+     << "\n";
   os << indent << "MaxRayDistance: " << this->MaxRayDistance << "\n";
   os << indent << "SamplesPerTexel: " << this->SamplesPerTexel << "\n";
   os << indent << "Padding: " << this->Padding << "\n";

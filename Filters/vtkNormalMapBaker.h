@@ -5,7 +5,10 @@
  * @brief   bake a high-poly mesh's normals and heights into maps for a low-poly mesh
  *
  * vtkNormalMapBaker makes the maps with which a simplified mesh looks like the detailed
- * one it came from (the lecture's "Creating Normal Maps"). Port 0 takes the low-poly
+ * one it came from: normal maps for normal mapping and height maps for bump (Blinn 1978),
+ * parallax (Kaneko et al. 2001) and relief mapping (Policarpo et al. 2005), baked by casting
+ * rays from the low-poly onto the high-poly, and encoded in MikkTSpace frames (Mikkelsen
+ * 2008) so that other tools decode them exactly. Port 0 takes the low-poly
  * mesh: triangles (polygons and strips are triangulated) with 2-component texture
  * coordinates, point normals and 4-component MikkTSpace tangents from vtkTangentFrames
  * (computed, with a warning, when missing). Port 1 takes the high-poly mesh; its point
