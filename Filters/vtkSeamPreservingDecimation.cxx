@@ -10,64 +10,87 @@
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
+#include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
 #include "vtkTriangleFilter.h"
 
 #include <glm/glm.hpp>
 #include <meshoptimizer.h>
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkSeamPreservingDecimation);
 
-//------------------------------------------------------------------------------
-int vtkSeamPreservingDecimation::RequestData(
-  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+namespace
 {
-  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
-  vtkPolyData* output = vtkPolyData::GetData(outputVector);
-  this->Error = 0.0;
+// Points closer than this fraction of the mesh's extent are one position to the simplifier:
+// the two sides of a seam often differ in the last bits (a sphere's seam at 0 and 2 pi),
+// and this is far above that rounding and far below any feature of a mesh to simplify.
+constexpr double SeamWeldTolerance = 1e-6;
 
+// Triangles whose doubled area is not above this times the squared extent have no area:
+// copies of one position (collapses around a pole), with area only from float rounding.
+constexpr double DegenerateAreaFraction = 1e-12;
+
+// The simplifier is asked again at most this many times, until the count it makes is
+// within 1 / TargetToleranceDivisor (10 %) of the target.
+constexpr int MaxSimplifyRetries = 8;
+constexpr size_t TargetToleranceDivisor = 10;
+
+// The input as triangles (polygons and strips triangulated; verts and lines dropped).
+vtkSmartPointer<vtkPolyData> Triangulate(vtkPolyData* input)
+{
   vtkNew<vtkTriangleFilter> triangles;
   triangles->SetInputData(input);
   triangles->PassVertsOff();
   triangles->PassLinesOff();
   triangles->Update();
-  vtkPolyData* mesh = triangles->GetOutput();
+  return triangles->GetOutput();
+}
+
+// Whether the mesh can be simplified: it has triangles, 32-bit indices suffice, and every
+// point is finite (an error on `self` says why not).
+bool CheckMesh(vtkSeamPreservingDecimation* self, vtkPolyData* mesh)
+{
   const vtkIdType numPts = mesh->GetNumberOfPoints();
-  const vtkIdType numTris = mesh->GetNumberOfPolys();
-  if (numTris == 0)
+  if (mesh->GetNumberOfPolys() == 0)
   {
-    vtkErrorMacro("The input has no triangles to simplify.");
-    return 1;
+    vtkErrorWithObjectMacro(self, "The input has no triangles to simplify.");
+    return false;
   }
   if (numPts >= static_cast<vtkIdType>(std::numeric_limits<unsigned>::max()))
   {
-    vtkErrorMacro("The input has too many points (" << numPts << ") for 32-bit indices.");
-    return 1;
+    vtkErrorWithObjectMacro(
+      self, "The input has too many points (" << numPts << ") for 32-bit indices.");
+    return false;
   }
-
   for (vtkIdType p = 0; p < numPts; ++p)
   {
     double x[3];
     mesh->GetPoint(p, x);
     if (!std::isfinite(x[0]) || !std::isfinite(x[1]) || !std::isfinite(x[2]))
     {
-      vtkErrorMacro("Point " << p << " is not finite.");
-      return 1;
+      vtkErrorWithObjectMacro(self, "Point " << p << " is not finite.");
+      return false;
     }
   }
-  // meshoptimizer pairs the two sides of a seam by identical positions. Sides that are
-  // meant to coincide often differ in the last bits (a sphere's seam at 0 and 2 pi), so
-  // points closer than 1e-6 of the mesh's extent are given one position here; the output
-  // keeps every point's own coordinates.
+  return true;
+}
+
+// The positions the simplifier sees (3 floats a point): meshoptimizer pairs the two sides of
+// a seam by identical positions, so points within SeamWeldTolerance of each other are given
+// one position here; the output keeps every point's own coordinates.
+std::vector<float> WeldedPositions(vtkPolyData* mesh)
+{
+  const vtkIdType numPts = mesh->GetNumberOfPoints();
   std::vector<vtkIdType> merged(static_cast<size_t>(numPts));
   vtkNew<vtkStaticPointLocator> locator;
   locator->SetDataSet(mesh);
   locator->BuildLocator();
-  locator->MergePoints(1e-6 * mesh->GetLength(), merged.data());
+  locator->MergePoints(SeamWeldTolerance * mesh->GetLength(), merged.data());
   std::vector<float> positions(3 * static_cast<size_t>(numPts));
   for (vtkIdType p = 0; p < numPts; ++p)
   {
@@ -78,61 +101,81 @@ int vtkSeamPreservingDecimation::RequestData(
       positions[3 * p + c] = static_cast<float>(x[c]);
     }
   }
+  return positions;
+}
+
+// The three point ids of every triangle.
+std::vector<unsigned> TriangleIndices(vtkPolyData* mesh)
+{
   std::vector<unsigned> indices;
-  indices.reserve(3 * static_cast<size_t>(numTris));
+  indices.reserve(3 * static_cast<size_t>(mesh->GetNumberOfPolys()));
+  vtkIdType npts;
+  const vtkIdType* ids;
+  vtkCellArray* polys = mesh->GetPolys();
+  for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
   {
-    vtkIdType npts;
-    const vtkIdType* ids;
-    vtkCellArray* polys = mesh->GetPolys();
-    for (polys->InitTraversal(); polys->GetNextCell(npts, ids);)
+    for (int c = 0; c < 3; ++c)
     {
-      for (int c = 0; c < 3; ++c)
-      {
-        indices.push_back(static_cast<unsigned>(ids[c]));
-      }
+      indices.push_back(static_cast<unsigned>(ids[c]));
     }
   }
-  this->UpdateProgress(0.1);
+  return indices;
+}
 
-  // Collapses around a position that many points share (a pole, where every column of a UV
-  // sphere has its own copy) can leave triangles of copies of one position: those of no
-  // area (relative to the mesh's extent) are dropped, and the simplifier is asked again for
-  // more triangles when too many went that way.
-  const double extent = mesh->GetLength();
-  const double tiny = 1e-12 * extent * extent;
-  auto corner = [&](unsigned i)
-  { return glm::dvec3(positions[3 * i], positions[3 * i + 1], positions[3 * i + 2]); };
-  const unsigned options =
-    this->LockBorder ? static_cast<unsigned>(meshopt_SimplifyLockBorder) : 0u;
-  const size_t goal = static_cast<size_t>(std::min(this->TargetNumberOfTriangles, numTris));
-  std::vector<unsigned> buffer(indices.size());
-  std::vector<unsigned> simplified, attempt;
-  float relativeError = 0.0f;
-  // Ask for `ask` triangles; keep those with area.
-  auto simplify = [&](size_t ask, std::vector<unsigned>& result, float& error)
+// meshoptimizer's simplifier on the welded mesh, asked for a number of triangles; those of
+// no area are dropped. Collapses around a position that many points share (a pole, where
+// every column of a UV sphere has its own copy) can leave triangles of copies of one
+// position.
+struct Simplifier
+{
+  const std::vector<unsigned>& Indices;
+  const std::vector<float>& Positions;
+  float MaxError;
+  unsigned Options;
+  double Tiny; // doubled areas up to this are none
+  std::vector<unsigned> Buffer;
+
+  glm::dvec3 Corner(unsigned i) const
   {
-    const size_t count = meshopt_simplify(buffer.data(), indices.data(), indices.size(),
-      positions.data(), static_cast<size_t>(numPts), 3 * sizeof(float), 3 * ask,
-      static_cast<float>(this->MaxError), options, &error);
+    return glm::dvec3(
+      this->Positions[3 * i], this->Positions[3 * i + 1], this->Positions[3 * i + 2]);
+  }
+
+  // Asks for `ask` triangles; keeps those with area in `result`; returns their count.
+  size_t operator()(size_t ask, std::vector<unsigned>& result, float& error)
+  {
+    this->Buffer.resize(this->Indices.size());
+    const size_t count = meshopt_simplify(this->Buffer.data(), this->Indices.data(),
+      this->Indices.size(), this->Positions.data(), this->Positions.size() / 3, 3 * sizeof(float),
+      3 * ask, this->MaxError, this->Options, &error);
     result.clear();
     for (size_t t = 0; t + 2 < count; t += 3)
     {
-      const glm::dvec3 p = corner(buffer[t]);
-      if (glm::length(glm::cross(corner(buffer[t + 1]) - p, corner(buffer[t + 2]) - p)) > tiny)
+      const glm::dvec3 p = this->Corner(this->Buffer[t]);
+      if (glm::length(glm::cross(this->Corner(this->Buffer[t + 1]) - p,
+            this->Corner(this->Buffer[t + 2]) - p)) > this->Tiny)
       {
-        result.insert(result.end(), buffer.begin() + t, buffer.begin() + t + 3);
+        result.insert(result.end(), this->Buffer.begin() + t, this->Buffer.begin() + t + 3);
       }
     }
     return result.size() / 3;
-  };
-  // The count that comes out is not the count asked for (degenerate triangles are dropped,
-  // and the simplifier may stop early): bracket the goal by scaling the request, then
-  // bisect the request, keeping the closest result, until it is within 10 %.
+  }
+};
+
+// The simplified triangles closest in count to `goal`. The count that comes out is not the
+// count asked for (degenerate triangles are dropped, and the simplifier may stop early):
+// bracket the goal by scaling the request, then bisect the request, keeping the closest
+// result, until it is within 10 %. `relativeError` is the simplifier's error of the result.
+std::vector<unsigned> SimplifyToTarget(vtkSeamPreservingDecimation* self, Simplifier& simplify,
+  size_t goal, size_t numTris, float& relativeError)
+{
+  std::vector<unsigned> simplified, attempt;
   auto off = [goal](size_t n) { return n > goal ? n - goal : goal - n; };
   size_t made = simplify(goal, simplified, relativeError);
   size_t below = made < goal ? goal : 0, above = made > goal ? goal : 0;
   size_t ask = goal, got = made;
-  for (int step = 0; step < 8 && off(made) * 10 > goal && got > 0; ++step)
+  for (int step = 0;
+       step < MaxSimplifyRetries && off(made) * TargetToleranceDivisor > goal && got > 0; ++step)
   {
     size_t next;
     if (below && above)
@@ -143,7 +186,7 @@ int vtkSeamPreservingDecimation::RequestData(
     {
       next = static_cast<size_t>(static_cast<double>(ask) * goal / got + 0.5);
     }
-    next = std::min(static_cast<size_t>(numTris), std::max<size_t>(1, next));
+    next = std::min(numTris, std::max<size_t>(1, next));
     if (next == ask)
     {
       break;
@@ -158,13 +201,16 @@ int vtkSeamPreservingDecimation::RequestData(
       relativeError = error;
       simplified.swap(attempt);
     }
-    this->UpdateProgress(0.1 + 0.1 * step);
+    self->UpdateProgress(0.1 + 0.1 * step);
   }
-  this->Error = relativeError *
-    meshopt_simplifyScale(positions.data(), static_cast<size_t>(numPts), 3 * sizeof(float));
-  this->UpdateProgress(0.9);
+  return simplified;
+}
 
-  // Keep the points the triangles use, in their input order, with all their data.
+// The output: the points the triangles use, in their input order, with all their point
+// data, and the triangles renumbered to them.
+void KeepUsedPoints(vtkPolyData* mesh, const std::vector<unsigned>& simplified, vtkPolyData* output)
+{
+  const vtkIdType numPts = mesh->GetNumberOfPoints();
   std::vector<vtkIdType> newId(static_cast<size_t>(numPts), -1);
   vtkNew<vtkIdList> keptPoints;
   for (unsigned index : simplified)
@@ -201,6 +247,40 @@ int vtkSeamPreservingDecimation::RequestData(
     polys->InsertNextCell(3, ids);
   }
   output->SetPolys(polys);
+}
+}
+
+//------------------------------------------------------------------------------
+int vtkSeamPreservingDecimation::RequestData(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
+  vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  this->Error = 0.0;
+
+  vtkSmartPointer<vtkPolyData> mesh = Triangulate(input);
+  if (!CheckMesh(this, mesh))
+  {
+    return 1;
+  }
+  const std::vector<float> positions = WeldedPositions(mesh);
+  const std::vector<unsigned> indices = TriangleIndices(mesh);
+  this->UpdateProgress(0.1);
+
+  const double extent = mesh->GetLength();
+  Simplifier simplify{ indices, positions, static_cast<float>(this->MaxError),
+    this->LockBorder ? static_cast<unsigned>(meshopt_SimplifyLockBorder) : 0u,
+    DegenerateAreaFraction * extent * extent, {} };
+  const vtkIdType numTris = mesh->GetNumberOfPolys();
+  float relativeError = 0.0f;
+  const std::vector<unsigned> simplified = SimplifyToTarget(this, simplify,
+    static_cast<size_t>(std::min(this->TargetNumberOfTriangles, numTris)),
+    static_cast<size_t>(numTris), relativeError);
+  this->Error = relativeError *
+    meshopt_simplifyScale(positions.data(), positions.size() / 3, 3 * sizeof(float));
+  this->UpdateProgress(0.9);
+
+  KeepUsedPoints(mesh, simplified, output);
   this->UpdateProgress(1.0);
   return 1;
 }
