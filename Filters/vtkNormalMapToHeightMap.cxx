@@ -21,6 +21,10 @@ vtkStandardNewMacro(vtkNormalMapToHeightMap);
 
 namespace
 {
+// Normals are clamped to at least this n_z (about 89.4 degrees from +z), so that the slope
+// -n_x / n_z they ask for stays finite (at most 100 height units per surface unit).
+constexpr double MinNormalZ = 0.01;
+
 // The central difference along one axis of n texels, d[i] = (f[R(i)] - f[L(i)]) / 2 with
 // R(i) and L(i) the wrapped neighbours, and its adjoint, gathered per texel: the texels
 // whose right (left) neighbour is k are listed in Right (Left) from Begin[k] to Begin[k+1].
@@ -211,19 +215,19 @@ int vtkNormalMapToHeightMap::RequestData(
     {
       n[2] = std::sqrt(std::max(0.0, 1.0 - n[0] * n[0] - n[1] * n[1]));
     }
-    if (n[2] < 0.01)
+    if (n[2] < MinNormalZ)
     {
       ++steep;
-      n[2] = 0.01;
+      n[2] = MinNormalZ;
     }
     gx[t] = -n[0] / n[2] * fx;
     gy[t] = -n[1] / n[2] * fy;
   }
   if (steep > 0 || invalid > 0)
   {
-    vtkWarningMacro(
-      << steep << " normal(s) point 90 degrees or more away from +z (clamped to n_z = 0.01) and "
-      << invalid << " are not finite (read as +z).");
+    vtkWarningMacro(<< steep
+                    << " normal(s) point 90 degrees or more away from +z (clamped to n_z = "
+                    << MinNormalZ << ") and " << invalid << " are not finite (read as +z).");
   }
 
   // Least squares: D^T D x = D^T g, by conjugate gradients from x = 0 (which keeps x

@@ -4,7 +4,7 @@
 // of Filters and of the CPU checks of Rendering. vtkHeightFieldSampler makes one from a
 // vtkImageData and is the wrapped, VTK-facing side.
 //
-// Conventions (DESIGN.md): texel (i, j) has its centre at u = (i + 0.5) / W,
+// Conventions (VTK's and OpenGL's): texel (i, j) has its centre at u = (i + 0.5) / W,
 // v = (j + 0.5) / H, and row 0 is the bottom of the picture (v = 0).
 //
 // Interpolation and derivatives (h_u = dh/du, h_v = dh/dv, in per-UV-unit):

@@ -1,10 +1,10 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
-// The lecture's normal-map pipeline, end to end: a displaced sphere of 147,000 triangles is
-// baked onto a 1,150-triangle sphere with vtkNormalMapBaker, and the low-poly sphere
-// rendered by vtkDetailMappingMapper with the baked map must look like the high-poly one
-// rendered by VTK (PSNR over the pixels both cover), far closer than the low-poly without
-// the map. The three pictures go to the -T folder.
+// The normal-map pipeline (a bake in MikkTSpace frames, Mikkelsen 2008), end to end: a displaced
+// sphere of 147,000 triangles is baked onto a 1,150-triangle sphere with vtkNormalMapBaker, and the
+// low-poly sphere rendered by vtkDetailMappingMapper with the baked map must look like the
+// high-poly one rendered by VTK (PSNR over the pixels both cover), far closer than the low-poly
+// without the map. The three pictures go to the -T folder.
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
