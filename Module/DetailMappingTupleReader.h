@@ -3,11 +3,12 @@
 // The one hand-written array view of the filters (private to the build: only .cxx files
 // include it).
 //
-// vtk::DataArrayTupleRange on a plain vtkDataArray reads through virtual calls, and a
-// vtkArrayDispatch over every array a filter reads (up to six in vtkWarpByHeightMap) would
-// compile each loop for every combination of types. TupleReader instead reads float and
-// double arrays through a raw pointer, converts any other array to double once, and lets a
-// loop compiled for ValueT = float skip the type test where every array read is float.
+// Kept instead of VTK's ranges: vtk::DataArrayTupleRange on a plain vtkDataArray reads
+// through virtual calls, and a vtkArrayDispatch over every array a filter reads (up to six
+// in vtkWarpByHeightMap) would compile each loop for every combination of types. TupleReader
+// reads float and double arrays through a raw pointer, converts any other array to double
+// once, and lets a loop compiled for ValueT = float skip the type test where every array
+// read is float.
 #ifndef DetailMappingTupleReader_h
 #define DetailMappingTupleReader_h
 
@@ -83,8 +84,8 @@ public:
   template <typename ValueT = void>
   glm::dvec4 Vec4(vtkIdType tuple) const
   {
-    return { this->Get<ValueT>(tuple, 0), this->Get<ValueT>(tuple, 1),
-      this->Get<ValueT>(tuple, 2), this->Get<ValueT>(tuple, 3) };
+    return { this->Get<ValueT>(tuple, 0), this->Get<ValueT>(tuple, 1), this->Get<ValueT>(tuple, 2),
+      this->Get<ValueT>(tuple, 3) };
   }
 
 private:
