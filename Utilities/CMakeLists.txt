@@ -1,7 +1,17 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
 # detailmap: the command-line map-making tool (height2normal, bake, tangents, displace).
-add_executable(detailmap detailmap.cxx)
+# detailmap.cxx dispatches to one file per subcommand; the Arguments, Progress and IO files
+# are what the subcommands share.
+add_executable(detailmap
+  detailmap.cxx
+  DetailMapArguments.cxx
+  DetailMapBake.cxx
+  DetailMapDisplace.cxx
+  DetailMapHeightToNormal.cxx
+  DetailMapIO.cxx
+  DetailMapProgress.cxx
+  DetailMapTangents.cxx)
 target_link_libraries(detailmap PRIVATE
   DetailMapping::Core DetailMapping::Filters
   VTK::CommonCore VTK::CommonSystem VTK::FiltersCore VTK::FiltersModeling VTK::ImagingCore
