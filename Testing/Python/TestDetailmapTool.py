@@ -14,6 +14,7 @@ from detailmapping import (vtkHeightMapToNormalMap, vtkOIIOImageReader, vtkTange
                            vtkWarpByHeightMap)
 
 TOOL = os.environ["DETAILMAP"]
+COMMANDS = ("height2normal", "bake", "tangents", "displace")
 
 
 def run(*args):
@@ -66,13 +67,31 @@ class TestDetailmapTool(Testing.vtkTest):
         self.assertIn(needle, last)
 
     def testHelp(self):
-        for command in ("height2normal", "bake", "tangents", "displace"):
-            code, out, _ = run(command, "--help")
-            self.assertEqual(code, 0)
-            self.assertTrue(out.startswith("usage: detailmap " + command), out)
+        for command in COMMANDS:
+            for flag in ("--help", "-h"):
+                code, out, err = run(command, flag)
+                self.assertEqual(code, 0, err)
+                self.assertTrue(out.startswith("usage: detailmap " + command), out)
+                self.assertEqual(err, "")
         code, _, err = run()
         self.assertEqual(code, 2)
         self.assertIn("usage", err)
+        code, out, err = run("--help")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(out, "usage: detailmap " + "|".join(COMMANDS) +
+                         " ... (detailmap COMMAND --help)\n")
+        code, _, err = run("nope")
+        self.assertEqual(code, 2)
+        self.assertTrue(err.startswith("usage: detailmap "), err)
+
+    def testUnknownOption(self):
+        # Every subcommand: exit status 2 and exactly one line, before --help is looked at.
+        for command in COMMANDS:
+            for args in (["--nope"], ["--nope", "--help"], ["--help", "--nope"]):
+                code, out, err = run(command, *args)
+                self.assertEqual(code, 2, err)
+                self.assertEqual(out, "")
+                self.assertEqual(err, "detailmap %s: unknown option --nope\n" % command)
 
     def testHeightToNormal(self):
         out = temp("normal.png")
