@@ -18,7 +18,7 @@ namespace
 {
 const char* const Usage =
   "usage: detailmap tangents IN OUT\n"
-  "Adds MikkTSpace tangent frames (the 4-component \"Tangents\" array) to the mesh IN.\n";
+  "Adds MikkTSpace tangent frames (the 4-component \"MikkTSpaceTangents\" array) to the mesh IN.\n";
 
 int Run(const Arguments& args)
 {
