@@ -70,4 +70,11 @@ float dmDisplacement(vec2 uv, dmFrame f)
 #endif
 
 // Views closer to grazing than this are treated as this grazing: v_z divides the offsets.
+// 0.05 is about 87 degrees from the normal, where 1 / v_z (20) already shifts a relief of
+// depth d by 20 d.
 const float dmMinViewZ = 0.05;
+
+// Below this a determinant or squared length counts as zero: far below any of a real mesh
+// (a screen-space UV determinant is about a texel's area squared) and far above float's
+// smallest normal number (1.2e-38), so that its reciprocal stays finite.
+const float dmDegenerate = 1e-30;

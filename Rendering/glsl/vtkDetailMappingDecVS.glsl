@@ -11,7 +11,7 @@ in vec4 dmTangentMC;
 out vec4 dmTangentVCVSOutput;
 #endif
 #ifdef DM_VERTEX_DISPLACEMENT
-// The seed's displacement in the vertex shader: vertex texture fetch of the height map.
+// Displacement in the vertex shader: vertex texture fetch of the height map.
 uniform sampler2D dmHeightTex;
 uniform vec2 dmHeightTexelSize;
 uniform float dmVertexHeightScale; // HeightScale, in the mesh's units

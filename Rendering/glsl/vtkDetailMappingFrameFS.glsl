@@ -1,7 +1,23 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
 // vtkDetailMappingMapper: the tangent frame of a fragment (see dmFrame), from the MikkTSpace
-// tangent when the mesh has one, else from screen-space derivatives (per triangle).
+// tangent (Mikkelsen 2008) when the mesh has one, else from screen-space derivatives (per
+// triangle).
+
+// The GLSL twin of detailmapping::AnyPerpendicular (Module/DetailMappingTangentSpace.h),
+// line for line: some unit vector perpendicular to the unit vector n, the normalized cross
+// product of n with the x axis, or with the y axis where n is close to x; (1, 0, 0) when n is
+// zero or not finite.
+const float dmAnyPerpendicularAxisLimit = 0.9; // detailmapping::AnyPerpendicularAxisLimit
+vec3 dmAnyPerpendicular(vec3 n)
+{
+  vec3 c = cross(n,
+    abs(n.x) < dmAnyPerpendicularAxisLimit ? vec3(1.0, 0.0, 0.0)
+                                           : vec3(0.0, 1.0, 0.0));
+  float cl = length(c);
+  return cl > 0.0 && !isinf(cl) && !isnan(cl) ? c / cl : vec3(1.0, 0.0, 0.0);
+}
+
 dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
 {
   dmFrame f;
@@ -16,7 +32,7 @@ dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
   vec3 dPdv = dmDPdvVCVSOutput;
 #else
   float det = dmUVdx.x * dmUVdy.y - dmUVdy.x * dmUVdx.y;
-  float inv = abs(det) > 1e-30 ? 1.0 / det : 0.0;
+  float inv = abs(det) > dmDegenerate ? 1.0 / det : 0.0;
   vec3 dPdu = (dmPositionDx * dmUVdy.y - dmPositionDy * dmUVdx.y) * inv;
   vec3 dPdv = (dmPositionDy * dmUVdx.x - dmPositionDx * dmUVdy.x) * inv;
 #endif
@@ -29,16 +45,16 @@ dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
   float w = dot(cross(front, dPdu), dPdv) < 0.0 ? -1.0 : 1.0;
 #endif
   t -= front * dot(front, t);
-  if (dot(t, t) < 1e-30)
+  if (dot(t, t) < dmDegenerate)
   {
-    t = cross(front, abs(front.x) < 0.9 ? vec3(1.0, 0.0, 0.0) : vec3(0.0, 1.0, 0.0));
+    t = dmAnyPerpendicular(front);
   }
   f.T = normalize(t);
   f.B = w * cross(front, f.T); // MikkTSpace: bitangent = w cross(N, T)
 
   f.UVToLateral = mat2(vec2(dot(dPdu, f.T), dot(dPdu, f.B)), vec2(dot(dPdv, f.T), dot(dPdv, f.B)));
   f.LateralToUV =
-    abs(determinant(f.UVToLateral)) > 1e-30 ? inverse(f.UVToLateral) : mat2(0.0);
+    abs(determinant(f.UVToLateral)) > dmDegenerate ? inverse(f.UVToLateral) : mat2(0.0);
 
   vec3 view = dmCameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-positionVC);
   f.View = vec3(dot(view, f.T), dot(view, f.B), dot(view, f.N));

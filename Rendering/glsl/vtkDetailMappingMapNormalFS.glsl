@@ -18,7 +18,7 @@ vec3 dmShadingNormal(vec2 uv, dmFrame f)
 #ifdef DM_NORMAL_DIRECTX
   n.y = -n.y; // DirectX maps store Y down
 #endif
-  // MikkTSpace decoding: B = w cross(N, T), so mirrored charts decode like the others.
+  // MikkTSpace decoding (Mikkelsen 2008): B = w cross(N, T), so mirrored charts decode like the others.
   vec3 front = n.x * f.T + n.y * f.B + n.z * (f.Side * f.N);
 #endif
   return f.Side * normalize(front);

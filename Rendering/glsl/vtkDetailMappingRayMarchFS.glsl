@@ -3,7 +3,8 @@
 // Ray marching through the height field: steep parallax, relief and parallax-occlusion
 // mapping. The view ray enters the slab that holds the relief at its top, d = dHigh, and is
 // followed down to d = dLow; at height d above the polygon it is at uv + d S, with
-// S = LateralToUV v_xy / v_z. A linear search finds the first sample below the surface.
+// S = LateralToUV v_xy / v_z. A linear search finds the first sample below the surface
+// (steep parallax mapping, McGuire & McGuire 2005).
 vec2 dmDetailTCoord(vec2 uv, dmFrame f)
 {
   vec2 range = f.Side * dmHeightScale * (dmHeightRange - dmMidLevel);
@@ -31,7 +32,7 @@ vec2 dmDetailTCoord(vec2 uv, dmFrame f)
   }
 
 #if defined(DM_REFINE_BINARY)
-  // Relief mapping (Policarpo 2005): a binary search between the bracketing samples.
+  // Relief mapping (Policarpo et al. 2005): a binary search between the bracketing samples.
   float above = rayAbove;
   float below = ray;
   for (int i = 0; i < dmRefinementSteps; ++i)
