@@ -6,11 +6,15 @@
 #include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkLightingMapPass.h"
 #include "vtkMath.h"
 #include "vtkMatrix3x3.h"
 #include "vtkMatrix4x4.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLCamera.h"
+#include "vtkOpenGLError.h" // For the OpenGL loader this VTK has (GLEW in 9.1, glad from 9.4)
 #include "vtkOpenGLHelper.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
@@ -18,11 +22,14 @@
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkProperty.h"
 #include "vtkRenderer.h"
 #include "vtkShader.h"
 #include "vtkShaderProgram.h"
+#include "vtkSmartPointer.h"
+#include "vtkStringArray.h"
 #include "vtkTextureObject.h"
-#include "vtk_glew.h"
+#include "vtkVersionMacros.h"
 
 #include "vtkDetailMappingDecFS.h"
 #include "vtkDetailMappingDecGS.h"
@@ -44,8 +51,10 @@
 #include <cmath>
 #include <functional>
 #include <limits>
-#include <regex>
+#include <map>
+#include <set>
 #include <sstream>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -58,6 +67,12 @@ const char* const TechniqueNames[] = { "None", "Bump", "NormalMap", "Parallax",
 const char* const SpaceNames[] = { "Tangent", "Object", "World" };
 const char* const ConventionNames[] = { "OpenGL", "DirectX" };
 
+// A bound on each fragment's loop, so that no MaxSteps can make one draw outlast a GPU
+// driver's watchdog; 16 times the default MaxSteps.
+constexpr int MaximumStepsLimit = 512;
+
+// Each binary-search step halves the bracket; after 32 the bracket is below a float's
+// precision (24 bits) for any relief, so more steps cannot change a pixel.
 constexpr int MaximumRefinementSteps = 32;
 
 bool UsesHeight(int technique)
@@ -81,10 +96,127 @@ void ToColumnMajor(const double m[3][3], float out[9])
     }
   }
 }
+
+// The tags the mapper adds to VTK's shader templates, each replaced by its own code once
+// VTK's replacements around it are done.
+const char* const DecTag = "//VTK::DetailMapping::Dec";
+const char* const ImplTag = "//VTK::DetailMapping::Impl";
+const char* const UniformFlowTag = "//VTK::DetailMapping::UniformFlow";
+const char* const TCoordDecTag = "//VTK::DetailMapping::TCoord::Dec";
+}
+
+//------------------------------------------------------------------------------
+// What the mapper keeps between renders, and what the shader build in progress decided.
+class vtkDetailMappingMapper::vtkInternals
+{
+public:
+  // What the next shaders and buffers hold, decided from the inputs at each render.
+  struct RenderState
+  {
+    int Technique = NONE;
+    bool Tangents = false;
+    bool Derivatives = false;
+    bool HeightMap = false;
+    int NormalChannels = 0; // 0: no normal map
+    bool SelfShadowing = false;
+    bool DepthCorrection = false;
+    bool VertexDisplacement = false;
+    int MinSteps = 1;
+    int MaxSteps = 1;
+    int RefinementSteps = 0;
+  };
+  // A map uploaded to the GPU, and what it was uploaded from.
+  struct MapTexture
+  {
+    vtkSmartPointer<vtkTextureObject> Texture;
+    vtkImageData* Source = nullptr;
+    vtkMTimeType SourceTime = 0;
+    int SourceComponent = 0;
+    int SourceWrap = vtkHeightFieldSampler::REPEAT;
+    int Components = 0;
+    double Range[2] = { 0.0, 1.0 };
+    // h = Decode[0] + Decode[1] * texel: the texels of a 16-bit height map span its range.
+    double Decode[2] = { 0.0, 1.0 };
+  };
+
+  vtkInternals(vtkDetailMappingMapper* self)
+    : Self(self)
+  {
+  }
+
+  void ResolveRenderState(vtkRenderer* ren);
+  // Each returns what is wrong with the map ("" when it is usable).
+  std::string CheckMap(vtkImageData* image, bool heightMap) const;
+  std::string UploadMap(vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map);
+  void WarnOnce(const std::string& text);
+  std::string BufferKey() const;
+  std::string ShaderKey() const;
+  std::string ShaderDefines() const;
+  bool IsSurface(const vtkOpenGLHelper* helper) const
+  {
+    return helper == &this->Self->Primitives[PrimitiveTris] ||
+      helper == &this->Self->Primitives[PrimitiveTriStrips];
+  }
+
+  // vtkShaderProgram::Substitute, recorded as "<concern>: <stage> <what>"; one that matches
+  // nothing is an error.
+  bool Substitute(const char* concern, const char* stage, std::string& source,
+    const std::string& search, const std::string& replace, bool all = true,
+    const std::string& what = std::string());
+  // The same for one of our own tags, which is missing only where inserting it failed (and
+  // said so): then it is skipped.
+  bool SubstituteOwn(const char* concern, const char* stage, std::string& source,
+    const std::string& tag, const std::string& replace)
+  {
+    if (source.find(tag) == std::string::npos && this->Failed->GetNumberOfValues() > 0)
+    {
+      return false;
+    }
+    return this->Substitute(concern, stage, source, tag, replace);
+  }
+  vtkDetailMappingMapper* Self;
+  RenderState State;
+  MapTexture HeightTexture;
+  MapTexture NormalTexture;
+  std::set<std::string> Warned;
+  std::set<std::size_t> FailedShaders;
+  std::string LastBufferKey;
+  std::map<const vtkOpenGLHelper*, std::string> ShaderKeys;
+  std::map<const vtkOpenGLHelper*, bool> Injected;
+  const vtkOpenGLHelper* CurrentHelper = nullptr;
+  std::size_t InjectedHash = 0;
+
+  // The shader build in progress: whether the ReplaceShader* overrides add the detail,
+  // whether VTK's template has a geometry shader, whether VTK's own textures read the
+  // detail-mapped coordinates, and the substitutions made.
+  bool Detail = false;
+  bool Geometry = false;
+  bool OverrideTCoord = false;
+  vtkNew<vtkStringArray> Applied;
+  vtkNew<vtkStringArray> Failed;
+};
+
+//------------------------------------------------------------------------------
+bool vtkDetailMappingMapper::vtkInternals::Substitute(const char* concern, const char* stage,
+  std::string& source, const std::string& search, const std::string& replace, bool all,
+  const std::string& what)
+{
+  const std::string name =
+    std::string(concern) + ": " + stage + " " + (what.empty() ? search : what);
+  const bool applied = vtkShaderProgram::Substitute(source, search, replace, all);
+  (applied ? this->Applied : this->Failed)->InsertNextValue(name);
+  if (!applied)
+  {
+    vtkErrorWithObjectMacro(this->Self,
+      << "shader substitution " << name << " matched nothing in the shader VTK " << VTK_VERSION
+      << " generated (" << GetTechniqueAsString(this->State.Technique) << ")");
+  }
+  return applied;
 }
 
 //------------------------------------------------------------------------------
 vtkDetailMappingMapper::vtkDetailMappingMapper()
+  : Internals(new vtkInternals(this))
 {
   this->SetTangentsArrayName("MikkTSpaceTangents");
   this->SetDPduArrayName("dPdu");
@@ -99,6 +231,25 @@ vtkDetailMappingMapper::~vtkDetailMappingMapper()
   this->SetTangentsArrayName(nullptr);
   this->SetDPduArrayName(nullptr);
   this->SetDPdvArrayName(nullptr);
+  delete this->Internals;
+}
+
+//------------------------------------------------------------------------------
+int vtkDetailMappingMapper::GetMaximumStepsLimit()
+{
+  return MaximumStepsLimit;
+}
+
+//------------------------------------------------------------------------------
+vtkStringArray* vtkDetailMappingMapper::GetAppliedSubstitutions()
+{
+  return this->Internals->Applied;
+}
+
+//------------------------------------------------------------------------------
+vtkStringArray* vtkDetailMappingMapper::GetFailedSubstitutions()
+{
+  return this->Internals->Failed;
 }
 
 //------------------------------------------------------------------------------
@@ -113,16 +264,17 @@ vtkCxxSetObjectMacro(vtkDetailMappingMapper, HeightMap, vtkImageData);
 vtkCxxSetObjectMacro(vtkDetailMappingMapper, NormalMap, vtkImageData);
 
 //------------------------------------------------------------------------------
-void vtkDetailMappingMapper::WarnOnce(const std::string& text)
+void vtkDetailMappingMapper::vtkInternals::WarnOnce(const std::string& text)
 {
   if (this->Warned.insert(text).second)
   {
-    vtkWarningMacro(<< text);
+    vtkWarningWithObjectMacro(this->Self, << text);
   }
 }
 
 //------------------------------------------------------------------------------
-std::string vtkDetailMappingMapper::CheckMap(vtkImageData* image, bool heightMap) const
+std::string vtkDetailMappingMapper::vtkInternals::CheckMap(
+  vtkImageData* image, bool heightMap) const
 {
   const char* what = heightMap ? "height map" : "normal map";
   std::ostringstream problem;
@@ -140,16 +292,16 @@ std::string vtkDetailMappingMapper::CheckMap(vtkImageData* image, bool heightMap
     return problem.str();
   }
   const int components = scalars->GetNumberOfComponents();
-  if (heightMap && this->HeightComponent >= components)
+  if (heightMap && this->Self->HeightComponent >= components)
   {
-    problem << "the height map has " << components << " component"
-            << (components == 1 ? "" : "s") << ", HeightComponent is " << this->HeightComponent;
+    problem << "the height map has " << components << " component" << (components == 1 ? "" : "s")
+            << ", HeightComponent is " << this->Self->HeightComponent;
   }
   else if (!heightMap && (components < 2 || components > 4))
   {
     problem << "the normal map has " << components << " components, it needs 2, 3 or 4";
   }
-  else if (!heightMap && components == 2 && this->NormalSpace != TANGENT_SPACE)
+  else if (!heightMap && components == 2 && this->Self->NormalSpace != TANGENT_SPACE)
   {
     problem << "a 2-component normal map must be in tangent space";
   }
@@ -178,7 +330,7 @@ bool vtkDetailMappingMapper::IsContextFeatureSupported(vtkOpenGLRenderWindow* wi
 }
 
 //------------------------------------------------------------------------------
-std::string vtkDetailMappingMapper::UploadMap(
+std::string vtkDetailMappingMapper::vtkInternals::UploadMap(
   vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map)
 {
   const std::string problem = this->CheckMap(image, heightMap);
@@ -187,9 +339,9 @@ std::string vtkDetailMappingMapper::UploadMap(
   {
     return problem;
   }
-  const int component = heightMap ? this->HeightComponent : 0;
+  const int component = heightMap ? this->Self->HeightComponent : 0;
   if (map.Texture && map.Source == image && map.SourceTime == image->GetMTime() &&
-    map.SourceComponent == component && map.SourceWrap == this->Wrap &&
+    map.SourceComponent == component && map.SourceWrap == this->Self->Wrap &&
     map.Texture->GetContext() == window && map.Texture->GetHandle())
   {
     return problem;
@@ -198,9 +350,9 @@ std::string vtkDetailMappingMapper::UploadMap(
   // The texels this context can hold: 32-bit floats, else 16-bit normalized integers, else
   // (a normal map only: a height map must keep more than 8 bits) 8-bit ones.
   int texelType = VTK_FLOAT;
-  if (!this->IsContextFeatureSupported(window, FLOAT_TEXTURES))
+  if (!this->Self->IsContextFeatureSupported(window, FLOAT_TEXTURES))
   {
-    if (this->IsContextFeatureSupported(window, NORMALIZED_16_BIT_TEXTURES))
+    if (this->Self->IsContextFeatureSupported(window, NORMALIZED_16_BIT_TEXTURES))
     {
       texelType = VTK_UNSIGNED_SHORT;
     }
@@ -287,8 +439,8 @@ std::string vtkDetailMappingMapper::UploadMap(
   map.Texture->SetContext(window);
   static const int wraps[] = { vtkTextureObject::Repeat, vtkTextureObject::ClampToEdge,
     vtkTextureObject::MirroredRepeat };
-  map.Texture->SetWrapS(wraps[this->Wrap]);
-  map.Texture->SetWrapT(wraps[this->Wrap]);
+  map.Texture->SetWrapS(wraps[this->Self->Wrap]);
+  map.Texture->SetWrapT(wraps[this->Self->Wrap]);
   map.Texture->SetMinificationFilter(vtkTextureObject::LinearMipmapLinear);
   map.Texture->SetMagnificationFilter(vtkTextureObject::Linear);
   if (!map.Texture->Create2DFromRaw(dims[0], dims[1], uploaded, texelType, data))
@@ -301,7 +453,7 @@ std::string vtkDetailMappingMapper::UploadMap(
   map.Source = image;
   map.SourceTime = image->GetMTime();
   map.SourceComponent = component;
-  map.SourceWrap = this->Wrap;
+  map.SourceWrap = this->Self->Wrap;
   map.Components = uploaded;
   map.Range[0] = range[0];
   map.Range[1] = range[1];
@@ -311,11 +463,11 @@ std::string vtkDetailMappingMapper::UploadMap(
 }
 
 //------------------------------------------------------------------------------
-void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
+void vtkDetailMappingMapper::vtkInternals::ResolveRenderState(vtkRenderer* ren)
 {
   RenderState state;
-  vtkPointData* pd = this->CurrentInput->GetPointData();
-  int technique = this->Technique;
+  vtkPointData* pd = this->Self->CurrentInput->GetPointData();
+  int technique = this->Self->Technique;
   const std::string name = GetTechniqueAsString(technique);
   vtkDataArray* tcoords = pd->GetTCoords();
   if (technique != NONE && (!tcoords || tcoords->GetNumberOfComponents() < 2))
@@ -327,16 +479,16 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
   bool height = false;
   bool normal = false;
   std::string heightProblem = "the mesh has no texture coordinates";
-  const bool displace = this->VertexDisplacement;
+  const bool displace = this->Self->VertexDisplacement;
   if (technique != NONE || (displace && tcoords))
   {
     // Either map may serve a fallback, so both are checked (and uploaded when changed).
-    heightProblem = this->UploadMap(ren, this->HeightMap, true, this->HeightTexture);
+    heightProblem = this->UploadMap(ren, this->Self->HeightMap, true, this->HeightTexture);
     const std::string normalProblem =
-      this->UploadMap(ren, this->NormalMap, false, this->NormalTexture);
+      this->UploadMap(ren, this->Self->NormalMap, false, this->NormalTexture);
     height = heightProblem.empty();
     normal = normalProblem.empty();
-    const bool relief = height && this->HeightScale != 0.0;
+    const bool relief = height && this->Self->HeightScale != 0.0;
     std::string problem;
     if (technique == NORMAL_MAP && !normal)
     {
@@ -358,19 +510,19 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
       this->WarnOnce(name + ": " + problem + ": rendering with " + GetTechniqueAsString(fallback));
       technique = fallback;
     }
-    else if (technique >= PARALLAX && this->NormalMap && !normal)
+    else if (technique >= PARALLAX && this->Self->NormalMap && !normal)
     {
       this->WarnOnce(name + ": " + normalProblem + ": shading with the height map's normals");
     }
-    if (UsesHeight(technique) && this->HeightScale < 0.0)
+    if (UsesHeight(technique) && this->Self->HeightScale < 0.0)
     {
       this->WarnOnce("HeightScale is negative: the relief is turned inside out, as "
                      "vtkWarpByHeightMap would displace it");
     }
   }
 
-  vtkDataArray* dPdu = pd->GetArray(this->DPduArrayName ? this->DPduArrayName : "");
-  vtkDataArray* dPdv = pd->GetArray(this->DPdvArrayName ? this->DPdvArrayName : "");
+  vtkDataArray* dPdu = pd->GetArray(this->Self->DPduArrayName ? this->Self->DPduArrayName : "");
+  vtkDataArray* dPdv = pd->GetArray(this->Self->DPdvArrayName ? this->Self->DPdvArrayName : "");
   state.Derivatives = (technique != NONE || displace) && dPdu && dPdv &&
     dPdu->GetNumberOfComponents() == 3 && dPdv->GetNumberOfComponents() == 3;
   if (displace)
@@ -384,7 +536,7 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
     {
       problem = heightProblem;
     }
-    else if (!this->IsContextFeatureSupported(
+    else if (!this->Self->IsContextFeatureSupported(
                static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow()), VERTEX_TEXTURE_FETCH))
     {
       problem = "this OpenGL context has no texture lookups in the vertex shader";
@@ -411,8 +563,9 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
   if (technique != NONE)
   {
     state.NormalChannels = technique != BUMP && normal ? this->NormalTexture.Components : 0;
-    const bool needsTangents = !(technique == NORMAL_MAP && this->NormalSpace != TANGENT_SPACE);
-    const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
+    const bool needsTangents =
+      !(technique == NORMAL_MAP && this->Self->NormalSpace != TANGENT_SPACE);
+    const char* tangentsName = this->Self->TangentsArrayName ? this->Self->TangentsArrayName : "";
     vtkDataArray* tangents = pd->GetArray(tangentsName);
     state.Tangents = tangents && tangents->GetNumberOfComponents() == 4;
     if (needsTangents && !state.Tangents)
@@ -434,13 +587,13 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
     }
   }
 
-  if (technique != NONE && (this->SelfShadowing || this->DepthCorrection))
+  if (technique != NONE && (this->Self->SelfShadowing || this->Self->DepthCorrection))
   {
-    state.SelfShadowing = this->SelfShadowing && state.HeightMap;
-    state.DepthCorrection = this->DepthCorrection && state.HeightMap;
+    state.SelfShadowing = this->Self->SelfShadowing && state.HeightMap;
+    state.DepthCorrection = this->Self->DepthCorrection && state.HeightMap;
     if (!state.HeightMap)
     {
-      this->WarnOnce(std::string(this->SelfShadowing ? "SelfShadowing" : "DepthCorrection") +
+      this->WarnOnce(std::string(this->Self->SelfShadowing ? "SelfShadowing" : "DepthCorrection") +
         " needs a height map, and " + GetTechniqueAsString(technique) +
         " renders without one: it is off");
     }
@@ -448,62 +601,64 @@ void vtkDetailMappingMapper::ResolveRenderState(vtkRenderer* ren)
 
   if (Marches(technique) || state.SelfShadowing)
   {
-    const int limit = GetMaximumStepsLimit();
-    state.MinSteps = std::max(1, std::min(this->MinSteps, limit));
-    state.MaxSteps = std::max(1, std::min(this->MaxSteps, limit));
-    state.RefinementSteps = std::max(0, std::min(this->RefinementSteps, MaximumRefinementSteps));
-    if (state.MinSteps != this->MinSteps || state.MaxSteps != this->MaxSteps)
+    const int limit = MaximumStepsLimit;
+    state.MinSteps = std::max(1, std::min(this->Self->MinSteps, limit));
+    state.MaxSteps = std::max(1, std::min(this->Self->MaxSteps, limit));
+    state.RefinementSteps =
+      std::max(0, std::min(this->Self->RefinementSteps, MaximumRefinementSteps));
+    if (state.MinSteps != this->Self->MinSteps || state.MaxSteps != this->Self->MaxSteps)
     {
       std::ostringstream text;
-      text << "MinSteps " << this->MinSteps << " and MaxSteps " << this->MaxSteps
+      text << "MinSteps " << this->Self->MinSteps << " and MaxSteps " << this->Self->MaxSteps
            << " are clamped to [1, " << limit << "]";
       this->WarnOnce(text.str());
     }
     if (state.MaxSteps < state.MinSteps)
     {
       std::ostringstream text;
-      text << "MaxSteps " << this->MaxSteps << " is less than MinSteps " << this->MinSteps
-           << ": marching " << state.MinSteps << " steps";
+      text << "MaxSteps " << this->Self->MaxSteps << " is less than MinSteps "
+           << this->Self->MinSteps << ": marching " << state.MinSteps << " steps";
       this->WarnOnce(text.str());
       state.MaxSteps = state.MinSteps;
     }
-    if (technique == RELIEF && state.RefinementSteps != this->RefinementSteps)
+    if (technique == RELIEF && state.RefinementSteps != this->Self->RefinementSteps)
     {
       std::ostringstream text;
-      text << "RefinementSteps " << this->RefinementSteps << " is clamped to [0, "
+      text << "RefinementSteps " << this->Self->RefinementSteps << " is clamped to [0, "
            << MaximumRefinementSteps << "]";
       this->WarnOnce(text.str());
     }
   }
   state.Technique = technique;
   this->State = state;
-  this->RenderedTechnique = technique;
+  this->Self->RenderedTechnique = technique;
 }
 
 //------------------------------------------------------------------------------
-std::string vtkDetailMappingMapper::BufferKey() const
+std::string vtkDetailMappingMapper::vtkInternals::BufferKey() const
 {
   std::ostringstream key;
   key << (this->State.Technique != NONE || this->State.VertexDisplacement) << this->State.Tangents
-      << this->State.Derivatives << (this->TangentsArrayName ? this->TangentsArrayName : "") << "|"
-      << (this->DPduArrayName ? this->DPduArrayName : "") << "|"
-      << (this->DPdvArrayName ? this->DPdvArrayName : "");
+      << this->State.Derivatives
+      << (this->Self->TangentsArrayName ? this->Self->TangentsArrayName : "") << "|"
+      << (this->Self->DPduArrayName ? this->Self->DPduArrayName : "") << "|"
+      << (this->Self->DPdvArrayName ? this->Self->DPdvArrayName : "");
   return key.str();
 }
 
 //------------------------------------------------------------------------------
-std::string vtkDetailMappingMapper::ShaderKey() const
+std::string vtkDetailMappingMapper::vtkInternals::ShaderKey() const
 {
   std::ostringstream key;
   key << this->State.Technique << this->State.Tangents << this->State.Derivatives
-      << this->State.HeightMap << this->State.NormalChannels << this->NormalSpace
-      << this->GreenConvention << this->State.SelfShadowing << this->State.DepthCorrection
+      << this->State.HeightMap << this->State.NormalChannels << this->Self->NormalSpace
+      << this->Self->GreenConvention << this->State.SelfShadowing << this->State.DepthCorrection
       << this->State.VertexDisplacement;
   return key.str();
 }
 
 //------------------------------------------------------------------------------
-std::string vtkDetailMappingMapper::ShaderDefines(bool overrideTCoord) const
+std::string vtkDetailMappingMapper::vtkInternals::ShaderDefines() const
 {
   const RenderState& s = this->State;
   std::ostringstream defines;
@@ -523,51 +678,45 @@ std::string vtkDetailMappingMapper::ShaderDefines(bool overrideTCoord) const
   {
     defines << "#define DM_NORMAL_CHANNELS " << s.NormalChannels << "\n";
   }
-  define(this->GreenConvention == DIRECTX, "DM_NORMAL_DIRECTX");
-  define(this->NormalSpace == OBJECT_SPACE, "DM_NORMAL_OBJECT_SPACE");
-  define(this->NormalSpace == WORLD_SPACE, "DM_NORMAL_WORLD_SPACE");
+  define(this->Self->GreenConvention == DIRECTX, "DM_NORMAL_DIRECTX");
+  define(this->Self->NormalSpace == OBJECT_SPACE, "DM_NORMAL_OBJECT_SPACE");
+  define(this->Self->NormalSpace == WORLD_SPACE, "DM_NORMAL_WORLD_SPACE");
   define(s.Technique == PARALLAX_OFFSET_LIMITED, "DM_OFFSET_LIMITED");
   define(s.Technique == PARALLAX_OCCLUSION, "DM_VIEW_DEPENDENT_STEPS");
   define(s.Technique == RELIEF, "DM_REFINE_BINARY");
   define(s.Technique == PARALLAX_OCCLUSION, "DM_REFINE_LINEAR");
-  define(overrideTCoord, "DM_OVERRIDE_TCOORD");
   define(s.DepthCorrection, "DM_DEPTH_CORRECTION");
   define(s.VertexDisplacement, "DM_VERTEX_DISPLACEMENT");
   return defines.str();
 }
 
 //------------------------------------------------------------------------------
-bool vtkDetailMappingMapper::IsSurface(const vtkOpenGLHelper* helper) const
-{
-  return helper == &this->Primitives[PrimitiveTris] ||
-    helper == &this->Primitives[PrimitiveTriStrips];
-}
-
-//------------------------------------------------------------------------------
 void vtkDetailMappingMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act)
 {
-  this->ResolveRenderState(ren);
+  vtkInternals& internals = *this->Internals;
+  internals.ResolveRenderState(ren);
   this->Superclass::RenderPieceStart(ren, act);
-  if (this->State.HeightMap)
+  if (internals.State.HeightMap)
   {
-    this->HeightTexture.Texture->Activate();
+    internals.HeightTexture.Texture->Activate();
   }
-  if (this->State.NormalChannels)
+  if (internals.State.NormalChannels)
   {
-    this->NormalTexture.Texture->Activate();
+    internals.NormalTexture.Texture->Activate();
   }
 }
 
 //------------------------------------------------------------------------------
 void vtkDetailMappingMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
 {
-  if (this->State.HeightMap)
+  vtkInternals& internals = *this->Internals;
+  if (internals.State.HeightMap)
   {
-    this->HeightTexture.Texture->Deactivate();
+    internals.HeightTexture.Texture->Deactivate();
   }
-  if (this->State.NormalChannels)
+  if (internals.State.NormalChannels)
   {
-    this->NormalTexture.Texture->Deactivate();
+    internals.NormalTexture.Texture->Deactivate();
   }
   this->Superclass::RenderPieceFinish(ren, act);
 }
@@ -576,61 +725,69 @@ void vtkDetailMappingMapper::RenderPieceFinish(vtkRenderer* ren, vtkActor* act)
 bool vtkDetailMappingMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   return this->Superclass::GetNeedToRebuildBufferObjects(ren, act) ||
-    this->LastBufferKey != this->BufferKey();
+    this->Internals->LastBufferKey != this->Internals->BufferKey();
 }
 
 //------------------------------------------------------------------------------
 void vtkDetailMappingMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   // Cached before the superclass builds (and uploads) every VBO; a null array removes one.
+  vtkInternals& internals = *this->Internals;
   vtkPointData* pd = this->CurrentInput->GetPointData();
-  const bool on = this->State.Technique != NONE || this->State.VertexDisplacement;
+  const bool on = internals.State.Technique != NONE || internals.State.VertexDisplacement;
   this->VBOs->CacheDataArray("dmTCoordMC", on ? pd->GetTCoords() : nullptr, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray("dmTangentMC",
-    on && this->State.Tangents ? pd->GetArray(this->TangentsArrayName) : nullptr, ren, VTK_FLOAT);
-  const bool derivatives = on && this->State.Derivatives;
+    on && internals.State.Tangents ? pd->GetArray(this->TangentsArrayName) : nullptr, ren,
+    VTK_FLOAT);
+  const bool derivatives = on && internals.State.Derivatives;
   this->VBOs->CacheDataArray(
     "dPduMC", derivatives ? pd->GetArray(this->DPduArrayName) : nullptr, ren, VTK_FLOAT);
   this->VBOs->CacheDataArray(
     "dPdvMC", derivatives ? pd->GetArray(this->DPdvArrayName) : nullptr, ren, VTK_FLOAT);
-  this->LastBufferKey = this->BufferKey();
+  internals.LastBufferKey = internals.BufferKey();
   this->Superclass::BuildBufferObjects(ren, act);
 }
 
 //------------------------------------------------------------------------------
 void vtkDetailMappingMapper::UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
-  this->CurrentHelper = &cellBO;
+  this->Internals->CurrentHelper = &cellBO;
   this->Superclass::UpdateShaders(cellBO, ren, act);
-  this->CurrentHelper = nullptr;
+  this->Internals->CurrentHelper = nullptr;
 }
 
 //------------------------------------------------------------------------------
 void vtkDetailMappingMapper::BuildShaders(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
+  vtkInternals& internals = *this->Internals;
   this->Superclass::BuildShaders(shaders, ren, act);
-  if (!this->Injected[this->CurrentHelper])
+  if (!internals.Injected[internals.CurrentHelper])
   {
     return;
   }
-  // VTK 9.1 dereferences a null program when shaders fail to build, so they are readied
-  // here first (the shader cache keeps the program for the superclass). On failure VTK has
-  // logged the source, which begins with the technique's name; the actor is then drawn
-  // with VTK's plain shaders, and these sources are not tried again.
+  // The detail shaders are compiled here first (the shader cache keeps the program for the
+  // superclass), so that where they fail the actor is drawn with VTK's plain shaders and
+  // these sources are not tried again. VTK has logged the source, which begins with the
+  // technique's name.
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+  // Also a workaround: VTK 9.1's UpdateShaders dereferences the null program that a compile
+  // error leaves. VTK 9.7's checks it ("if (newShader)", then "Could not set shader
+  // program"); which release between 9.1 and 9.7 added that check was not verified.
+#endif
   auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
   if (window->GetShaderCache()->ReadyShaderProgram(shaders))
   {
     return;
   }
-  this->FailedShaders.insert(this->InjectedHash);
-  this->Injected[this->CurrentHelper] = false;
+  internals.FailedShaders.insert(internals.InjectedHash);
+  internals.Injected[internals.CurrentHelper] = false;
   const std::string text = std::string("the shaders for technique ") +
-    GetTechniqueAsString(this->State.Technique) +
+    GetTechniqueAsString(internals.State.Technique) +
     " did not compile (VTK's shader log above shows their source, which begins with "
     "\"// vtkDetailMappingMapper technique: " +
-    GetTechniqueAsString(this->State.Technique) + "\"): rendering with None";
-  if (this->Warned.insert(text).second)
+    GetTechniqueAsString(internals.State.Technique) + "\"): rendering with None";
+  if (internals.Warned.insert(text).second)
   {
     vtkErrorMacro(<< text);
   }
@@ -642,8 +799,8 @@ bool vtkDetailMappingMapper::GetNeedToRebuildShaders(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   bool rebuild = this->Superclass::GetNeedToRebuildShaders(cellBO, ren, act);
-  const std::string key = this->ShaderKey();
-  std::string& last = this->ShaderKeys[&cellBO];
+  const std::string key = this->Internals->ShaderKey();
+  std::string& last = this->Internals->ShaderKeys[&cellBO];
   if (last != key)
   {
     last = key;
@@ -653,179 +810,327 @@ bool vtkDetailMappingMapper::GetNeedToRebuildShaders(
 }
 
 //------------------------------------------------------------------------------
+// The detail enters VTK's shaders through the ReplaceShader* overrides below, one concern
+// each, while the superclass runs them: the frame and the perturbed normal
+// (ReplaceShaderNormal), the texture coordinates VTK's own textures read
+// (ReplaceShaderTCoord), vertex displacement and the geometry shader's pass-through
+// (ReplaceShaderPositionVC), and self-shadowing (ReplaceShaderLight). Here it is decided
+// whether they do, and afterwards whether VTK's shaders had what the detail needs; where they
+// did not, or where these sources failed to compile before, VTK's plain shaders are built
+// instead.
 void vtkDetailMappingMapper::ReplaceShaderValues(
   std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
-  bool& injected = this->Injected[this->CurrentHelper];
+  vtkInternals& internals = *this->Internals;
+  bool& injected = internals.Injected[internals.CurrentHelper];
   injected = false;
-  const bool wanted = (this->State.Technique != NONE || this->State.VertexDisplacement) &&
-    this->IsSurface(this->CurrentHelper);
-  std::string vs = shaders[vtkShader::Vertex]->GetSource();
-  std::string fs = shaders[vtkShader::Fragment]->GetSource();
-  if (wanted)
+  internals.Detail = (internals.State.Technique != NONE || internals.State.VertexDisplacement) &&
+    internals.IsSurface(internals.CurrentHelper);
+  if (!internals.Detail)
   {
-    // Our own tags go into the templates first: VTK consumes some of its tags (flat
-    // shading replaces //VTK::Normal::Impl), and the detail must be in place after VTK's
-    // normal and before its lighting.
-    vtkShaderProgram::Substitute(
-      vs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
-    vtkShaderProgram::Substitute(
-      vs, "//VTK::Normal::Impl", "//VTK::Normal::Impl\n  //VTK::DetailMapping::Impl", false);
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Normal::Dec", "//VTK::DetailMapping::Dec\n//VTK::Normal::Dec", false);
-    vtkShaderProgram::Substitute(fs, "//VTK::UniformFlow::Impl",
-      "//VTK::UniformFlow::Impl\n  //VTK::DetailMapping::UniformFlow", false);
-    // Depth peeling (vtkDualDepthPeelingPass) compares gl_FragDepth with its peels in
-    // //VTK::DepthPeeling::PreColor, before VTK's normal: with depth correction it must
-    // compare the corrected depth, so it moves after the detail.
-    std::string afterDetail = "//VTK::Light::Impl";
-    if (this->State.DepthCorrection)
-    {
-      vtkShaderProgram::Substitute(fs, "//VTK::DepthPeeling::PreColor", "", false);
-      afterDetail = "//VTK::DepthPeeling::PreColor\n  " + afterDetail;
-    }
-    vtkShaderProgram::Substitute(
-      fs, "//VTK::Light::Impl", "//VTK::DetailMapping::Impl\n  " + afterDetail, false);
-    shaders[vtkShader::Vertex]->SetSource(vs);
-    shaders[vtkShader::Fragment]->SetSource(fs);
-  }
-  this->Superclass::ReplaceShaderValues(shaders, ren, act);
-  if (!wanted)
-  {
+    this->Superclass::ReplaceShaderValues(shaders, ren, act);
     return;
   }
-  vs = shaders[vtkShader::Vertex]->GetSource();
-  fs = shaders[vtkShader::Fragment]->GetSource();
-  // A geometry shader (VTK's surface with edges) must pass the detail varyings on: after
-  // the copy of each emitted vertex's position, with the same index.
   vtkShader* geometry = shaders[vtkShader::Geometry];
-  std::string gs = geometry ? geometry->GetSource() : std::string();
-  const std::regex positionCopy(R"(vertexVCGSOutput = vertexVCVSOutput\[([^\]]+)\];)");
-  std::smatch copy;
-  const bool passable = gs.empty() ||
-    (gs.find("//VTK::Normal::Dec") != std::string::npos &&
-      std::regex_search(gs, copy, positionCopy));
+  const std::string templates[3] = { shaders[vtkShader::Vertex]->GetSource(),
+    geometry ? geometry->GetSource() : std::string(), shaders[vtkShader::Fragment]->GetSource() };
+  internals.Geometry = !templates[1].empty();
+  internals.OverrideTCoord = false;
+  internals.Applied->Reset();
+  internals.Failed->Reset();
+  this->Superclass::ReplaceShaderValues(shaders, ren, act);
+
+  const std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  const std::string gs = geometry ? geometry->GetSource() : std::string();
+  const std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  // VTK lit the surface: a normal and a view-coordinate position in the fragment shader.
+  // (VTK's shader cache renames the fragment stage's VSOutput varyings GSOutput where a
+  // geometry shader feeds it; either name is VTK's.)
   const bool lit = (fs.find("vec3 normalVCVSOutput") != std::string::npos ||
                      fs.find("vec3 normalVCGSOutput") != std::string::npos) &&
     fs.find("vec4 vertexVC") != std::string::npos;
-  bool tagged = true;
-  for (const char* tag : { "//VTK::DetailMapping::Dec", "//VTK::DetailMapping::Impl" })
+  // VTK passes a vertex normal on, which vertex displacement replaces.
+  const bool displaceable = !internals.State.VertexDisplacement ||
+    vs.find("normalVCVSOutput = normalMatrix * normalMC;") != std::string::npos;
+  // A substitution that matched nothing has reported its error already.
+  const bool substituted = internals.Failed->GetNumberOfValues() == 0;
+  bool usable = substituted && lit && displaceable;
+  if (substituted && !usable)
   {
-    tagged = tagged && vs.find(tag) != std::string::npos && fs.find(tag) != std::string::npos;
-  }
-  tagged = tagged && fs.find("//VTK::DetailMapping::UniformFlow") != std::string::npos;
-  // VTK's vertex normal and the positions it projects, which vertex displacement replaces.
-  const std::regex projected(R"((MC[VD]CMatrix \* )vertexMC\b)");
-  const bool displaceable =
-    vs.find("normalVCVSOutput = normalMatrix * normalMC;") != std::string::npos &&
-    std::regex_search(vs, projected);
-  if (!passable || !lit || !tagged || (this->State.VertexDisplacement && !displaceable))
-  {
-    this->WarnOnce(std::string(GetTechniqueAsString(this->State.Technique)) +
+    internals.WarnOnce(std::string(GetTechniqueAsString(internals.State.Technique)) +
       ": this actor's shaders have no lit surface normal to perturb (lighting off, or "
       "a representation without one): rendering it without detail");
-    return;
   }
-
-  // Parallax moves the texture coordinates VTK's own textures are read at: the varying
-  // becomes a variable that is set here. Colour coordinates of scalars interpolated
-  // before mapping are left alone.
-  const int technique = this->State.Technique;
-  const std::string varying = "in vec2 tcoordVCVSOutput;";
-  const std::string varyingAfterGS = "in vec2 tcoordVCGSOutput;";
-  if (!gs.empty())
+  if (usable)
   {
-    vtkShaderProgram::Substitute(fs, varyingAfterGS, varying, false);
+    internals.InjectedHash = std::hash<std::string>()(vs + gs + fs);
+    usable = !internals.FailedShaders.count(internals.InjectedHash);
   }
-  const bool overrideTCoord = technique != NONE && fs.find(varying) != std::string::npos &&
-    !(this->InterpolateScalarsBeforeMapping && this->ColorCoordinates);
-  if (overrideTCoord)
+  if (!usable)
   {
-    vtkShaderProgram::Substitute(fs, varying,
-      "vec2 tcoordVCVSOutput; // vtkDetailMappingMapper: the detail-mapped coordinates", false);
-  }
-
-  const std::string defines = this->ShaderDefines(overrideTCoord);
-  vtkShaderProgram::Substitute(vs, "//VTK::DetailMapping::Dec", defines + vtkDetailMappingDecVS);
-  vtkShaderProgram::Substitute(vs, "//VTK::DetailMapping::Impl",
-    std::string(vtkDetailMappingImplVS) +
-      (this->State.VertexDisplacement ? vtkDetailMappingDisplaceVS : ""));
-  if (this->State.VertexDisplacement)
-  {
-    vs = std::regex_replace(vs, projected, "$1dmVertexMC");
-  }
-
-  // The fragment stage: nothing to do for vertex displacement alone.
-  if (technique != NONE)
-  {
-    const char* offset = technique == PARALLAX || technique == PARALLAX_OFFSET_LIMITED
-      ? vtkDetailMappingParallaxFS
-      : Marches(technique) ? vtkDetailMappingRayMarchFS
-                           : vtkDetailMappingNoOffsetFS;
-    const char* normal =
-      this->State.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
-    vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Dec",
-      defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal +
-        (this->State.SelfShadowing ? vtkDetailMappingSelfShadowFS : ""));
-    if (this->State.SelfShadowing && !this->AddSelfShadowing(fs))
+    // VTK's plain shaders, from the same templates.
+    internals.Detail = false;
+    shaders[vtkShader::Vertex]->SetSource(templates[0]);
+    if (geometry)
     {
-      this->WarnOnce("SelfShadowing found no light terms in this actor's lighting code: it "
-                     "is drawn without self-shadowing");
+      geometry->SetSource(templates[1]);
     }
-    vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::UniformFlow",
-      std::string(vtkDetailMappingUniformFlowFS) +
-        (overrideTCoord ? "  tcoordVCVSOutput = dmTCoordVSOutput;\n" : ""));
-    vtkShaderProgram::Substitute(fs, "//VTK::DetailMapping::Impl", vtkDetailMappingImplFS);
-  }
-
-  if (!gs.empty())
-  {
-    const std::string index = "#define DM_GS_VERTEX " + copy.str(1) + "\n";
-    gs.insert(copy.position(0) + copy.length(0), std::string("\n") + vtkDetailMappingImplGS);
-    vtkShaderProgram::Substitute(
-      gs, "//VTK::Normal::Dec", "//VTK::Normal::Dec\n" + defines + index + vtkDetailMappingDecGS);
-    // Downstream of a geometry shader the fragment stage reads its outputs.
-    vtkShaderProgram::Substitute(fs, "VSOutput", "GSOutput", true);
-  }
-
-  this->InjectedHash = std::hash<std::string>()(vs + gs + fs);
-  if (this->FailedShaders.count(this->InjectedHash))
-  {
+    shaders[vtkShader::Fragment]->SetSource(templates[2]);
+    this->Superclass::ReplaceShaderValues(shaders, ren, act);
     return;
-  }
-  shaders[vtkShader::Vertex]->SetSource(vs);
-  shaders[vtkShader::Fragment]->SetSource(fs);
-  if (geometry)
-  {
-    geometry->SetSource(gs);
   }
   injected = true;
+  internals.Detail = false;
 }
 
 //------------------------------------------------------------------------------
-bool vtkDetailMappingMapper::AddSelfShadowing(std::string& fs) const
+void vtkDetailMappingMapper::ReplaceShaderNormal(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
 {
-  // Each light's diffuse term in VTK 9.1's Phong lighting code: the headlight alone
-  // ("df = max(0.0,normalVCVSOutput.z)"), directional lights ("dot(normalVCVSOutput,
-  // -lightDirectionVC<i>)") and positional ones ("attenuation*dot(normalVCVSOutput,
-  // -vertLightDirectionVC)"). Each is scaled by the light's self-shadowing.
-  const std::regex headlight(R"(df = max\(0\.0, ?normalVCVSOutput\.z\);)");
-  const std::regex light(
-    R"(df = max\(0\.0, ?(attenuation ?\* ?)?dot\(normalVCVSOutput, ?-(\w+)\)\);)");
-  // In its PBR lighting code, each light's radiance ("radiance = lightColor<i>", times the
-  // attenuation for positional lights), which scales both its diffuse and its specular
-  // term. L, the unit vector to light i, is set just before; the headlight alone sets no L,
-  // for there L = V.
-  const std::regex radiance(R"(radiance = (lightColor\d+))");
-  const std::string before = fs;
-  fs = std::regex_replace(
-    fs, headlight, "df = dmSelfShadow(vec3(0.0, 0.0, 1.0)) * max(0.0, normalVCVSOutput.z);");
-  fs = std::regex_replace(
-    fs, light, "df = dmSelfShadow(-$2) * max(0.0, $1dot(normalVCVSOutput, -$2));");
-  const bool pbrHeadlight = !std::regex_search(fs, std::regex(R"(\bL = )"));
-  fs = std::regex_replace(
-    fs, radiance, std::string("radiance = dmSelfShadow(") + (pbrHeadlight ? "V" : "L") + ") * $1");
-  return fs != before;
+  vtkInternals& internals = *this->Internals;
+  if (!internals.Detail)
+  {
+    this->Superclass::ReplaceShaderNormal(shaders, ren, act);
+    return;
+  }
+  const char* concern = "Normal";
+  std::string vs = shaders[vtkShader::Vertex]->GetSource();
+  std::string gs = internals.Geometry ? shaders[vtkShader::Geometry]->GetSource() : "";
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  // Our tags go beside VTK's before VTK replaces them: the declarations before VTK's normal
+  // declarations, the vertex stage's work after VTK's vertex normal, the derivatives after
+  // VTK's uniform-flow code, and the detail after VTK's normal and before its lighting.
+  const std::string dec = std::string(DecTag) + "\n//VTK::Normal::Dec";
+  internals.Substitute(concern, "VS", vs, "//VTK::Normal::Dec", dec, false);
+  internals.Substitute(concern, "VS", vs, "//VTK::Normal::Impl",
+    std::string("//VTK::Normal::Impl\n  ") + ImplTag, false);
+  internals.Substitute(concern, "FS", fs, "//VTK::Normal::Dec", dec, false);
+  internals.Substitute(concern, "FS", fs, "//VTK::UniformFlow::Impl",
+    std::string("//VTK::UniformFlow::Impl\n  ") + UniformFlowTag, false);
+  std::string afterDetail = "//VTK::Light::Impl";
+  if (internals.State.DepthCorrection)
+  {
+    // Depth peeling (vtkDualDepthPeelingPass) compares gl_FragDepth with its peels in
+    // //VTK::DepthPeeling::PreColor, before VTK's normal: with depth correction it must
+    // compare the corrected depth, so that tag moves after the detail.
+    internals.Substitute(concern, "FS", fs, "//VTK::DepthPeeling::PreColor", "", false);
+    afterDetail = "//VTK::DepthPeeling::PreColor\n  " + afterDetail;
+  }
+  internals.Substitute(
+    concern, "FS", fs, "//VTK::Light::Impl", std::string(ImplTag) + "\n  " + afterDetail, false);
+  if (internals.Geometry)
+  {
+    internals.Substitute(
+      concern, "GS", gs, "//VTK::Normal::Dec", std::string("//VTK::Normal::Dec\n") + DecTag, false);
+  }
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+  if (internals.Geometry)
+  {
+    shaders[vtkShader::Geometry]->SetSource(gs);
+  }
+
+  this->Superclass::ReplaceShaderNormal(shaders, ren, act);
+
+  vs = shaders[vtkShader::Vertex]->GetSource();
+  fs = shaders[vtkShader::Fragment]->GetSource();
+  const vtkInternals::RenderState& s = internals.State;
+  const std::string defines = internals.ShaderDefines();
+  internals.SubstituteOwn(concern, "VS", vs, DecTag, defines + vtkDetailMappingDecVS);
+  internals.SubstituteOwn(concern, "VS", vs, ImplTag,
+    std::string(vtkDetailMappingImplVS) + (s.VertexDisplacement ? vtkDetailMappingDisplaceVS : ""));
+  if (s.Technique != NONE)
+  {
+    const char* offset = s.Technique == PARALLAX || s.Technique == PARALLAX_OFFSET_LIMITED
+      ? vtkDetailMappingParallaxFS
+      : Marches(s.Technique) ? vtkDetailMappingRayMarchFS
+                             : vtkDetailMappingNoOffsetFS;
+    const char* normal =
+      s.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
+    internals.SubstituteOwn(concern, "FS", fs, DecTag,
+      defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal +
+        (s.SelfShadowing ? vtkDetailMappingSelfShadowFS : ""));
+    internals.SubstituteOwn(concern, "FS", fs, UniformFlowTag, vtkDetailMappingUniformFlowFS);
+    internals.SubstituteOwn(concern, "FS", fs, ImplTag, vtkDetailMappingImplFS);
+  }
+  else
+  {
+    // Vertex displacement alone: nothing for the fragment stage to do.
+    for (const char* tag : { DecTag, UniformFlowTag, ImplTag })
+    {
+      internals.SubstituteOwn(concern, "FS", fs, tag, "");
+    }
+  }
+  if (internals.Geometry)
+  {
+    // A geometry shader (VTK's surface with edges) passes the varyings on; DM_GS_VERTEX is
+    // the vertex being emitted, "i" in VTK's template as in VTK's own copies.
+    gs = shaders[vtkShader::Geometry]->GetSource();
+    internals.SubstituteOwn(
+      concern, "GS", gs, DecTag, defines + "#define DM_GS_VERTEX i\n" + vtkDetailMappingDecGS);
+    shaders[vtkShader::Geometry]->SetSource(gs);
+  }
+  shaders[vtkShader::Vertex]->SetSource(vs);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::ReplaceShaderTCoord(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!internals.Detail || internals.State.Technique == NONE)
+  {
+    this->Superclass::ReplaceShaderTCoord(shaders, ren, act);
+    return;
+  }
+  const char* concern = "TCoord";
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  internals.Substitute(concern, "FS", fs, "//VTK::TCoord::Dec",
+    std::string("//VTK::TCoord::Dec\n") + TCoordDecTag, false);
+  shaders[vtkShader::Fragment]->SetSource(fs);
+
+  this->Superclass::ReplaceShaderTCoord(shaders, ren, act);
+
+  // Where VTK reads textures of its own (it declares its texture coordinates only then),
+  // they are read where the parallax techniques moved the surface: past VTK's declaration,
+  // its name stands for a variable the detail sets (before the uniform-flow code, to the
+  // mesh's coordinates; then to the detail-mapped ones). Colour coordinates of scalars
+  // interpolated before mapping are left alone.
+  fs = shaders[vtkShader::Fragment]->GetSource();
+  internals.OverrideTCoord = (fs.find("in vec2 tcoordVCVSOutput;") != std::string::npos ||
+                               fs.find("in vec2 tcoordVCGSOutput;") != std::string::npos) &&
+    !(this->InterpolateScalarsBeforeMapping && this->ColorCoordinates);
+  internals.SubstituteOwn(concern, "FS", fs, TCoordDecTag,
+    internals.OverrideTCoord
+      ? "// vtkDetailMappingMapper: VTK's textures read the detail-mapped coordinates\n"
+        "vec2 dmTCoordVC;\n"
+        "#define tcoordVCVSOutput dmTCoordVC\n"
+        "#define tcoordVCGSOutput dmTCoordVC\n"
+        "#define DM_OVERRIDE_TCOORD\n"
+      : "");
+  shaders[vtkShader::Fragment]->SetSource(fs);
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::ReplaceShaderPositionVC(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  vtkInternals& internals = *this->Internals;
+  if (!internals.Detail || (!internals.State.VertexDisplacement && !internals.Geometry))
+  {
+    this->Superclass::ReplaceShaderPositionVC(shaders, ren, act);
+    return;
+  }
+  const char* concern = "PositionVC";
+  if (internals.State.VertexDisplacement)
+  {
+    // VTK's positions (view and clip coordinates) are projected from the displaced vertex.
+    std::string vs = shaders[vtkShader::Vertex]->GetSource();
+    internals.Substitute(concern, "VS", vs, "//VTK::PositionVC::Impl",
+      "#define vertexMC dmVertexMC // vtkDetailMappingMapper: the displaced vertex\n"
+      "  //VTK::PositionVC::Impl\n"
+      "  #undef vertexMC\n",
+      false);
+    shaders[vtkShader::Vertex]->SetSource(vs);
+  }
+  if (internals.Geometry)
+  {
+    // The geometry shader copies the detail varyings of each vertex it emits, beside
+    // VTK's copy of its position.
+    std::string gs = shaders[vtkShader::Geometry]->GetSource();
+    internals.Substitute(concern, "GS", gs, "//VTK::PositionVC::Impl",
+      std::string("//VTK::PositionVC::Impl\n") + vtkDetailMappingImplGS, false);
+    shaders[vtkShader::Geometry]->SetSource(gs);
+  }
+  this->Superclass::ReplaceShaderPositionVC(shaders, ren, act);
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::ReplaceShaderLight(
+  std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act)
+{
+  this->Superclass::ReplaceShaderLight(shaders, ren, act);
+  vtkInternals& internals = *this->Internals;
+  if (!internals.Detail || !internals.State.SelfShadowing)
+  {
+    return;
+  }
+  // Self-shadowing scales each light's term in the lighting code VTK just wrote, with the
+  // light complexity and count VTK wrote it for. No light (or a lighting-map pass, which
+  // writes no light terms): nothing to shadow.
+  const auto& info = this->PrimitiveInfo[this->LastBoundBO];
+  const int count = info.LastLightCount;
+  int complexity = static_cast<int>(info.LastLightComplexity);
+  const bool pbr = act->GetProperty()->GetInterpolation() == VTK_PBR;
+  if (!pbr && count == 0)
+  {
+    complexity = 0;
+  }
+  vtkInformation* keys = act->GetPropertyKeys();
+  if (complexity == 0 ||
+    (keys &&
+      (keys->Has(vtkLightingMapPass::RENDER_NORMALS()) ||
+        keys->Has(vtkLightingMapPass::RENDER_LUMINANCE()))))
+  {
+    return;
+  }
+  const char* concern = "Light";
+  std::string fs = shaders[vtkShader::Fragment]->GetSource();
+  if (pbr)
+  {
+    // Each light's radiance, which scales its diffuse and its specular term alike; L, the
+    // unit vector to light i, is set just before, except for the headlight, where L = V.
+    // The same text in VTK 9.1 and 9.7 ("radiance = lightColor<i>;", or in 9.1
+    // "radiance = lightColor<i> * attenuation;" for positional lights).
+    const std::string toLight = complexity == 1 ? "V" : "L";
+    for (int i = 0; i < count; ++i)
+    {
+      const std::string light = "lightColor" + std::to_string(i);
+      internals.Substitute(concern, "FS", fs, "radiance = " + light,
+        "radiance = dmSelfShadow(" + toLight + ") * " + light, false);
+    }
+  }
+  else if (complexity == 1)
+  {
+    // The headlight's diffuse term, the one line of VTK's Phong code whose text changed.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
+    // Written for VTK 9.7 (read in its source), and expected from 9.2 on: which release
+    // between 9.1 and 9.7 changed the line was not verified; where this is wrong the
+    // substitution reports the error.
+    const std::string headlight = "df = max(0.000001, normalVCVSOutput.z);";
+    const std::string shadowed =
+      "df = dmSelfShadow(vec3(0.0, 0.0, 1.0)) * max(0.000001, normalVCVSOutput.z);";
+#else
+    // VTK 9.1.
+    const std::string headlight = "df = max(0.0,normalVCVSOutput.z);";
+    const std::string shadowed =
+      "df = dmSelfShadow(vec3(0.0, 0.0, 1.0)) * max(0.0, normalVCVSOutput.z);";
+#endif
+    internals.Substitute(concern, "FS", fs, headlight, shadowed, false);
+  }
+  else if (complexity == 2)
+  {
+    // Each directional light's diffuse term, the same in VTK 9.1 and 9.7.
+    for (int i = 0; i < count; ++i)
+    {
+      const std::string direction = "lightDirectionVC" + std::to_string(i);
+      internals.Substitute(concern, "FS", fs,
+        "df = max(0.0, dot(normalVCVSOutput, -" + direction + "));",
+        "df = dmSelfShadow(-" + direction + ") * max(0.0, dot(normalVCVSOutput, -" + direction +
+          "));",
+        false);
+    }
+  }
+  else
+  {
+    // The positional lights' diffuse term, one per light, the same in VTK 9.1 and 9.7.
+    internals.Substitute(concern, "FS", fs,
+      "df = max(0.0,attenuation*dot(normalVCVSOutput, -vertLightDirectionVC));",
+      "df = dmSelfShadow(-vertLightDirectionVC) * "
+      "max(0.0, attenuation*dot(normalVCVSOutput, -vertLightDirectionVC));");
+  }
+  shaders[vtkShader::Fragment]->SetSource(fs);
 }
 
 //------------------------------------------------------------------------------
@@ -833,16 +1138,17 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
   vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
   this->Superclass::SetMapperShaderParameters(cellBO, ren, act);
-  if (this->IsSurface(&cellBO))
+  vtkInternals& internals = *this->Internals;
+  if (internals.IsSurface(&cellBO))
   {
-    this->RenderedTechnique = this->Injected[&cellBO] ? this->State.Technique : NONE;
+    this->RenderedTechnique = internals.Injected[&cellBO] ? internals.State.Technique : NONE;
   }
-  if (!this->Injected[&cellBO])
+  if (!internals.Injected[&cellBO])
   {
     return;
   }
   vtkShaderProgram* program = cellBO.Program;
-  const RenderState& s = this->State;
+  const vtkInternals::RenderState& s = internals.State;
 
   // Model to view for vectors, its inverse transpose for normals, and world to view.
   vtkCamera* camera = ren->GetActiveCamera();
@@ -877,7 +1183,7 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
 
   if (s.HeightMap)
   {
-    vtkTextureObject* height = this->HeightTexture.Texture;
+    vtkTextureObject* height = internals.HeightTexture.Texture;
     program->SetUniformi("dmHeightTex", height->GetTextureUnit());
     const float texel[2] = { 1.0f / height->GetWidth(), 1.0f / height->GetHeight() };
     program->SetUniform2f("dmHeightTexelSize", texel);
@@ -894,11 +1200,11 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
     const double actorScale = std::cbrt(std::abs(vtkMath::Determinant3x3(actor)));
     program->SetUniformf("dmHeightScale", static_cast<float>(this->HeightScale * actorScale));
     program->SetUniformf("dmMidLevel", static_cast<float>(this->MidLevel));
-    const float range[2] = { static_cast<float>(this->HeightTexture.Range[0]),
-      static_cast<float>(this->HeightTexture.Range[1]) };
+    const float range[2] = { static_cast<float>(internals.HeightTexture.Range[0]),
+      static_cast<float>(internals.HeightTexture.Range[1]) };
     program->SetUniform2f("dmHeightRange", range);
-    const float decode[2] = { static_cast<float>(this->HeightTexture.Decode[0]),
-      static_cast<float>(this->HeightTexture.Decode[1]) };
+    const float decode[2] = { static_cast<float>(internals.HeightTexture.Decode[0]),
+      static_cast<float>(internals.HeightTexture.Decode[1]) };
     program->SetUniform2f("dmHeightDecode", decode);
   }
   if (s.VertexDisplacement)
@@ -918,7 +1224,7 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
   }
   if (s.NormalChannels)
   {
-    program->SetUniformi("dmNormalTex", this->NormalTexture.Texture->GetTextureUnit());
+    program->SetUniformi("dmNormalTex", internals.NormalTexture.Texture->GetTextureUnit());
   }
   if (s.DepthCorrection)
   {
@@ -940,7 +1246,8 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
 //------------------------------------------------------------------------------
 void vtkDetailMappingMapper::ReleaseGraphicsResources(vtkWindow* window)
 {
-  for (MapTexture* map : { &this->HeightTexture, &this->NormalTexture })
+  vtkInternals& internals = *this->Internals;
+  for (vtkInternals::MapTexture* map : { &internals.HeightTexture, &internals.NormalTexture })
   {
     if (map->Texture)
     {
@@ -948,8 +1255,8 @@ void vtkDetailMappingMapper::ReleaseGraphicsResources(vtkWindow* window)
     }
     map->Source = nullptr;
   }
-  this->ShaderKeys.clear();
-  this->Injected.clear();
+  internals.ShaderKeys.clear();
+  internals.Injected.clear();
   this->Superclass::ReleaseGraphicsResources(window);
 }
 

@@ -13,12 +13,13 @@
  * - NONE: VTK's plain shading.
  * - BUMP: Blinn 1978, the normal from four finite-difference height lookups,
  *   N' = N + b_u T + b_v B.
- * - NORMAL_MAP: a normal map in tangent space (decoded in the MikkTSpace frame, handedness
- *   honoured), object space or world space.
- * - PARALLAX: T_p = T + h v_xy / v_z.
- * - PARALLAX_OFFSET_LIMITED: p_adj = p + h v_xy.
- * - STEEP_PARALLAX: a linear march through MaxSteps fixed layers.
- * - RELIEF: the same linear search, then RefinementSteps of binary search (Policarpo 2005).
+ * - NORMAL_MAP: a normal map in tangent space (decoded in the MikkTSpace frame of
+ *   Mikkelsen 2008, handedness honoured), object space or world space.
+ * - PARALLAX: Kaneko et al. 2001, T_p = T + h v_xy / v_z.
+ * - PARALLAX_OFFSET_LIMITED: Welsh 2004, p_adj = p + h v_xy.
+ * - STEEP_PARALLAX: McGuire & McGuire 2005, a linear march through MaxSteps fixed layers.
+ * - RELIEF: Policarpo et al. 2005, the same linear search, then RefinementSteps of binary
+ *   search.
  * - PARALLAX_OCCLUSION: a linear march of MinSteps (head-on) to MaxSteps (grazing) steps,
  *   then the intersection of the ray with the segment between the bracketing samples
  *   (Tatarchuk 2006).
@@ -41,22 +42,24 @@
  * (repeat by default), and neither enters VTK's colour-texture path. Where an input is
  * missing or wrong the mapper warns once and renders the best technique still possible (see
  * GetRenderedTechnique()); without tangents it builds frames from screen-space derivatives.
+ *
+ * The detail enters VTK's shaders through the superclass's own hooks, each calling it: the
+ * frame and the perturbed normal in ReplaceShaderNormal, the texture coordinates VTK's
+ * textures read in ReplaceShaderTCoord, vertex displacement in ReplaceShaderPositionVC and
+ * self-shadowing in ReplaceShaderLight, by substitution at VTK's //VTK:: tags.
+ * GetAppliedSubstitutions() lists what the last build substituted; one that matches nothing
+ * is an error, and the actor is then drawn with VTK's plain shaders.
  */
 #ifndef vtkDetailMappingMapper_h
 #define vtkDetailMappingMapper_h
 
 #include "DetailMappingRenderingModule.h" // For export macro
-#include "vtkHeightFieldSampler.h"          // For the wrap modes
+#include "vtkHeightFieldSampler.h"        // For the wrap modes
 #include "vtkOpenGLPolyDataMapper.h"
-#include "vtkSmartPointer.h" // For vtkSmartPointer
-
-#include <map>    // For std::map
-#include <set>    // For std::set
-#include <string> // For std::string
 
 class vtkImageData;
 class vtkOpenGLRenderWindow;
-class vtkTextureObject;
+class vtkStringArray;
 
 class DETAILMAPPINGRENDERING_EXPORT vtkDetailMappingMapper : public vtkOpenGLPolyDataMapper
 {
@@ -228,7 +231,7 @@ public:
 
   ///@{
   /**
-   * The seed's displacement in the vertex shader: each vertex moves by
+   * Displacement in the vertex shader: each vertex moves by
    * HeightScale * (h - MidLevel) along its normal (a vertex texture fetch of the height
    * map), and its normal becomes the displaced surface's, from finite differences of the
    * height and the dP/du, dP/dv point arrays. Works alone (Technique NONE) or under BUMP or
@@ -254,7 +257,7 @@ public:
   /**
    * The most steps a march may take; larger MaxSteps are clamped to it.
    */
-  static int GetMaximumStepsLimit() { return 512; }
+  static int GetMaximumStepsLimit();
 
   ///@{
   /**
@@ -275,6 +278,18 @@ public:
   vtkGetStringMacro(DPdvArrayName);
   ///@}
 
+  ///@{
+  /**
+   * The shader substitutions the last build of the surface's detail shaders made, one entry
+   * each, "<concern>: <stage> <what>" (concern: Normal, TCoord, PositionVC or Light, the
+   * vtkOpenGLPolyDataMapper::ReplaceShader* override that made it), and those of them that
+   * matched nothing in VTK's shader text (each also reported with vtkErrorMacro). Empty until
+   * a technique or VertexDisplacement has been rendered.
+   */
+  vtkStringArray* GetAppliedSubstitutions();
+  vtkStringArray* GetFailedSubstitutions();
+  ///@}
+
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:
@@ -290,6 +305,14 @@ protected:
   void BuildShaders(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void ReplaceShaderValues(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderNormal(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderTCoord(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderPositionVC(
+    std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
+  void ReplaceShaderLight(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
 
@@ -328,56 +351,8 @@ private:
   vtkDetailMappingMapper(const vtkDetailMappingMapper&) = delete;
   void operator=(const vtkDetailMappingMapper&) = delete;
 
-  // What the next shaders and buffers hold, decided from the inputs at each render.
-  struct RenderState
-  {
-    int Technique = NONE;
-    bool Tangents = false;
-    bool Derivatives = false;
-    bool HeightMap = false;
-    int NormalChannels = 0; // 0: no normal map
-    bool SelfShadowing = false;
-    bool DepthCorrection = false;
-    bool VertexDisplacement = false;
-    int MinSteps = 1;
-    int MaxSteps = 1;
-    int RefinementSteps = 0;
-  };
-  // A map uploaded to the GPU, and what it was uploaded from.
-  struct MapTexture
-  {
-    vtkSmartPointer<vtkTextureObject> Texture;
-    vtkImageData* Source = nullptr;
-    vtkMTimeType SourceTime = 0;
-    int SourceComponent = 0;
-    int SourceWrap = vtkHeightFieldSampler::REPEAT;
-    int Components = 0;
-    double Range[2] = { 0.0, 1.0 };
-    // h = Decode[0] + Decode[1] * texel: the texels of a 16-bit height map span its range.
-    double Decode[2] = { 0.0, 1.0 };
-  };
-
-  void ResolveRenderState(vtkRenderer* ren);
-  // Each returns what is wrong with the map ("" when it is usable).
-  std::string CheckMap(vtkImageData* image, bool heightMap) const;
-  std::string UploadMap(vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map);
-  void WarnOnce(const std::string& text);
-  std::string BufferKey() const;
-  std::string ShaderKey() const;
-  std::string ShaderDefines(bool overrideTCoord) const;
-  bool AddSelfShadowing(std::string& fs) const;
-  bool IsSurface(const vtkOpenGLHelper* helper) const;
-
-  RenderState State;
-  MapTexture HeightTexture;
-  MapTexture NormalTexture;
-  std::set<std::string> Warned;
-  std::set<std::size_t> FailedShaders;
-  std::size_t InjectedHash = 0;
-  std::string LastBufferKey;
-  std::map<const vtkOpenGLHelper*, std::string> ShaderKeys;
-  std::map<const vtkOpenGLHelper*, bool> Injected;
-  const vtkOpenGLHelper* CurrentHelper = nullptr;
+  class vtkInternals;
+  vtkInternals* Internals;
 };
 
 #endif

@@ -1,7 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
   // vtkDetailMappingMapper: move the vertex by d = HeightScale (h - MidLevel) along its
-  // normal. The displaced normal is the normalized cross product of the base tangents
+  // normal (vertex positions below are projected from dmVertexMC). The displaced normal is the normalized cross product of the base tangents
   // dP/du and dP/dv, each plus the finite-difference derivative of d times the normal.
   {
     vec3 n = normalize(normalMC);

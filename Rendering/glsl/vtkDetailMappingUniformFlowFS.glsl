@@ -5,3 +5,6 @@
   dmUVdy = dFdy(dmTCoordVSOutput);
   dmPositionDx = dFdx(vertexVC.xyz);
   dmPositionDy = dFdy(vertexVC.xyz);
+#ifdef DM_OVERRIDE_TCOORD
+  tcoordVCVSOutput = dmTCoordVSOutput;
+#endif
