@@ -28,6 +28,7 @@ set(detailmapping_image_tests
   TestDetailMappingTechniques
   TestDetailMappingScenes
   TestDetailMappingDepthPeeling)
+list(APPEND detailmapping_unit_tests TestDetailMappingSubstitutions TestDetailMappingSelfShadowing)
 # Tests against reference implementations run on node (Testing/node, see scripts/setup.sh):
 #   <driver> <Name> -D <data> -T <temp> -NODE <node> -JS <Testing/node>
 set(detailmapping_node_tests

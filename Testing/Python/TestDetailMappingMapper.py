@@ -78,6 +78,12 @@ class TestDetailMappingMapper(Testing.vtkTest):
         mapper.SetTechniqueToParallaxOcclusion()
         self.assertEqual(self.render(mapper), [])
         self.assertEqual(mapper.GetRenderedTechnique(), vtkDetailMappingMapper.PARALLAX_OCCLUSION)
+        # The substitutions it made are listed, and none matched nothing.
+        applied = mapper.GetAppliedSubstitutions()
+        applied = [applied.GetValue(i) for i in range(applied.GetNumberOfValues())]
+        self.assertIn("Normal: FS //VTK::DetailMapping::Impl", applied)
+        self.assertEqual(mapper.GetFailedSubstitutions().GetNumberOfValues(), 0)
+        self.assertGreaterEqual(vtkDetailMappingMapper.GetMaximumStepsLimit(), mapper.GetMaxSteps())
 
     def testFallback(self):
         mapper = vtkDetailMappingMapper()
