@@ -732,6 +732,9 @@ bool vtkDetailMappingMapper::GetNeedToRebuildBufferObjects(vtkRenderer* ren, vtk
 void vtkDetailMappingMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 {
   // Cached before the superclass builds (and uploads) every VBO; a null array removes one.
+  // The texture coordinates go up under a name of the mapper's own: VTK uploads and declares
+  // its "tcoord" only where it has textures of its own (9.1 and 9.7 alike; neither has a
+  // public setter for ForceTextureCoordinates).
   vtkInternals& internals = *this->Internals;
   vtkPointData* pd = this->CurrentInput->GetPointData();
   const bool on = internals.State.Technique != NONE || internals.State.VertexDisplacement;

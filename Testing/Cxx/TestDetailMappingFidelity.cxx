@@ -3,8 +3,9 @@
 // Fidelity against true displacement: the brick plane displaced on the CPU (256 x 256
 // quads, analytic normals) is the truth; each technique renders the flat plane with the same
 // height map, HeightScale and MidLevel. PSNR over the object's pixels at 0, 45 and 70
-// degrees from the normal. The lecture's ordering must hold at the oblique views: Relief
-// and POM closer to the truth than Parallax, which is closer than NormalMap; Relief and POM
+// degrees from the normal. The papers' ordering must hold at the oblique views: Relief
+// (Policarpo et al. 2005) and POM (Tatarchuk 2006) closer to the truth than Parallax (Kaneko
+// et al. 2001), which is closer than NormalMap; Relief and POM
 // stay above a floor at 45 degrees; Bump and a normal map made from the same heights give
 // nearly the same image. Also: DepthCorrection puts the depth buffer on the relief, vertex
 // displacement of a dense mesh gives the truth, and POM follows the truth whatever the
