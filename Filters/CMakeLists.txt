@@ -12,8 +12,18 @@ set(classes
 vtk_module_find_package(PACKAGE embree VERSION 3)
 vtk_module_find_package(PACKAGE meshoptimizer)
 
+# vtkTangentFrames' stages: private (not wrapped, not installed), for the filter and its
+# unit tests.
+set(private_headers
+  vtkTangentFramesClassify.h
+  vtkTangentFramesCommon.h
+  vtkTangentFramesFans.h
+  vtkTangentFramesGrouping.h
+  vtkTangentFramesWeld.h)
+
 vtk_module_add_module(DetailMapping::Filters
-  CLASSES ${classes})
+  CLASSES ${classes}
+  PRIVATE_HEADERS ${private_headers})
 vtk_module_link(DetailMapping::Filters
   PRIVATE embree meshoptimizer::meshoptimizer)
 

@@ -5,11 +5,12 @@
  * @brief   MikkTSpace tangent frames per point, identical to the reference implementation
  *
  * vtkTangentFrames computes the tangent frames that normal maps are baked in by Blender,
- * Substance, xNormal and glTF pipelines: the MikkTSpace frames of Morten S. Mikkelsen.
+ * Substance, xNormal and glTF pipelines: the MikkTSpace frames of M. S. Mikkelsen,
+ * "Simulation of wrinkled surfaces revisited" (MSc thesis, University of Copenhagen, 2008).
  * The input is a vtkPolyData with 2-component texture coordinates and point normals. The
  * output is the same surface with a 4-component float point array (named
- * "MikkTSpaceTangents" by default): xyz is the unit tangent, orthogonal to the normal, and w = +-1 with
- * bitangent = w * cross(N, T).
+ * "MikkTSpaceTangents" by default): xyz is the unit tangent, orthogonal to the normal, and w = +-1
+ * with bitangent = w * cross(N, T).
  *
  * The frames are computed per triangle corner exactly as the MikkTSpace reference does
  * on the same triangles: vertices with identical position, normal and texture coordinate
