@@ -15,6 +15,8 @@ set(detailmapping_unit_tests
   TestSeamPreservingDecimation
   TestTangentFrames
   TestTangentFramesBadInput
+  TestTangentFramesGrouping
+  TestTangentFramesWeld
   TestWarpByHeightMapPlane
   TestWarpByHeightMapSphere
   TestWarpByHeightMapParity
