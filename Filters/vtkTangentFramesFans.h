@@ -156,6 +156,8 @@ public:
   bool Split = true;
   bool Derivatives = false;
   float Handedness = 1.0f;
+  // Off: every fan takes the general path, which the fast one must equal (for the tests).
+  bool SimpleFans = true;
 
   // Outputs: one frame (its xyz part too, and derivatives) per input point, and the points
   // to add.
@@ -838,7 +840,7 @@ private:
             }
             continue;
           }
-          if (!this->AddSimpleFan(static_cast<Index>(v), s.Batch))
+          if (!this->SimpleFans || !this->AddSimpleFan(static_cast<Index>(v), s.Batch))
           {
             this->FanFrames(static_cast<Index>(v), s);
             this->WriteFan(s);

@@ -15,6 +15,7 @@ set(detailmapping_unit_tests
   TestSeamPreservingDecimation
   TestTangentFrames
   TestTangentFramesBadInput
+  TestTangentFramesFans
   TestTangentFramesGrouping
   TestTangentFramesWeld
   TestWarpByHeightMapPlane

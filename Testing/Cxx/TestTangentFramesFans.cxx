@@ -1,0 +1,164 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
+// vtkTangentFrames' frame per fan (vtkTangentFramesFans.h): the fast path for simple fans
+// (one group, batched over many vertices) must give the same bits as the general path,
+// which every fan takes with SimpleFans off. Compared on meshes where most fans are simple:
+// a wavy grid, its mirrored-UV version, the grid unindexed (welded again), a sphere.
+#include "DetailMappingTestMeshes.h"
+#include "DetailMappingTestUtilities.h"
+
+#include "vtkTangentFramesFans.h"
+
+#include "vtkCellArray.h"
+#include "vtkCellArrayIterator.h"
+#include "vtkNew.h"
+#include "vtkPointData.h"
+#include "vtkSphereSource.h"
+#include "vtkTangentFrames.h"
+#include "vtkTextureMapToSphere.h"
+
+#include <cmath>
+#include <cstring>
+#include <string>
+#include <vector>
+
+namespace
+{
+using namespace detailmapping::tangentframes;
+
+struct Output
+{
+  std::vector<float> Tangents, XYZ, Du, Dv;
+  std::vector<ExtraPoint> Extras;
+  std::vector<SplitCorner> Splits;
+};
+
+Output Run(vtkPolyData* mesh, bool simpleFans)
+{
+  std::vector<vtkIdType> connectivity;
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(size, ids);
+    connectivity.insert(connectivity.end(), ids, ids + size);
+  }
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  const FloatView points(mesh->GetPoints()->GetData(), 3);
+  const FloatView normals(mesh->GetPointData()->GetNormals(), 3);
+  const FloatView tcoords(mesh->GetPointData()->GetTCoords(), 2);
+  vtkNew<vtkTangentFrames> filter; // asked whether to abort, told the progress
+  Output out;
+  out.Tangents.resize(4 * n);
+  out.XYZ.resize(3 * n);
+  out.Du.resize(3 * n);
+  out.Dv.resize(3 * n);
+  MikkTSpace<vtkIdType> mikk;
+  mikk.Mesh.NumberOfPoints = n;
+  mikk.Mesh.NumberOfTriangles = static_cast<vtkIdType>(connectivity.size() / 3);
+  mikk.Mesh.Points = &points;
+  mikk.Mesh.Normals = &normals;
+  mikk.Mesh.TCoords = &tcoords;
+  mikk.Connectivity = connectivity.data();
+  mikk.Filter = filter;
+  mikk.Derivatives = true;
+  mikk.SimpleFans = simpleFans;
+  mikk.Tangents = out.Tangents.data();
+  mikk.TangentsXYZ = out.XYZ.data();
+  mikk.Du = out.Du.data();
+  mikk.Dv = out.Dv.data();
+  mikk.Execute();
+  out.Extras = mikk.Extras;
+  out.Splits = mikk.Splits;
+  return out;
+}
+
+bool SameBits(const std::vector<float>& a, const std::vector<float>& b)
+{
+  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+}
+
+void Compare(dmtest::Checker& check, vtkPolyData* mesh, const std::string& what)
+{
+  const Output fast = Run(mesh, true);
+  const Output general = Run(mesh, false);
+  check(SameBits(fast.Tangents, general.Tangents), what + ": the same tangents");
+  check(SameBits(fast.XYZ, general.XYZ), what + ": the same xyz tangents");
+  check(SameBits(fast.Du, general.Du) && SameBits(fast.Dv, general.Dv),
+    what + ": the same derivatives");
+  bool sameExtras = fast.Extras.size() == general.Extras.size();
+  for (size_t i = 0; sameExtras && i < fast.Extras.size(); ++i)
+  {
+    const ExtraPoint& a = fast.Extras[i];
+    const ExtraPoint& b = general.Extras[i];
+    sameExtras = a.Point == b.Point && a.Class == b.Class &&
+      std::memcmp(&a.Frame, &b.Frame, sizeof a.Frame) == 0;
+  }
+  check(sameExtras, what + ": the same split points");
+  bool unit = true;
+  for (size_t p = 0; p < fast.Tangents.size(); p += 4)
+  {
+    const float* t = &fast.Tangents[p];
+    unit = unit && std::fabs(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] - 1) < 1e-5f;
+  }
+  check(unit, what + ": unit tangents");
+}
+
+vtkSmartPointer<vtkPolyData> Unindexed(vtkPolyData* mesh)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  vtkNew<vtkPoints> points;
+  points->SetDataTypeToFloat();
+  vtkNew<vtkCellArray> polys;
+  out->GetPointData()->CopyAllocate(mesh->GetPointData());
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(size, ids);
+    polys->InsertNextCell(static_cast<int>(size));
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      const vtkIdType p = points->InsertNextPoint(mesh->GetPoint(ids[k]));
+      out->GetPointData()->CopyData(mesh->GetPointData(), ids[k], p);
+      polys->InsertCellPoint(p);
+    }
+  }
+  out->SetPoints(points);
+  out->SetPolys(polys);
+  return out;
+}
+}
+
+int TestTangentFramesFans(int, char*[])
+{
+  dmtest::Checker check;
+  auto height = [](double x, double y) { return 0.1 * std::sin(5 * x) * std::cos(4 * y); };
+  auto grid = dmtest::Grid(40, 30, height,
+    [](double x, double y, double t[2])
+    {
+      t[0] = 2 * x + 0.2 * y * y;
+      t[1] = y;
+    });
+  Compare(check, grid, "wavy grid");
+  Compare(check, Unindexed(grid), "wavy grid, unindexed");
+  auto mirrored = dmtest::Grid(40, 30, height,
+    [](double x, double y, double t[2])
+    {
+      t[0] = 2 * std::fabs(x - 0.5);
+      t[1] = y;
+    });
+  Compare(check, mirrored, "mirrored grid");
+
+  vtkNew<vtkSphereSource> sphere;
+  sphere->SetThetaResolution(48);
+  sphere->SetPhiResolution(32);
+  vtkNew<vtkTextureMapToSphere> map;
+  map->SetInputConnection(sphere->GetOutputPort());
+  map->PreventSeamOff();
+  map->Update();
+  Compare(check, vtkPolyData::SafeDownCast(map->GetOutput()), "sphere");
+  return check.Result();
+}
