@@ -16,6 +16,9 @@ set(detailmapping_unit_tests
   TestSeamPreservingDecimation
   TestTangentFrames
   TestTangentFramesBadInput
+  TestTangentFramesFans
+  TestTangentFramesGrouping
+  TestTangentFramesWeld
   TestWarpByHeightMapPlane
   TestWarpByHeightMapSphere
   TestWarpByHeightMapParity
