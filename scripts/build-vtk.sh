@@ -55,18 +55,7 @@ fi
 echo "build-vtk: building VTK 9.7 ($key) into $prefix; about 40-50 minutes on 2 cores the" \
   "first time; log: $log"
 
-deps=(cmake ninja-build g++ ccache python3-dev libegl-dev libgl-dev libx11-dev libxcursor-dev)
-missing=()
-for package in "${deps[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
-    missing+=("$package")
-done
-if ((${#missing[@]})); then
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
-fi
-
+# Its build dependencies (python3-dev, libx11-dev, ...) come from scripts/setup.sh.
 launcher=()
 if command -v ccache >/dev/null 2>&1; then
   export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
