@@ -65,9 +65,14 @@ if command -v ccache >/dev/null 2>&1; then
   launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
 fi
 
-rm -rf "$work" "$prefix"
-mkdir -p "$work"
-: >"$log"
+# A build of the same key that was stopped part-way (its key is in $work/key) goes on where
+# it stopped; anything else starts afresh.
+rm -rf "$prefix"
+if [ ! -f "$work/key" ] || [ "$(cat "$work/key")" != "$key" ] || [ ! -f "$work/build/build.ninja" ]; then
+  rm -rf "$work"
+  mkdir -p "$work"
+  : >"$log"
+fi
 exec 3>&2
 failed() {
   echo "build-vtk: FAILED; the last lines of $log:" >&3
@@ -75,9 +80,12 @@ failed() {
 }
 trap failed ERR
 {
-  tar -xJf "$source_tar" -C "$work"
-  src="$(find "$work" -mindepth 1 -maxdepth 1 -type d -name 'vtk-*' | head -1)"
-  cmake -S "$src" -B "$work/build" "${vtk_args[@]}" "${launcher[@]}"
+  if [ ! -f "$work/key" ]; then
+    tar -xJf "$source_tar" -C "$work"
+    src="$(find "$work" -mindepth 1 -maxdepth 1 -type d -name 'vtk-*' | head -1)"
+    cmake -S "$src" -B "$work/build" "${vtk_args[@]}" "${launcher[@]}"
+    echo "$key" >"$work/key"
+  fi
   cmake --build "$work/build" -j "$jobs"
   cmake --install "$work/build"
 } >>"$log" 2>&1

@@ -1,14 +1,16 @@
 #!/usr/bin/env bash
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-# Every test, on two lanes:
+# Every test, on the lanes:
 #  1. Debian's VTK 9.1 (X only): builds, installs into a fresh prefix, builds Examples/
 #     against that install as a downstream project would (scripts/build-examples.sh), and
 #     runs every test of the build and of the examples under one virtual X server
 #     (scripts/with-xvfb.sh);
-#  2. VTK 9.7 headless through EGL, with no X server at all (scripts/test-egl.sh; its VTK is
-#     built once by scripts/build-vtk.sh, then cached outside the clone).
-#   scripts/test.sh [--no-setup] [ctest arguments...]
+#  2. with --with-egl-lane: VTK 9.7 headless through EGL, with no X server at all
+#     (scripts/test-egl.sh; its VTK is built once by scripts/build-vtk.sh, 40-50 minutes on
+#     2 cores, then cached outside the clone). Not yet part of the default run: that VTK
+#     has not yet been built to the end on this project's machines (see README).
+#   scripts/test.sh [--no-setup] [--with-egl-lane] [ctest arguments...]
 # First it installs what the machine lacks (scripts/setup.sh: apt-get and npm, as root or
 # with sudo); --no-setup skips that on a machine that is already set up. Other arguments go
 # to ctest (-L unit, say).
@@ -16,12 +18,17 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
 
-setup=(--no-setup)
-if [ "${1:-}" = "--no-setup" ]; then
+setup=1
+egl=0
+while [ $# -gt 0 ]; do
+  case "$1" in
+    --no-setup) setup=0 ;;
+    --with-egl-lane) egl=1 ;;
+    *) break ;;
+  esac
   shift
-else
-  "$root/scripts/setup.sh"
-fi
+done
+[ "$setup" = 0 ] || "$root/scripts/setup.sh"
 
 echo "Lane 1: Debian's VTK 9.1 under Xvfb"
 "$root/scripts/build.sh"
@@ -34,6 +41,10 @@ status=0
    ctest --test-dir "$2" --output-on-failure -j2 "${@:3}"; b=$?;
    exit $((a || b))' _ "$build" "$build/examples" "$@" || status=1
 
-echo "Lane 2: VTK 9.7 through EGL, no X server"
-"$root/scripts/test-egl.sh" "${setup[@]}" "$@" || status=1
+if [ "$egl" = 1 ]; then
+  echo "Lane 2: VTK 9.7 through EGL, no X server"
+  "$root/scripts/test-egl.sh" --no-setup "$@" || status=1
+else
+  echo "Lane 2 (VTK 9.7 through EGL) not run: scripts/test.sh --with-egl-lane runs it"
+fi
 exit "$status"
