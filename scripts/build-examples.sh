@@ -15,6 +15,8 @@ rm -rf "$prefix"
 cmake --install "$build" --prefix "$prefix" >/dev/null
 args=(-S "$root/Examples" -B "$build/examples" -G Ninja -DCMAKE_BUILD_TYPE=Release
   "-DDetailMapping_DIR=$prefix/lib/cmake/DetailMapping" "-DDETAILMAPPING_TESTING_DIR=$root/Testing")
-command -v ccache >/dev/null 2>&1 && args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# shellcheck source=ccache-env.sh
+source "$root/scripts/ccache-env.sh"
+args+=("${ccache_args[@]}")
 cmake "${args[@]}" "$@" >/dev/null
 cmake --build "$build/examples"

@@ -56,14 +56,11 @@ echo "build-vtk: building VTK 9.7 ($key) into $prefix; about 40-50 minutes on 2 
   "first time; log: $log"
 
 # Its build dependencies (python3-dev, libx11-dev, ...) come from scripts/setup.sh.
-launcher=()
-if command -v ccache >/dev/null 2>&1; then
-  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
-  # VTK compiles with precompiled headers; ccache reuses them only with this sloppiness.
-  export CCACHE_SLOPPINESS="pch_defines,time_macros,include_file_mtime,include_file_ctime"
-  export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-8G}"
-  launcher=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
+# shellcheck source=ccache-env.sh
+source "$root/scripts/ccache-env.sh"
+# VTK compiles with precompiled headers; ccache reuses them only with this sloppiness.
+export CCACHE_SLOPPINESS="pch_defines,time_macros,include_file_mtime,include_file_ctime"
+export CCACHE_MAXSIZE="${CCACHE_MAXSIZE:-8G}"
 
 # A build of the same key that was stopped part-way (its key is in $work/key) goes on where
 # it stopped; anything else starts afresh.
@@ -83,7 +80,7 @@ trap failed ERR
   if [ ! -f "$work/key" ]; then
     tar -xJf "$source_tar" -C "$work"
     src="$(find "$work" -mindepth 1 -maxdepth 1 -type d -name 'vtk-*' | head -1)"
-    cmake -S "$src" -B "$work/build" "${vtk_args[@]}" "${launcher[@]}"
+    cmake -S "$src" -B "$work/build" "${vtk_args[@]}" "${ccache_args[@]}"
     echo "$key" >"$work/key"
   fi
   cmake --build "$work/build" -j "$jobs"

@@ -8,11 +8,9 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
 
 args=(-S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release)
-if command -v ccache >/dev/null 2>&1; then
-  # The cache lives outside the clone, so fresh clones reuse it.
-  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
-  args+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
+# shellcheck source=ccache-env.sh
+source "$root/scripts/ccache-env.sh"
+args+=("${ccache_args[@]}")
 [ -n "${VTK_DIR:-}" ] && args+=("-DVTK_DIR=$VTK_DIR")
 cmake "${args[@]}" >/dev/null
 cmake --build "$build"

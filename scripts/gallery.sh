@@ -18,7 +18,9 @@ data="$root/Testing/Data"
 examples_args=(-S "$root/Examples" -B "$build/examples-gallery" -G Ninja -DCMAKE_BUILD_TYPE=Release
   "-DDetailMapping_DIR=$build/lib/cmake/DetailMapping")
 [ -n "${VTK_DIR:-}" ] && examples_args+=("-DVTK_DIR=$VTK_DIR")
-command -v ccache >/dev/null 2>&1 && examples_args+=(-DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
+# shellcheck source=ccache-env.sh
+source "$root/scripts/ccache-env.sh"
+examples_args+=("${ccache_args[@]}")
 cmake "${examples_args[@]}" >/dev/null
 cmake --build "$build/examples-gallery" >/dev/null
 

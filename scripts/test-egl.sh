@@ -29,10 +29,9 @@ fi
 [ -n "${DETAILMAPPING_EGL_VTK_DIR:-}" ] || "$root/scripts/build-vtk.sh"
 args=(-S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release "-DVTK_DIR=$vtk_dir"
   "-DDETAILMAPPING_WRAP_PYTHON=$python" "-DDETAILMAPPING_EXPECTED_RENDER_WINDOW=$window")
-if command -v ccache >/dev/null 2>&1; then
-  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
-  args+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
+# shellcheck source=ccache-env.sh
+source "$root/scripts/ccache-env.sh"
+args+=("${ccache_args[@]}")
 cmake "${args[@]}" >/dev/null
 cmake --build "$build"
 "$root/scripts/build-examples.sh" "$build" "-DVTK_DIR=$vtk_dir"
