@@ -531,18 +531,22 @@ struct RowBaker
         {
           continue;
         }
-        const detailmapping::Frame<double> frame = detailmapping::OrthonormalFrame(n, tangent);
+        // The MikkTSpace frame of the interpolated, unnormalized vN and vT: the exact inverse
+        // of the renderer's decoding (detailmapping::MikkTSpaceFrame).
+        const detailmapping::MikkTSpaceFrame<double> frame(n, tangent);
+        const glm::dvec3 rayDirection = glm::normalize(n);
+        const double w = tangent.w < 0.0 ? -1.0 : 1.0;
         ++texel.Covered;
-        texel.LowNormal += frame.Normal;
-        texel.LowTangent += glm::dvec4(frame.Tangent, tangent.w < 0.0 ? -1.0 : 1.0);
+        texel.LowNormal += n;
+        texel.LowTangent += glm::dvec4(frame.Tangent, w);
         // Each ray starts a hair behind the sample, so that a high-poly surface through
         // the sample itself is found (at distance 0) by both.
         const double start = this->Start, range = this->Range;
         Hit out, in;
         const bool outward =
-          this->Caster.Cast(p - start * frame.Normal, frame.Normal, range + start, out);
+          this->Caster.Cast(p - start * rayDirection, rayDirection, range + start, out);
         const bool inward =
-          this->Caster.Cast(p + start * frame.Normal, -frame.Normal, range + start, in);
+          this->Caster.Cast(p + start * rayDirection, -rayDirection, range + start, in);
         rays += 2;
         if (!outward && !inward)
         {
@@ -556,7 +560,7 @@ struct RowBaker
         const glm::dvec3 highNormal = glm::normalize(
           (1.0 - hit.W1 - hit.W2) * this->HighNormals.Vec3(corner[0]) +
           hit.W1 * this->HighNormals.Vec3(corner[1]) + hit.W2 * this->HighNormals.Vec3(corner[2]));
-        texel.Normal += this->TangentSpace ? frame.ToTangent(highNormal) : highNormal;
+        texel.Normal += this->TangentSpace ? frame.Encode(highNormal) : highNormal;
         texel.Height += useOut ? hit.Distance : -hit.Distance;
         ++texel.Hits;
       }
@@ -722,8 +726,9 @@ void WriteMaps(const Maps& maps, int w, int h, vtkImageData* output)
   output->GetPointData()->AddArray(coverageArray);
 }
 
-// OutputTangentFrames: the mean low-poly frame of each texel's samples, "FrameNormals" and
-// "FrameTangents".
+// OutputTangentFrames: the mean over each texel's samples of the interpolated, unnormalized
+// low-poly vN ("FrameNormals") and vT with w ("FrameTangents"), what
+// detailmapping::MikkTSpaceFrame decodes the texel with.
 void WriteFrames(const std::vector<Texel>& texels, vtkImageData* output)
 {
   const size_t count = texels.size();

@@ -19,10 +19,13 @@
  * samples, and each sample inside a triangle gets that triangle's interpolated position,
  * normal and tangent. From there a ray is cast both ways along the normal, at most
  * MaxRayDistance each way, and the nearest hit on the high-poly mesh gives
- *  - the high-poly's interpolated normal, encoded in the low-poly's tangent frame (the
- *    orthonormal frame vtkDetailMappingMapper decodes with: N, T made orthogonal to N,
- *    B = w cross(N, T); see detailmapping::OrthonormalFrame) or, with
- *    SetNormalSpaceToObject(), as it is;
+ *  - the high-poly's interpolated normal, encoded in the low-poly's MikkTSpace frame at
+ *    the sample: the exact inverse of the standard per-pixel decoding
+ *    n = normalize(t.x vT + t.y vB + t.z vN), vB = w cross(vN, vT), with the
+ *    barycentrically interpolated, unnormalized vN and vT (detailmapping::MikkTSpaceFrame,
+ *    which vtkDetailMappingMapper's GLSL mirrors), so that Blender, Substance, xNormal and
+ *    glTF viewers decode the map exactly, and ours decodes theirs; or, with
+ *    SetNormalSpaceToObject(), as it is (unchanged);
  *  - the signed distance from the low-poly surface to the hit along the normal.
  * The output's point data hold "Normals" (3-component float unit vectors, the active
  * scalars), "Height" (float, the mean signed distance over the texel's hits: with the
@@ -131,9 +134,12 @@ public:
   ///@{
   /**
    * Also output the low-poly frame each texel was baked in (default off): "FrameNormals"
-   * (3 components) and "FrameTangents" (4 components, MikkTSpace w in the fourth), the
-   * mean over the texel's samples; with detailmapping::OrthonormalFrame they decode a
-   * tangent-space bake on the CPU. Zero where no low-poly triangle covers the texel.
+   * (3 components, the interpolated, unnormalized vertex normal vN) and "FrameTangents"
+   * (4 components, the interpolated, unnormalized tangent xyz vT and MikkTSpace w = +-1 in
+   * the fourth), the mean over the texel's samples. They are NOT unit vectors:
+   * detailmapping::MikkTSpaceFrame(FrameNormals, FrameTangents).Decode(t) decodes a
+   * tangent-space bake on the CPU exactly as the renderer does (up to the averaging of
+   * supersamples). Zero where no low-poly triangle covers the texel.
    */
   vtkSetMacro(OutputTangentFrames, bool);
   vtkGetMacro(OutputTangentFrames, bool);

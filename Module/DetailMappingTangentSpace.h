@@ -65,13 +65,6 @@ glm::tvec3<T> AnyPerpendicular(const glm::tvec3<T>& n)
 }
 
 /**
- * The squared length below which the part of a tangent orthogonal to the normal counts as
- * zero in OrthonormalFrame(): (1e-15)^2, a few ulps of a unit double vector, so that only a
- * tangent parallel to the normal (up to rounding) falls back to AnyPerpendicular().
- */
-constexpr double OrthonormalFrameMinTangentLength2 = 1e-30;
-
-/**
  * The bitangent of a MikkTSpace frame: w * cross(N, T).
  */
 template <typename T>
@@ -81,44 +74,79 @@ glm::tvec3<T> Bitangent(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangen
 }
 
 /**
- * An orthonormal tangent frame: Tangent along +u, Bitangent along +v (or -v on mirrored
- * charts), Normal.
+ * The squared sine below which an interpolated tangent counts as parallel to the
+ * interpolated normal in MikkTSpaceFrame: |cross(vN, vT)|^2 <= this * |vN|^2 |vT|^2, about
+ * 1e-7 degrees. The GLSL mirror uses the same value.
  */
-template <typename T>
-struct Frame
-{
-  glm::tvec3<T> Tangent, Bitangent, Normal;
-
-  glm::tvec3<T> ToWorld(const glm::tvec3<T>& n) const
-  {
-    return n.x * this->Tangent + n.y * this->Bitangent + n.z * this->Normal;
-  }
-  glm::tvec3<T> ToTangent(const glm::tvec3<T>& n) const
-  {
-    return glm::tvec3<T>(
-      glm::dot(n, this->Tangent), glm::dot(n, this->Bitangent), glm::dot(n, this->Normal));
-  }
-};
+constexpr double MikkTSpaceParallelSine2 = 1e-18;
 
 /**
- * The frame vtkDetailMappingMapper decodes tangent-space normals with, from an
- * interpolated normal and an interpolated MikkTSpace tangent (xyz, w): N normalized, T the
- * tangent made orthogonal to N and normalized (AnyPerpendicular(N) where the tangent is
- * parallel to N), B = sign(w) cross(N, T). A bake that encodes with this frame decodes
- * exactly in the renderer.
+ * The per-pixel tangent frame of the MikkTSpace standard (the header comment of
+ * mikktspace.h), the ONE definition the baker encodes with and the renderer decodes with:
+ *  - vN and vT are the interpolated, unnormalized vertex normal and tangent xyz, w the sign
+ *    of the interpolated tangent's fourth component, vB = w * cross(vN, vT);
+ *  - Decode(t) = normalize(t.x vT + t.y vB + t.z vN), where t is the tangent-space normal
+ *    read from the map (n = 2 c - 1); nothing is normalized before the sum;
+ *  - Encode(n) is its exact inverse: the rows cross(vB, vN), cross(vN, vT), cross(vT, vB)
+ *    of the adjugate applied to n, times the sign of det[vT vB vN], then normalized; so
+ *    Decode(Encode(n)) == n up to rounding, for every unit n.
+ * The vectors are deliberately NOT orthonormal: a normalized, Gram-Schmidt frame agrees only
+ * with itself, while this one agrees with Blender, Substance, xNormal, Marmoset and glTF.
+ * Where vT is zero or parallel to vN (see MikkTSpaceParallelSine2) the frame takes
+ * vT = |vN| AnyPerpendicular(vN / |vN|), so that encoding and decoding stay each other's
+ * inverse; where vN is zero, Decode gives (0, 0, 0) and Encode gives (0, 0, 1).
+ * The GLSL of vtkDetailMappingMapper (Rendering/glsl/) mirrors this line for line.
  */
 template <typename T>
-Frame<T> OrthonormalFrame(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
+struct MikkTSpaceFrame
 {
-  Frame<T> f;
-  f.Normal = glm::normalize(normal);
-  const glm::tvec3<T> t =
-    glm::tvec3<T>(tangent) - f.Normal * glm::dot(f.Normal, glm::tvec3<T>(tangent));
-  f.Tangent = glm::dot(t, t) > T(OrthonormalFrameMinTangentLength2) ? glm::normalize(t)
-                                                                    : AnyPerpendicular(f.Normal);
-  f.Bitangent = (tangent.w < T(0) ? T(-1) : T(1)) * glm::cross(f.Normal, f.Tangent);
-  return f;
-}
+  glm::tvec3<T> Tangent;   // vT, unnormalized
+  glm::tvec3<T> Bitangent; // vB = w cross(vN, vT), unnormalized
+  glm::tvec3<T> Normal;    // vN, unnormalized
+
+  MikkTSpaceFrame(const glm::tvec3<T>& normal, const glm::tvec4<T>& tangent)
+    : Tangent(tangent)
+    , Normal(normal)
+  {
+    const T w = tangent.w < T(0) ? T(-1) : T(1);
+    const T nn = glm::dot(this->Normal, this->Normal);
+    glm::tvec3<T> c = glm::cross(this->Normal, this->Tangent);
+    if (!(glm::dot(c, c) >
+          T(MikkTSpaceParallelSine2) * nn * glm::dot(this->Tangent, this->Tangent)) &&
+      nn > T(0))
+    {
+      const T nl = std::sqrt(nn);
+      this->Tangent = nl * AnyPerpendicular(this->Normal / nl);
+      c = glm::cross(this->Normal, this->Tangent);
+    }
+    this->Bitangent = w * c;
+  }
+
+  /**
+   * The shading normal of the tangent-space normal t (unit length unless vN is zero).
+   */
+  glm::tvec3<T> Decode(const glm::tvec3<T>& t) const
+  {
+    const glm::tvec3<T> n = t.x * this->Tangent + t.y * this->Bitangent + t.z * this->Normal;
+    const T l = glm::length(n);
+    return l > T(0) ? n / l : glm::tvec3<T>(0);
+  }
+
+  /**
+   * The unit tangent-space normal t with Decode(t) == normalize(n).
+   */
+  glm::tvec3<T> Encode(const glm::tvec3<T>& n) const
+  {
+    const glm::tvec3<T> r0 = glm::cross(this->Bitangent, this->Normal);
+    const glm::tvec3<T> r1 = glm::cross(this->Normal, this->Tangent);
+    const glm::tvec3<T> r2 = glm::cross(this->Tangent, this->Bitangent);
+    const T det = glm::dot(this->Tangent, r0); // det[vT vB vN]
+    const glm::tvec3<T> t = (det < T(0) ? T(-1) : T(1)) *
+      glm::tvec3<T>(glm::dot(r0, n), glm::dot(r1, n), glm::dot(r2, n));
+    const T l = glm::length(t);
+    return l > T(0) && std::isfinite(l) ? t / l : glm::tvec3<T>(0, 0, 1);
+  }
+};
 }
 
 #endif

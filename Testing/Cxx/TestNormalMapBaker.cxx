@@ -252,9 +252,9 @@ int TestNormalMapBaker(int, char*[])
           analytic.push_back(Degrees(Tuple3(on, t), truth));
           double tangent4[4];
           ft->GetTuple(t, tangent4);
-          const auto frame = detailmapping::OrthonormalFrame(
+          const detailmapping::MikkTSpaceFrame<double> frame(
             Tuple3(fn, t), glm::dvec4(tangent4[0], tangent4[1], tangent4[2], tangent4[3]));
-          decoded.push_back(Degrees(frame.ToWorld(Tuple3(tn, t)), Tuple3(on, t)));
+          decoded.push_back(Degrees(frame.Decode(Tuple3(tn, t)), Tuple3(on, t)));
         }
       }
       const auto a = Statistics(analytic), b = Statistics(decoded);
