@@ -33,6 +33,7 @@
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <vector>
 
 vtkStandardNewMacro(vtkWarpByHeightMap);
 
@@ -43,6 +44,10 @@ using detailmapping::TupleReader;
 // The displaced tangents count as parallel (or zero) where |P' x Q'|^2 <= this times
 // |P'|^2 |Q'|^2, a sine of 1e-12: below it P' x Q' is mostly rounding error.
 constexpr double ParallelTangentsSine2 = 1e-24;
+
+// The name vtkTangentFrames gives its 3-component tangents (its VTKTangentsArrayName
+// default, the name vtkPolyDataTangents uses).
+constexpr const char* VTKTangentsArrayName = "Tangents";
 
 // Progress is reported and abort checked this many times over the points, ...
 constexpr vtkIdType ProgressSteps = 10;
@@ -754,6 +759,59 @@ void AssembleOutput(vtkPolyData* input, vtkDataArray* normals, const WarpWork& w
     {
       outPD->RemoveArray(array->GetName());
       outPD->AddArray(array);
+    }
+    // No tangent array may describe the undisplaced surface: the 3-component tangents VTK's
+    // own normal mapping reads (the active TANGENTS, and vtkTangentFrames' default name
+    // "Tangents" should the attribute flag have been lost) are recomputed as the xyz of the
+    // new 4-component tangents, under the same name.
+    vtkDataArray* active = input->GetPointData()->GetTangents();
+    std::vector<std::string> stale;
+    if (active && active->GetName())
+    {
+      stale.emplace_back(active->GetName());
+    }
+    vtkDataArray* named = input->GetPointData()->GetArray(VTKTangentsArrayName);
+    if (named && named != active && named->GetNumberOfComponents() == 3)
+    {
+      stale.emplace_back(VTKTangentsArrayName);
+    }
+    for (const std::string& name : stale)
+    {
+      if (name == out.Tangents->GetName() || name == out.DPdu->GetName() ||
+        name == out.DPdv->GetName())
+      {
+        continue; // already replaced above
+      }
+      const vtkIdType numPts = out.Tangents->GetNumberOfTuples();
+      vtkSmartPointer<vtkFloatArray> xyz =
+        NewLargeDataArray<vtkFloatArray>(name.c_str(), 3, numPts);
+      if (!xyz)
+      {
+        outPD->RemoveArray(name.c_str()); // out of memory: better none than a stale one
+        continue;
+      }
+      const float* t4 = out.Tangents->GetPointer(0);
+      float* t3 = xyz->GetPointer(0);
+      vtkSMPTools::For(0, numPts,
+        [&](vtkIdType first, vtkIdType last)
+        {
+          for (vtkIdType i = first; i < last; ++i)
+          {
+            t3[3 * i] = t4[4 * i];
+            t3[3 * i + 1] = t4[4 * i + 1];
+            t3[3 * i + 2] = t4[4 * i + 2];
+          }
+        });
+      const bool wasActive = active && active->GetName() && name == active->GetName();
+      outPD->RemoveArray(name.c_str());
+      if (wasActive)
+      {
+        outPD->SetTangents(xyz);
+      }
+      else
+      {
+        outPD->AddArray(xyz);
+      }
     }
   }
   if (out.Height)

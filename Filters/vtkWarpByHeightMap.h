@@ -32,9 +32,13 @@
  * OutputTangentFrames (off by default, needs RecomputeNormals) also writes the displaced
  * frames, so that vtkTangentFrames need not run again: "dPdu" and "dPdv" (the displaced
  * tangents above) and a 4-component "MikkTSpaceTangents" (MikkTSpace convention: xyz unit, tangent
- * to N', w = +-1 with bitangent = w * cross(N', T)). Otherwise such input arrays pass
- * through unchanged. OutputHeight writes the sampled h as a point array "Height". All
- * other point and cell arrays pass through; output points keep the input's precision.
+ * to N', w = +-1 with bitangent = w * cross(N', T)). No tangent array of the undisplaced
+ * surface survives: the 3-component tangents VTK's own normal mapping reads (the input's
+ * active TANGENTS, which vtkTangentFrames adds as "Tangents", and a 3-component array of
+ * that name) are recomputed, under their names, as the xyz of the new 4-component tangents.
+ * Without OutputTangentFrames all such input arrays pass through unchanged. OutputHeight writes the
+ * sampled h as a point array "Height". All other point and cell arrays pass through; output points
+ * keep the input's precision.
  *
  * Without input normals they are computed with vtkPolyDataNormals (with a warning).
  * NaN heights (in a float map or in the scalars) and points whose texture coordinates are

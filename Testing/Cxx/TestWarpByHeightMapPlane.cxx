@@ -29,6 +29,7 @@
 #include <cmath>
 #include <cstdio>
 #include <limits>
+#include <string>
 
 namespace
 {
@@ -289,6 +290,48 @@ int TestWarpByHeightMapPlane(int, char*[])
     check(warp2->GetOutput()->GetPointData()->GetArray("dPdu") &&
         !warp2->GetOutput()->GetPointData()->GetArray("MikkTSpaceTangents"),
       "without OutputTangentFrames the input dPdu passes through and no Tangents appear");
+
+    // Stale frames: the 3-component active TANGENTS that vtkTangentFrames adds ("Tangents")
+    // describe the undisplaced plane, (1, 0, 0); with OutputTangentFrames they come out as
+    // the xyz of the new 4-component tangents, still the active TANGENTS.
+    {
+      vtkNew<vtkPolyData> withVTKTangents;
+      withVTKTangents->ShallowCopy(input);
+      vtkNew<vtkFloatArray> flat;
+      flat->SetName("Tangents");
+      flat->SetNumberOfComponents(3);
+      for (vtkIdType i = 0; i < n; ++i)
+      {
+        flat->InsertNextTuple3(1, 0, 0);
+      }
+      withVTKTangents->GetPointData()->SetTangents(flat);
+      vtkNew<vtkWarpByHeightMap> warp3;
+      warp3->SetInputData(withVTKTangents);
+      warp3->SetHeightMapData(map);
+      warp3->SetHeightScale(s);
+      warp3->SetMidLevel(m);
+      warp3->SetInterpolation(mode);
+      warp3->OutputTangentFramesOn();
+      warp3->Update();
+      vtkPointData* pd3 = warp3->GetOutput()->GetPointData();
+      vtkDataArray* vtkTangents = pd3->GetTangents();
+      vtkDataArray* mikkt = pd3->GetArray("MikkTSpaceTangents");
+      double worstStale = 0.0, tilt = 0.0;
+      if (vtkTangents && mikkt && vtkTangents->GetNumberOfComponents() == 3)
+      {
+        for (vtkIdType i = 0; i < n; ++i)
+        {
+          worstStale = std::max(
+            worstStale, glm::length(dmtest::Tuple3(vtkTangents, i) - dmtest::Tuple3(mikkt, i)));
+          tilt = std::max(tilt, std::abs(vtkTangents->GetComponent(i, 2)));
+        }
+      }
+      std::printf("active TANGENTS after the warp: max |T3 - T4.xyz| = %.3g, max |T3.z| = %.3g\n",
+        worstStale, tilt);
+      check(vtkTangents && std::string(vtkTangents->GetName()) == "Tangents" &&
+          vtkTangents->GetNumberOfComponents() == 3 && mikkt && worstStale == 0.0 && tilt > 1e-3,
+        "the active 3-component Tangents are recomputed from the displaced frames");
+    }
 
     // Pass-through.
     check(pd->GetArray("Extra") && pd->GetArray("Extra")->GetComponent(n / 2, 0) == 7.0 &&
