@@ -115,6 +115,7 @@ public:
   {
     int Technique = NONE;
     bool Tangents = false;
+    bool PointNormals = false; // VTK interpolates a normal varying (normalVCVSOutput)
     bool Derivatives = false;
     bool HeightMap = false;
     int NormalChannels = 0; // 0: no normal map
@@ -568,6 +569,7 @@ void vtkDetailMappingMapper::vtkInternals::ResolveRenderState(vtkRenderer* ren)
     const char* tangentsName = this->Self->TangentsArrayName ? this->Self->TangentsArrayName : "";
     vtkDataArray* tangents = pd->GetArray(tangentsName);
     state.Tangents = tangents && tangents->GetNumberOfComponents() == 4;
+    state.PointNormals = pd->GetNormals() != nullptr;
     if (needsTangents && !state.Tangents)
     {
       std::ostringstream text;
@@ -671,6 +673,8 @@ std::string vtkDetailMappingMapper::vtkInternals::ShaderDefines() const
     }
   };
   define(s.Tangents, "DM_TANGENTS");
+  // The MikkTSpace decoding takes the interpolated normal before VTK normalizes it.
+  define(s.Tangents && s.PointNormals, "DM_INTERPOLATED_NORMAL");
   define(s.Derivatives, "DM_DERIVATIVES");
   define(s.HeightMap, "DM_HEIGHT_MAP");
   define(s.NormalChannels > 0, "DM_NORMAL_MAP");
@@ -950,8 +954,17 @@ void vtkDetailMappingMapper::ReplaceShaderNormal(
                              : vtkDetailMappingNoOffsetFS;
     const char* normal =
       s.NormalChannels ? vtkDetailMappingMapNormalFS : vtkDetailMappingHeightNormalFS;
+    // The interpolated normal exists only where VTK passes a normal varying on (not with
+    // flat interpolation, where VTK derives the normal per fragment).
+    std::string fsDefines = defines;
+    const std::string interpolated = "#define DM_INTERPOLATED_NORMAL\n";
+    if (fs.find("in vec3 normalVCVSOutput;") == std::string::npos &&
+      fsDefines.find(interpolated) != std::string::npos)
+    {
+      fsDefines.erase(fsDefines.find(interpolated), interpolated.size());
+    }
     internals.SubstituteOwn(concern, "FS", fs, DecTag,
-      defines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal +
+      fsDefines + vtkDetailMappingDecFS + vtkDetailMappingFrameFS + offset + normal +
         (s.SelfShadowing ? vtkDetailMappingSelfShadowFS : ""));
     internals.SubstituteOwn(concern, "FS", fs, UniformFlowTag, vtkDetailMappingUniformFlowFS);
     internals.SubstituteOwn(concern, "FS", fs, ImplTag, vtkDetailMappingImplFS);

@@ -52,7 +52,16 @@ struct dmFrame
   mat2 UVToLateral;
   mat2 LateralToUV;
   vec3 View; // unit vector from the fragment to the eye, in (T, B, N) coordinates
+  // The MikkTSpace decoding frame of the front side (detailmapping::MikkTSpaceFrame): the
+  // interpolated, unnormalized vertex tangent vT, vB = w cross(vN, vT) and normal vN; without
+  // tangents, T, B and the front normal.
+  vec3 MT;
+  vec3 MB;
+  vec3 MN;
 };
+
+// The interpolated vertex normal in view coordinates, taken before VTK normalizes it.
+vec3 dmInterpolatedNormalVC = vec3(0.0);
 
 // The visible point of the relief: its frame, texture coordinates and height (0 without a
 // height map), as the technique found them.

@@ -18,6 +18,8 @@ vec3 dmAnyPerpendicular(vec3 n)
   return cl > 0.0 && !isinf(cl) && !isnan(cl) ? c / cl : vec3(1.0, 0.0, 0.0);
 }
 
+const float dmMikkTSpaceParallelSine2 = 1e-18; // detailmapping::MikkTSpaceParallelSine2
+
 dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
 {
   dmFrame f;
@@ -51,6 +53,35 @@ dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
   }
   f.T = normalize(t);
   f.B = w * cross(front, f.T); // MikkTSpace: bitangent = w cross(N, T)
+
+  // The decoding frame, detailmapping::MikkTSpaceFrame line for line: the interpolated,
+  // unnormalized vN (through the normal matrix) and vT (through the model-view matrix),
+  // vB = w cross(vN, vT); vT = |vN| AnyPerpendicular(vN / |vN|) where vT is parallel to vN.
+  // The marches keep using T, B and dP/du, dP/dv above.
+#ifdef DM_TANGENTS
+  vec3 vN = dmInterpolatedNormalVC;
+  if (!(dot(vN, vN) > 0.0))
+  {
+    vN = front; // no interpolated normal (VTK computes one per fragment)
+  }
+  vec3 vT = dmTangentVCVSOutput.xyz;
+  vec3 c = cross(vN, vT);
+  if (!(dot(c, c) > dmMikkTSpaceParallelSine2 * dot(vN, vN) * dot(vT, vT)))
+  {
+    float nl = length(vN);
+    vT = nl * dmAnyPerpendicular(vN / nl);
+    c = cross(vN, vT);
+  }
+  f.MT = vT;
+  f.MB = w * c;
+  f.MN = vN;
+#else
+  // Without tangents: the screen-space-derivative frame (exact only for this project's maps
+  // on flat triangles; maps from other tools decode exactly only with MikkTSpace tangents).
+  f.MT = f.T;
+  f.MB = f.B;
+  f.MN = front;
+#endif
 
   f.UVToLateral = mat2(vec2(dot(dPdu, f.T), dot(dPdu, f.B)), vec2(dot(dPdv, f.T), dot(dPdv, f.B)));
   f.LateralToUV =

@@ -19,7 +19,9 @@ vec3 dmShadingNormal(vec2 uv, dmFrame f)
   n.y = -n.y; // DirectX maps store Y down
 #endif
   // MikkTSpace decoding (Mikkelsen 2008): B = w cross(N, T), so mirrored charts decode like the others.
-  vec3 front = n.x * f.T + n.y * f.B + n.z * (f.Side * f.N);
+  // detailmapping::MikkTSpaceFrame::Decode: normalize(t.x vT + t.y vB + t.z vN), nothing
+  // normalized before the sum.
+  vec3 front = n.x * f.MT + n.y * f.MB + n.z * f.MN;
 #endif
   return f.Side * normalize(front);
 }

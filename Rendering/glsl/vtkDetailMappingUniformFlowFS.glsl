@@ -8,3 +8,6 @@
 #ifdef DM_OVERRIDE_TCOORD
   tcoordVCVSOutput = dmTCoordVSOutput;
 #endif
+#ifdef DM_INTERPOLATED_NORMAL
+  dmInterpolatedNormalVC = normalVCVSOutput; // before VTK's normalize (//VTK::Normal::Impl)
+#endif

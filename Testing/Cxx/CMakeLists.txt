@@ -25,7 +25,8 @@ set(detailmapping_unit_tests
   TestWarpByHeightMapBadInput
   TestDetailMappingFallbacks
   TestDetailMappingConsistency
-  TestDetailMappingFidelity)
+  TestDetailMappingFidelity
+  TestMikkTSpaceFrame)
 set(detailmapping_image_tests
   TestHeightMapToNormalMap
   TestWarpByHeightMapImage
