@@ -28,7 +28,7 @@ option(DETAILMAPPING_BUILD_BENCHMARKS "Build the benchmark programs (target: ben
 set(detailmapping_vtk_components
   CommonCore CommonDataModel CommonExecutionModel CommonMath CommonTransforms
   FiltersCore FiltersGeneral FiltersSources FiltersTexture FiltersModeling
-  IOCore IOImage IOXML IOPLY IOGeometry IOLegacy
+  IOCore IOImage IOImport IOXML IOPLY IOGeometry IOLegacy
   ImagingCore ImagingGeneral
   RenderingCore RenderingOpenGL2 RenderingFreeType RenderingAnnotation
   InteractionStyle TestingRendering)

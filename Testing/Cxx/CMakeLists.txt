@@ -26,7 +26,8 @@ set(detailmapping_unit_tests
   TestDetailMappingFallbacks
   TestDetailMappingConsistency
   TestDetailMappingFidelity
-  TestMikkTSpaceFrame)
+  TestMikkTSpaceFrame
+  TestDetailMappingGLTFScene)
 set(detailmapping_image_tests
   TestHeightMapToNormalMap
   TestWarpByHeightMapImage
@@ -48,10 +49,10 @@ create_test_sourcelist(driver_sources DetailMappingCxxTests.cxx ${test_sources}
   EXTRA_INCLUDE vtkTestDriver.h)
 add_executable(DetailMappingCxxTests ${driver_sources})
 target_link_libraries(DetailMappingCxxTests PRIVATE
-  DetailMapping::Core DetailMapping::Filters DetailMapping::Rendering
+  DetailMapping::Core DetailMapping::Filters DetailMapping::Rendering DetailMapping::Scene
   VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
   VTK::FiltersSources VTK::FiltersTexture
-  VTK::IOImage VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
+  VTK::IOImage VTK::IOImport VTK::ImagingCore VTK::RenderingCore VTK::RenderingOpenGL2 VTK::InteractionStyle
   VTK::TestingRendering)
 target_link_libraries(DetailMappingCxxTests PRIVATE DetailMapping::IO)
 vtk_module_autoinit(TARGETS DetailMappingCxxTests MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)

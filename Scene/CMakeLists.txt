@@ -1,0 +1,7 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
+set(classes
+  vtkDetailMappingGLTFScene)
+
+vtk_module_add_module(DetailMapping::Scene
+  CLASSES ${classes})

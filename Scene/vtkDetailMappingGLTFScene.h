@@ -1,0 +1,78 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
+/**
+ * @class   vtkDetailMappingGLTFScene
+ * @brief   switches a scene that vtkGLTFImporter filled to vtkDetailMappingMapper
+ *
+ * VTK's glTF importer loads a material's normalTexture as the property's "normalTex", which
+ * VTK's own PBR shading decodes in the frame of vtkPolyDataTangents, without the handedness
+ * of mirrored UVs. Apply() replaces, for every actor whose property has a "normalTex"
+ * texture, the actor's mapper by a vtkDetailMappingMapper (NORMAL_MAP, tangent space, the
+ * texture's image as its NormalMap) on a copy of the surface with MikkTSpace frames from
+ * vtkTangentFrames, as glTF prescribes when a primitive has no TANGENT attribute. A TANGENT
+ * attribute the file has is replaced by these frames (a compliant exporter wrote the same).
+ *
+ * Texture coordinates: glTF's (0, 0) is the top-left corner of an image, VTK's the
+ * bottom-left. The importer (VTK 9.1 and later) keeps the file's coordinates and flips them
+ * at render time with the actor's vtkProp::GeneralTextureTransform key. Apply() bakes that
+ * transform (or, without the key, the flip v' = 1 - v) into the copy's texture coordinates
+ * and removes the key, so that the normal map and the base colour, metallic-roughness and
+ * emissive textures, which stay on the property under PBR, all sample the same texel. The
+ * frames are computed on the flipped coordinates, which is the same as FlipHandedness on
+ * the file's coordinates.
+ *
+ * The normal texture's scale (the property's NormalScale, which the importer sets) is applied
+ * to the map as glTF does: normalize((2 c - 1) * (scale, scale, 1)), into a float copy.
+ *
+ * Apply(vtkGLTFImporter*) first reads the importer's file (its metadata only) and reports
+ * what the importer drops silently or with a terse message: image files that are missing
+ * (the importer then loads nothing), and normal textures whose UV set (texCoord) the
+ * primitive lacks or that VTK's importer cannot use (it reads one UV set per primitive).
+ * A primitive without normals gets smooth normals (vtkPolyDataNormals) and a warning.
+ */
+#ifndef vtkDetailMappingGLTFScene_h
+#define vtkDetailMappingGLTFScene_h
+
+#include "DetailMappingSceneModule.h" // For export macro
+#include "vtkObject.h"
+
+class vtkGLTFImporter;
+class vtkRenderer;
+
+class DETAILMAPPINGSCENE_EXPORT vtkDetailMappingGLTFScene : public vtkObject
+{
+public:
+  static vtkDetailMappingGLTFScene* New();
+  vtkTypeMacro(vtkDetailMappingGLTFScene, vtkObject);
+  void PrintSelf(ostream& os, vtkIndent indent) override;
+
+  /**
+   * Checks the importer's file (see the class description), then switches the actors of the
+   * renderer it filled. Call it after the importer's Update(). Returns the number of actors
+   * switched.
+   */
+  int Apply(vtkGLTFImporter* importer);
+
+  /**
+   * Switches every actor of the renderer whose property has a "normalTex" texture and whose
+   * mapper is a vtkPolyDataMapper. Returns the number of actors switched.
+   */
+  int Apply(vtkRenderer* renderer);
+
+  /**
+   * The number of actors the last Apply switched.
+   */
+  vtkGetMacro(NumberOfSwitchedActors, int);
+
+protected:
+  vtkDetailMappingGLTFScene();
+  ~vtkDetailMappingGLTFScene() override;
+
+  int NumberOfSwitchedActors = 0;
+
+private:
+  vtkDetailMappingGLTFScene(const vtkDetailMappingGLTFScene&) = delete;
+  void operator=(const vtkDetailMappingGLTFScene&) = delete;
+};
+
+#endif
