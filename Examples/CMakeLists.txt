@@ -12,8 +12,8 @@ set(CMAKE_CXX_STANDARD_REQUIRED ON)
 
 find_package(DetailMapping REQUIRED)
 find_package(VTK REQUIRED COMPONENTS
-  CommonCore FiltersSources InteractionStyle RenderingCore RenderingFreeType RenderingOpenGL2
-  TestingRendering
+  CommonCore FiltersSources IOImport InteractionStyle RenderingCore RenderingFreeType
+  RenderingOpenGL2 TestingRendering
   OPTIONAL_COMPONENTS mpi)
 
 set(DETAILMAPPING_TESTING_DIR "" CACHE PATH "The project's Testing/ folder (data and baselines)")
@@ -29,6 +29,13 @@ foreach (example IN LISTS cxx_examples)
   vtk_module_autoinit(TARGETS ${example}
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle VTK::RenderingFreeType)
 endforeach ()
+
+# The glTF viewer: vtkGLTFImporter, then vtkDetailMappingGLTFScene.
+add_executable(GLTFViewer Cxx/GLTFViewer.cxx)
+target_link_libraries(GLTFViewer PRIVATE
+  DetailMapping::IO DetailMapping::Scene VTK::IOImport VTK::InteractionStyle VTK::RenderingCore
+  VTK::RenderingOpenGL2 VTK::TestingRendering)
+vtk_module_autoinit(TARGETS GLTFViewer MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
 
 find_program(DETAILMAPPING_PYTHON_EXECUTABLE NAMES python3 PATHS /usr/bin NO_DEFAULT_PATH)
 
@@ -70,10 +77,17 @@ if (DETAILMAPPING_TESTING_DIR)
       -V "${baselines}/DetailViewer.png" -T "${temp}")
   set_tests_properties(Example.Cxx.DetailViewer PROPERTIES LABELS "image;example")
 
+  # A glTF asset with a mirrored half (Testing/Data/MakeGLTFAsset.py).
+  add_test(NAME Example.Cxx.GLTFViewer
+    COMMAND GLTFViewer "${data}/gltf/MirroredBricks.gltf"
+      -V "${baselines}/GLTFViewer.png" -T "${temp}")
+  set_tests_properties(Example.Cxx.GLTFViewer PROPERTIES LABELS "image;example")
+
   # The Python examples, where DetailMapping has its Python package. The first renders the
   # same scene as TexturedPlane, against the same baseline.
   if (DetailMapping_WRAP_PYTHON)
-    foreach (example IN ITEMS TexturedPlane TechniqueGallery BakePipeline DisplacedSphere)
+    foreach (example IN ITEMS TexturedPlane TechniqueGallery BakePipeline DisplacedSphere
+        GLTFViewer)
       detailmapping_add_python_example_test(${example})
     endforeach ()
     detailmapping_add_python_example_test(TangentFramesGlyphs node)
