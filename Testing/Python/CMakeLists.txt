@@ -26,3 +26,13 @@ endforeach ()
 foreach (test IN LISTS detailmapping_python_image_tests)
   set_tests_properties(Python.${test} PROPERTIES LABELS "image;python")
 endforeach ()
+
+# Blender (Debian's `blender`, 3.4) as an independent baker; skipped where it is not installed.
+add_test(NAME Python.TestBlenderBake
+  COMMAND "${DETAILMAPPING_PYTHON_EXECUTABLE}" "${CMAKE_CURRENT_SOURCE_DIR}/TestBlenderBake.py"
+    -T "${DETAILMAPPING_TEMP_DIR}")
+set_tests_properties(Python.TestBlenderBake PROPERTIES
+  ENVIRONMENT "PYTHONPATH=${DETAILMAPPING_PYTHONPATH}"
+  LABELS "unit;python;blender"
+  SKIP_RETURN_CODE 125
+  TIMEOUT 900)
