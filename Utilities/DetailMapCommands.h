@@ -28,6 +28,7 @@ Subcommand HeightToNormalCommand();
 Subcommand BakeCommand();
 Subcommand TangentsCommand();
 Subcommand DisplaceCommand();
+Subcommand RenderCommand();
 }
 
 #endif

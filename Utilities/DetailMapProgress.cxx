@@ -99,6 +99,17 @@ void Watch::On(vtkAlgorithm* algorithm)
   algorithm->AddObserver(vtkCommand::WarningEvent, warning);
 }
 
+void Watch::OnMessages(vtkObject* object)
+{
+  vtkNew<vtkCallbackCommand> error, warning;
+  error->SetCallback(&Watch::Error);
+  warning->SetCallback(&Watch::Warning);
+  error->SetClientData(this);
+  warning->SetClientData(this);
+  object->AddObserver(vtkCommand::ErrorEvent, error);
+  object->AddObserver(vtkCommand::WarningEvent, warning);
+}
+
 void Watch::Check()
 {
   if (!this->FirstError.empty())

@@ -35,6 +35,9 @@ public:
   // Observes the algorithm's progress, error and warning events.
   void On(vtkAlgorithm* algorithm);
 
+  // Observes the error and warning events of an object that is not an algorithm.
+  void OnMessages(vtkObject* object);
+
   // Throws the first error seen, if any.
   void Check();
 

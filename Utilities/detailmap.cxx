@@ -8,6 +8,7 @@
 //                  [--max-distance D] [--padding P] [--samples K] [--engine embree|locator]
 //   detailmap tangents IN OUT
 //   detailmap displace IN HEIGHTMAP OUT [--height-scale S] [--mid-level M] [--subdivide N]
+//   detailmap render IN.gltf|IN.glb OUT.png [--size W H] [--vtk-shading]
 //
 // Meshes: .vtp, .vtk, .ply, .obj. Images: anything OpenImageIO reads and writes.
 // Every subcommand has --help. Progress goes to stderr: a bar with a time estimate on a
@@ -76,7 +77,8 @@ int Run(const Subcommand& command, int argc, char* argv[])
 int main(int argc, char* argv[])
 {
   const std::vector<Subcommand> commands = { detailmap::HeightToNormalCommand(),
-    detailmap::BakeCommand(), detailmap::TangentsCommand(), detailmap::DisplaceCommand() };
+    detailmap::BakeCommand(), detailmap::TangentsCommand(), detailmap::DisplaceCommand(),
+    detailmap::RenderCommand() };
   const std::string name = argc > 1 ? argv[1] : "";
   const Subcommand* command = Find(commands, name);
   if (!command)

@@ -14,7 +14,7 @@ from detailmapping import (vtkHeightMapToNormalMap, vtkOIIOImageReader, vtkTange
                            vtkWarpByHeightMap)
 
 TOOL = os.environ["DETAILMAP"]
-COMMANDS = ("height2normal", "bake", "tangents", "displace")
+COMMANDS = ("height2normal", "bake", "tangents", "displace", "render")
 
 
 def run(*args):
@@ -112,6 +112,25 @@ class TestDetailmapTool(Testing.vtkTest):
         self.assertEqual(got.GetDataTypeAsString(), "unsigned short")
         for t in range(0, want.GetNumberOfTuples(), 97):
             self.assertEqual(got.GetTuple3(t), want.GetTuple3(t))
+
+    def testRender(self):
+        # The glTF asset, offscreen: the same picture as the GLTFViewer examples' baseline.
+        out = temp("render.png")
+        code, _, err = run("render", data(os.path.join("gltf", "MirroredBricks.gltf")), out)
+        self.assertEqual(code, 0, err)
+        self.assertIn("1 actor(s) drawn by vtkDetailMappingMapper", err)
+        got = read_image(out)
+        want = read_image(os.path.join(Testing.VTK_BASELINE_ROOT, "GLTFViewer.png"))
+        self.assertEqual(got.GetDimensions(), want.GetDimensions())
+        g, w = got.GetPointData().GetScalars(), want.GetPointData().GetScalars()
+        worst = max(abs(g.GetComponent(t, c) - w.GetComponent(t, c))
+                    for t in range(0, w.GetNumberOfTuples(), 7) for c in range(3))
+        self.assertLessEqual(worst, 8, "differs from GLTFViewer.png by %g" % worst)
+        self.assertFails(["render", temp("no-such.gltf"), out], "no such file")
+        code, _, err = run("render", data(os.path.join("gltf", "MirroredBricks.gltf")), out,
+                           "--size", "64", "32")
+        self.assertEqual(code, 0, err)
+        self.assertEqual(read_image(out).GetDimensions()[:2], (64, 32))
 
     def testMeshCommands(self):
         plane = temp("plane.vtp")
