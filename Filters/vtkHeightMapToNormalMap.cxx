@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHeightMapToNormalMap.h"
 
+#include "DetailMappingValidate.h"
+
 #include "vtkDataArray.h"
 #include "vtkHeightFieldSampler.h"
 #include "vtkImageData.h"
@@ -89,6 +91,12 @@ int vtkHeightMapToNormalMap::RequestData(
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
+  const std::string why = detailmapping::CheckImage(input);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why << " The output is empty.");
+    return 0;
+  }
   if (!(this->SurfaceSize[0] > 0.0) || !(this->SurfaceSize[1] > 0.0) ||
     !std::isfinite(this->SurfaceSize[0] * this->SurfaceSize[1]) ||
     !std::isfinite(this->HeightScale))
@@ -96,7 +104,7 @@ int vtkHeightMapToNormalMap::RequestData(
     vtkErrorMacro("SurfaceSize must be positive and finite and HeightScale finite; they are "
       << this->SurfaceSize[0] << " x " << this->SurfaceSize[1] << " and " << this->HeightScale
       << ".");
-    return 1;
+    return 0;
   }
 
   vtkNew<vtkHeightFieldSampler> sampler;
@@ -104,7 +112,7 @@ int vtkHeightMapToNormalMap::RequestData(
   sampler->SetWrap(this->Wrap);
   if (!sampler->SetImage(input, this))
   {
-    return 1;
+    return 0;
   }
   if (sampler->GetNumberOfNaNTexels() > 0)
   {

@@ -11,6 +11,7 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
 #include "vtkSMPThreadLocalObject.h"
@@ -22,6 +23,7 @@
 
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingTupleReader.h"
+#include "DetailMappingValidate.h"
 
 #include <embree3/rtcore.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -42,6 +44,10 @@ using detailmapping::TupleReader;
 
 // The largest map side, in texels: the limit of common GPU textures.
 constexpr int MaxResolution = 16384;
+
+// The largest MaxRayDistance: rays are single precision, and a distance near float's range
+// overflows on the way (1e30 is finite as a double, infinite as a ray's float).
+constexpr double MaxRayDistanceLimit = 1e15;
 
 // A low-poly triangle whose texture-space edge determinant is not above this has no area
 // to rasterize: just above the smallest normal double, so that only zero or denormal UV
@@ -262,10 +268,11 @@ bool CheckSettingsAndInputs(vtkNormalMapBaker* self, vtkPolyData* lowInput, vtkP
     return false;
   }
   const double range = self->GetMaxRayDistance();
-  if (!(range > 0.0) || !std::isfinite(range))
+  if (!(range > 0.0) || !(range <= MaxRayDistanceLimit))
   {
-    vtkErrorWithObjectMacro(
-      self, "MaxRayDistance must be positive and finite; it is " << range << ".");
+    vtkErrorWithObjectMacro(self,
+      "MaxRayDistance must be positive, finite and at most "
+        << MaxRayDistanceLimit << " (rays are single precision); it is " << range << ".");
     return false;
   }
   if (!lowInput || !highInput)
@@ -273,6 +280,16 @@ bool CheckSettingsAndInputs(vtkNormalMapBaker* self, vtkPolyData* lowInput, vtkP
     vtkErrorWithObjectMacro(
       self, "Both the low-poly mesh (port 0) and the high-poly mesh (port 1) are needed.");
     return false;
+  }
+  for (vtkPolyData* mesh : { lowInput, highInput })
+  {
+    const std::string why = detailmapping::CheckPolyData(mesh);
+    if (!why.empty())
+    {
+      vtkErrorWithObjectMacro(self,
+        "The " << (mesh == lowInput ? "low" : "high") << "-poly mesh is inconsistent: " << why);
+      return false;
+    }
   }
   vtkDataArray* inputUV = lowInput->GetPointData()->GetTCoords();
   if (!inputUV || inputUV->GetNumberOfComponents() < 2)
@@ -322,10 +339,90 @@ vtkSmartPointer<vtkPolyData> LowPolyWithFrames(
   return low;
 }
 
+// `high` (all triangles) with the triangles dropped that use a point whose coordinates or
+// normal are not finite, and those points moved onto a finite one so that the bounds stay
+// finite; `high` itself when there are none. `dropped` counts the triangles dropped.
+vtkSmartPointer<vtkPolyData> DropNonFiniteTriangles(vtkPolyData* high, vtkIdType& dropped)
+{
+  const vtkIdType n = high->GetNumberOfPoints();
+  vtkDataArray* normals = high->GetPointData()->GetNormals();
+  std::vector<char> bad(static_cast<size_t>(n), 0);
+  vtkIdType numberOfBad = 0;
+  vtkIdType finitePoint = -1;
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    double x[3], m[3] = { 0.0, 0.0, 0.0 };
+    high->GetPoint(p, x);
+    if (normals)
+    {
+      normals->GetTuple(p, m);
+    }
+    bool finite = true;
+    for (int c = 0; c < 3; ++c)
+    {
+      finite = finite && std::isfinite(x[c]) && std::isfinite(m[c]);
+    }
+    bad[p] = !finite;
+    numberOfBad += !finite;
+    finitePoint = finitePoint < 0 && finite ? p : finitePoint;
+  }
+  if (numberOfBad == 0)
+  {
+    return high;
+  }
+  vtkNew<vtkPoints> points;
+  points->DeepCopy(high->GetPoints());
+  double fill[3] = { 0.0, 0.0, 0.0 };
+  if (finitePoint >= 0)
+  {
+    high->GetPoint(finitePoint, fill);
+  }
+  vtkNew<vtkCellArray> polys;
+  vtkCellArray* input = high->GetPolys();
+  vtkIdType npts;
+  const vtkIdType* ids;
+  for (input->InitTraversal(); input->GetNextCell(npts, ids);)
+  {
+    const bool keep = !std::any_of(ids, ids + npts, [&](vtkIdType id) { return bad[id]; });
+    if (keep)
+    {
+      polys->InsertNextCell(npts, ids);
+    }
+    dropped += !keep;
+  }
+  for (vtkIdType p = 0; p < n; ++p)
+  {
+    if (bad[p])
+    {
+      points->SetPoint(p, fill);
+    }
+  }
+  auto repaired = vtkSmartPointer<vtkPolyData>::New();
+  repaired->SetPoints(points);
+  repaired->SetPolys(polys);
+  repaired->GetPointData()->ShallowCopy(high->GetPointData());
+  if (normals)
+  {
+    // The dropped points' normals are never read; they are made finite all the same.
+    auto fixedNormals = vtk::TakeSmartPointer(normals->NewInstance());
+    fixedNormals->DeepCopy(normals);
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      if (bad[p])
+      {
+        fixedNormals->SetTuple3(p, 0.0, 0.0, 1.0);
+      }
+    }
+    repaired->GetPointData()->SetNormals(fixedNormals);
+  }
+  return repaired;
+}
+
 // The high-poly as triangles with point normals (computed where missing), or null. A mesh
 // of triangles is used as it is: copying a million of them costs more than casting a
 // million rays.
-vtkSmartPointer<vtkPolyData> HighPolyWithNormals(vtkNormalMapBaker* self, vtkPolyData* highInput)
+vtkSmartPointer<vtkPolyData> HighPolyWithNormals(
+  vtkNormalMapBaker* self, vtkPolyData* highInput, vtkIdType& dropped)
 {
   vtkSmartPointer<vtkPolyData> high = highInput;
   if (highInput->GetNumberOfStrips() > 0 || highInput->GetNumberOfVerts() > 0 ||
@@ -338,6 +435,7 @@ vtkSmartPointer<vtkPolyData> HighPolyWithNormals(vtkNormalMapBaker* self, vtkPol
     highTriangles->Update();
     high = highTriangles->GetOutput();
   }
+  high = DropNonFiniteTriangles(high, dropped);
   if (high->GetNumberOfPolys() == 0)
   {
     vtkErrorWithObjectMacro(self, "The high-poly mesh has no triangles to cast rays at.");
@@ -394,6 +492,7 @@ struct BinnedTriangles
 {
   std::vector<LowTriangle> Triangles;
   std::vector<std::vector<int>> Rows;
+  vtkIdType NonFinite = 0; // triangles skipped for non-finite points, normals or tangents
 };
 
 BinnedTriangles BinLowTriangles(vtkPolyData* low, const std::string& tangentsName, int h)
@@ -412,6 +511,7 @@ BinnedTriangles BinLowTriangles(vtkPolyData* low, const std::string& tangentsNam
     LowTriangle t;
     glm::dvec2 uv[3];
     bool finite = true;
+    bool geometryFinite = true;
     for (int c = 0; c < 3; ++c)
     {
       t.P[c] = points.Vec3(ids[c]);
@@ -419,6 +519,14 @@ BinnedTriangles BinLowTriangles(vtkPolyData* low, const std::string& tangentsNam
       t.T[c] = tangents.Vec4(ids[c]);
       uv[c] = uvs.Vec2(ids[c]);
       finite = finite && std::isfinite(uv[c].x) && std::isfinite(uv[c].y);
+      geometryFinite = geometryFinite &&
+        std::isfinite(
+          glm::dot(t.P[c], t.P[c]) + glm::dot(t.N[c], t.N[c]) + glm::dot(t.T[c], t.T[c]));
+    }
+    if (!geometryFinite)
+    {
+      ++binned.NonFinite;
+      continue; // skipped: no ray can start from it
     }
     const glm::dmat2 edges(uv[1] - uv[0], uv[2] - uv[0]);
     const double det = glm::determinant(edges);
@@ -803,7 +911,7 @@ int vtkNormalMapBaker::RequestData(
   this->NumberOfRays = this->NumberOfContestedTexels = this->NumberOfCoveredTexels = 0;
   if (!CheckSettingsAndInputs(this, lowInput, highInput))
   {
-    return 1;
+    return 0;
   }
   const int w = this->Resolution[0];
   const int h = this->Resolution[1];
@@ -812,20 +920,27 @@ int vtkNormalMapBaker::RequestData(
   vtkSmartPointer<vtkPolyData> low = LowPolyWithFrames(this, lowInput, tangentsName);
   if (!low)
   {
-    return 1;
+    return 0;
   }
-  vtkSmartPointer<vtkPolyData> high = HighPolyWithNormals(this, highInput);
+  vtkIdType droppedHigh = 0;
+  vtkSmartPointer<vtkPolyData> high = HighPolyWithNormals(this, highInput, droppedHigh);
   if (!high)
   {
-    return 1;
+    return 0;
   }
   const std::vector<vtkIdType> highCorners = TriangleCorners(high);
   const std::unique_ptr<RayCaster> caster = MakeRayCaster(this, high);
   if (!caster)
   {
-    return 1;
+    return 0;
   }
   const BinnedTriangles binned = BinLowTriangles(low, tangentsName, h);
+  if (binned.NonFinite + droppedHigh > 0)
+  {
+    vtkWarningMacro("Skipped " << binned.NonFinite << " low-poly and " << droppedHigh
+                               << " high-poly triangle(s) with NaN or infinite points, normals "
+                                  "or tangents.");
+  }
 
   std::vector<Texel> texels(static_cast<size_t>(w) * h);
   RowBaker baker{ binned, *caster, highCorners, TupleReader(high->GetPointData()->GetNormals()), w,
@@ -834,7 +949,8 @@ int vtkNormalMapBaker::RequestData(
     this->NormalSpace == TANGENT_SPACE, texels };
   if (!BakeRowsInBlocks(this, baker))
   {
-    return 1;
+    output->Initialize();
+    return this->AbortExecute ? 1 : 0;
   }
   this->NumberOfRays = baker.Rays;
 

@@ -12,6 +12,7 @@
 #include "vtkSMPTools.h"
 
 #include "DetailMappingHeightField.h"
+#include "DetailMappingValidate.h"
 
 #include <algorithm>
 #include <cmath>
@@ -153,6 +154,12 @@ int vtkNormalMapToHeightMap::RequestData(
   output->Initialize();
   this->NumberOfIterations = 0;
 
+  const std::string why = detailmapping::CheckImage(input);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why << " The output is empty.");
+    return 0;
+  }
   int dims[3] = { 0, 0, 0 };
   input->GetDimensions(dims);
   vtkDataArray* normals = input->GetPointData()->GetScalars();
@@ -160,14 +167,14 @@ int vtkNormalMapToHeightMap::RequestData(
   {
     vtkErrorMacro("The normal map must be a non-empty 2D image; it is "
       << dims[0] << " x " << dims[1] << " x " << dims[2] << ".");
-    return 1;
+    return 0;
   }
   const int components = normals ? normals->GetNumberOfComponents() : 0;
   if (components != 2 && components != 3)
   {
     vtkErrorMacro(
       "The normal map needs 2 or 3 components (x, y[, z]); it has " << components << ".");
-    return 1;
+    return 0;
   }
   if (this->HeightScale == 0.0 || !std::isfinite(this->HeightScale) ||
     !(this->SurfaceSize[0] > 0.0) || !(this->SurfaceSize[1] > 0.0) ||
@@ -176,7 +183,7 @@ int vtkNormalMapToHeightMap::RequestData(
     vtkErrorMacro("HeightScale must be finite and non-zero and SurfaceSize positive; they are "
       << this->HeightScale << " and " << this->SurfaceSize[0] << " x " << this->SurfaceSize[1]
       << ".");
-    return 1;
+    return 0;
   }
   const int w = dims[0];
   const int h = dims[1];

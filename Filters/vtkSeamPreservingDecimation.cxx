@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSeamPreservingDecimation.h"
 
+#include "DetailMappingValidate.h"
+
 #include "vtkCellArray.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
@@ -257,11 +259,17 @@ int vtkSeamPreservingDecimation::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->Error = 0.0;
+  const std::string why = detailmapping::CheckPolyData(input);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why << " The output is empty.");
+    return 0;
+  }
 
   vtkSmartPointer<vtkPolyData> mesh = Triangulate(input);
   if (!CheckMesh(this, mesh))
   {
-    return 1;
+    return 0;
   }
   const std::vector<float> positions = WeldedPositions(mesh);
   const std::vector<unsigned> indices = TriangleIndices(mesh);

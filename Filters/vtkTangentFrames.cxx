@@ -5,6 +5,7 @@
 #include "vtkTangentFramesFans.h"
 
 #include "DetailMappingLargeArray.h"
+#include "DetailMappingValidate.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -192,6 +193,14 @@ bool ComputeFrames(vtkTangentFrames* self, vtkPolyData* input, const Surface& su
   frames.XYZ = self->GetGenerateVTKTangents() ? allocate(3) : nullptr;
   frames.Du = derivatives ? allocate(3) : nullptr;
   frames.Dv = derivatives ? allocate(3) : nullptr;
+  if (!frames.Tangents || (self->GetGenerateVTKTangents() && !frames.XYZ) ||
+    (derivatives && (!frames.Du || !frames.Dv)))
+  {
+    vtkErrorWithObjectMacro(self,
+      "Out of memory for the frames of " << numberOfPoints << " points. The output is empty.");
+    frames.Free();
+    return false;
+  }
 
   auto run = [&](auto* connectivity)
   {
@@ -246,9 +255,11 @@ void ReportInputFaults(vtkTangentFrames* self, const Frames& frames)
   }
 }
 
-// Step 6: the arrays grown by the extra points' values.
-void AppendExtraPoints(Frames& frames)
+// Step 6: the arrays grown by the extra points' values. False when out of memory (the
+// arrays are freed then).
+bool AppendExtraPoints(Frames& frames)
 {
+  bool grown = true;
   const vtkIdType numberOfPoints = frames.NumberOfPoints;
   const vtkIdType extra = static_cast<vtkIdType>(frames.Extras.size());
   const vtkIdType total = frames.Total();
@@ -258,8 +269,14 @@ void AppendExtraPoints(Frames& frames)
     {
       return;
     }
-    data = static_cast<float*>(detailmapping::ReallocateLarge(
+    float* larger = static_cast<float*>(detailmapping::ReallocateLarge(
       data, sizeof(float) * components * numberOfPoints, sizeof(float) * components * total));
+    if (!larger)
+    {
+      grown = false;
+      return;
+    }
+    data = larger;
     for (vtkIdType e = 0; e < extra; ++e)
     {
       const float* value = &(frames.Extras[e].*member)[0];
@@ -270,6 +287,11 @@ void AppendExtraPoints(Frames& frames)
   grow(frames.XYZ, 3, &ExtraPoint::Frame);
   grow(frames.Du, 3, &ExtraPoint::Du);
   grow(frames.Dv, 3, &ExtraPoint::Dv);
+  if (!grown)
+  {
+    frames.Free();
+  }
+  return grown;
 }
 
 // Step 7: the point data to copy: the input's, less the arrays this filter writes (which
@@ -403,9 +425,16 @@ int vtkTangentFrames::RequestData(
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
+  const std::string why = detailmapping::CheckPolyData(input);
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why << " The output is empty.");
+    return 0;
+  }
   if (!CheckInput(this, input, output))
   {
-    return 1;
+    // An empty or cell-less input passes through (a warning); anything else is an error.
+    return output->GetNumberOfPoints() > 0 || input->GetNumberOfPoints() == 0 ? 1 : 0;
   }
 
   const Surface surface = Triangulate(input);
@@ -413,20 +442,34 @@ int vtkTangentFrames::RequestData(
   if (3 * numberOfTriangles >= MaxCorners)
   {
     vtkErrorMacro("The input has too many triangles (" << numberOfTriangles << ").");
-    return 1;
+    return 0;
   }
   this->UpdateProgress(0.1);
 
   const vtkSmartPointer<vtkDataArray> normals = PointNormals(this, input, surface);
+  const std::string badNormals =
+    detailmapping::CheckPointArray(normals, input->GetNumberOfPoints(), 3, "normals");
+  if (!normals || !badNormals.empty())
+  {
+    vtkErrorMacro(<< (normals ? badNormals : std::string("No point normals could be computed."))
+                  << " The output is empty.");
+    return 0;
+  }
   this->UpdateProgress(0.2);
 
   Frames frames;
   if (!ComputeFrames(this, input, surface, normals, frames))
   {
-    return 1;
+    output->Initialize();
+    return this->AbortExecute ? 1 : 0; // aborted, or out of memory (reported)
   }
   ReportInputFaults(this, frames);
-  AppendExtraPoints(frames);
+  if (!AppendExtraPoints(frames))
+  {
+    vtkErrorMacro("Out of memory for the frames of the split points. The output is empty.");
+    output->Initialize();
+    return 0;
+  }
 
   const std::string name = this->TangentsArrayName ? this->TangentsArrayName : "MikkTSpaceTangents";
   const std::string xyzName = this->VTKTangentsArrayName ? this->VTKTangentsArrayName : "Tangents";

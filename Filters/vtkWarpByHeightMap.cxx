@@ -6,6 +6,7 @@
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingTupleReader.h"
+#include "DetailMappingValidate.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -818,6 +819,19 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   vtkImageData* image = vtkImageData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   const vtkIdType numPts = input->GetNumberOfPoints();
+  std::string why = detailmapping::CheckPolyData(input);
+  for (const std::string& more : { detailmapping::CheckImage(image),
+         detailmapping::CheckSetting("HeightScale", this->HeightScale, -1e15, 1e15),
+         detailmapping::CheckSetting("MidLevel", this->MidLevel, -1e15, 1e15) })
+  {
+    why = why.empty() ? more : why;
+  }
+  if (!why.empty())
+  {
+    vtkErrorMacro(<< why << " The output is empty.");
+    output->Initialize();
+    return 0;
+  }
   if (numPts == 0)
   {
     output->ShallowCopy(input);

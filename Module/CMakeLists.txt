@@ -11,6 +11,7 @@ set(nowrap_headers
   DetailMappingHeightField.h
   DetailMappingLargeArray.h
   DetailMappingTangentSpace.h
+  DetailMappingValidate.h
   DetailMappingVectorized.h)
 
 # Included from the filters' .cxx files only: not installed.

@@ -88,7 +88,9 @@ bool vtkHeightFieldSampler::SetImage(vtkImageData* image, vtkObject* reporter)
   for (vtkIdType t = 0; t < count; ++t)
   {
     const double value = scalars->GetComponent(t, this->Component) * scale;
-    if (std::isnan(value))
+    // Infinite heights (and doubles beyond float's range) count as NaN: no sample, slope or
+    // normal can be finite next to them.
+    if (!std::isfinite(static_cast<float>(value)))
     {
       ++nans;
       this->Texels[t] = replacement;

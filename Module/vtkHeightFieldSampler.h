@@ -13,7 +13,8 @@
  * image's origin, spacing and extent do not matter: the map spans [0, 1]^2.
  *
  * Besides the height h it gives the derivatives h_u = dh/du and h_v = dh/dv; how each
- * interpolation defines them is described in DetailMappingHeightField.h. NaN texels are
+ * interpolation defines them is described in DetailMappingHeightField.h. NaN texels (and
+ * infinite ones, which count as NaN) are
  * replaced by NaNReplacement (default 0) when the image is loaded; their number is
  * reported by GetNumberOfNaNTexels().
  *

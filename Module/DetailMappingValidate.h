@@ -1,0 +1,168 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
+// Checks at the door: every filter runs these on its inputs and settings before any SMP
+// loop, so that no array length, cell id or setting from the input is trusted later. Each
+// returns an empty string when the input is sound, else a one-line reason for
+// vtkErrorMacro (the filter then returns 0 with an empty output).
+#ifndef DetailMappingValidate_h
+#define DetailMappingValidate_h
+
+#include "vtkCellArray.h"  // For vtkCellArray
+#include "vtkDataArray.h"  // For vtkDataArray
+#include "vtkImageData.h"  // For vtkImageData
+#include "vtkPointData.h"  // For vtkPointData
+#include "vtkPolyData.h"   // For vtkPolyData
+
+#include <cmath>
+#include <sstream>
+#include <string>
+
+namespace detailmapping
+{
+// `array` (named `what` in the message) has at least `tuples` tuples of at least
+// `components` components. A null array passes: whether it is required is the filter's
+// business.
+inline std::string CheckPointArray(
+  vtkAbstractArray* array, vtkIdType tuples, int components, const char* what)
+{
+  if (!array)
+  {
+    return {};
+  }
+  std::ostringstream why;
+  const char* name = array->GetName() ? array->GetName() : "(unnamed)";
+  if (array->GetNumberOfComponents() < components)
+  {
+    why << "The " << what << " array \"" << name << "\" has " << array->GetNumberOfComponents()
+        << " component(s); " << components << " are needed.";
+  }
+  else if (array->GetNumberOfTuples() < tuples)
+  {
+    why << "The " << what << " array \"" << name << "\" has " << array->GetNumberOfTuples()
+        << " tuples for " << tuples << " points.";
+  }
+  return why.str();
+}
+
+// Every point array of `data` covers its `tuples` points (a filter that copies point data
+// reads them all).
+inline std::string CheckAllPointArrays(vtkPointData* data, vtkIdType tuples)
+{
+  for (int a = 0; data && a < data->GetNumberOfArrays(); ++a)
+  {
+    std::string why = CheckPointArray(data->GetAbstractArray(a), tuples, 1, "point");
+    if (!why.empty())
+    {
+      return why;
+    }
+  }
+  return {};
+}
+
+namespace detail
+{
+template <typename ArrayT>
+std::string CheckCells(ArrayT* offsets, ArrayT* connectivity, vtkIdType numberOfPoints)
+{
+  const auto* o = offsets->GetPointer(0);
+  const auto* c = connectivity->GetPointer(0);
+  const vtkIdType numberOfOffsets = offsets->GetNumberOfValues();
+  const vtkIdType size = connectivity->GetNumberOfValues();
+  std::ostringstream why;
+  if (numberOfOffsets == 0)
+  {
+    return size == 0 ? std::string() : std::string("The cell offsets are empty.");
+  }
+  if (o[0] != 0 || o[numberOfOffsets - 1] != size)
+  {
+    why << "The cell offsets do not span the connectivity (" << size << " ids).";
+    return why.str();
+  }
+  for (vtkIdType i = 1; i < numberOfOffsets; ++i)
+  {
+    if (o[i] < o[i - 1])
+    {
+      why << "The cell offsets decrease at cell " << i - 1 << ".";
+      return why.str();
+    }
+  }
+  // One pass with no early exit vectorizes; the slow search runs only on failure.
+  bool bad = false;
+  for (vtkIdType i = 0; i < size; ++i)
+  {
+    bad |= c[i] < 0 || c[i] >= numberOfPoints;
+  }
+  if (bad)
+  {
+    for (vtkIdType i = 0; i < size; ++i)
+    {
+      if (c[i] < 0 || c[i] >= numberOfPoints)
+      {
+        why << "A cell has point id " << c[i] << ", out of range for " << numberOfPoints
+            << " points.";
+        break;
+      }
+    }
+  }
+  return why.str();
+}
+}
+
+// Every cell of `cells` has offsets in order and point ids in [0, numberOfPoints).
+inline std::string CheckCellIds(vtkCellArray* cells, vtkIdType numberOfPoints)
+{
+  if (!cells)
+  {
+    return {};
+  }
+  return cells->IsStorage64Bit() ? detail::CheckCells(cells->GetOffsetsArray64(),
+                                     cells->GetConnectivityArray64(), numberOfPoints)
+                                 : detail::CheckCells(cells->GetOffsetsArray32(),
+                                     cells->GetConnectivityArray32(), numberOfPoints);
+}
+
+// A mesh's point arrays cover its points, and its verts, lines, polys and strips name
+// only its points.
+inline std::string CheckPolyData(vtkPolyData* mesh)
+{
+  if (!mesh)
+  {
+    return {};
+  }
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  std::string why = CheckAllPointArrays(mesh->GetPointData(), n);
+  for (vtkCellArray* cells :
+    { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
+  {
+    if (why.empty())
+    {
+      why = CheckCellIds(cells, n);
+    }
+  }
+  return why;
+}
+
+// An image's point arrays (its scalars among them) cover its extent.
+inline std::string CheckImage(vtkImageData* image)
+{
+  if (!image)
+  {
+    return {};
+  }
+  return CheckAllPointArrays(image->GetPointData(), image->GetNumberOfPoints());
+}
+
+// A setting named `name` is finite and in [low, high].
+inline std::string CheckSetting(const char* name, double value, double low, double high)
+{
+  if (std::isfinite(value) && value >= low && value <= high)
+  {
+    return {};
+  }
+  std::ostringstream why;
+  why << name << " is " << value << "; it must be finite and in [" << low << ", " << high << "].";
+  return why.str();
+}
+}
+
+#endif
