@@ -4,7 +4,10 @@
 
 #include "DetailMapFailure.h"
 
+#include <cmath>
 #include <cstdlib>
+#include <limits>
+#include <sstream>
 
 namespace detailmap
 {
@@ -81,13 +84,30 @@ double Arguments::Number(const std::string& option, double fallback, int index) 
   {
     throw Failure(option + " takes a number, not \"" + text + "\"", BadCommandLineStatus);
   }
+  if (!std::isfinite(value))
+  {
+    throw Failure(option + " takes a finite number, not \"" + text + "\"", BadCommandLineStatus);
+  }
+  return value;
+}
+
+double Arguments::NumberInRange(
+  const std::string& option, double fallback, double low, double high, int index) const
+{
+  const double value = this->Number(option, fallback, index);
+  if (!(value >= low && value <= high))
+  {
+    std::ostringstream range;
+    range << option << " is " << low << " to " << high << ", not " << value;
+    throw Failure(range.str(), BadCommandLineStatus);
+  }
   return value;
 }
 
 int Arguments::Integer(const std::string& option, int fallback, int index) const
 {
   const double value = this->Number(option, fallback, index);
-  if (value != static_cast<int>(value))
+  if (!(std::abs(value) <= std::numeric_limits<int>::max()) || value != static_cast<int>(value))
   {
     throw Failure(option + " takes a whole number", BadCommandLineStatus);
   }

@@ -31,6 +31,11 @@ public:
   double Number(const std::string& option, double fallback, int index = 0) const;
   int Integer(const std::string& option, int fallback, int index = 0) const;
 
+  // Number(), which must lie in [low, high]: "OPTION is LOW to HIGH, not VALUE" otherwise.
+  // Number() itself refuses NaN and infinities.
+  double NumberInRange(
+    const std::string& option, double fallback, double low, double high, int index = 0) const;
+
   // Integer(), which must lie in [low, high]: "OPTION is LOW to HIGH" otherwise.
   int IntegerInRange(const std::string& option, int fallback, int low, int high) const;
 

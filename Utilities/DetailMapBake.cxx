@@ -40,6 +40,12 @@ constexpr int DefaultPadding = 4;
 constexpr int DefaultSamples = 1;
 // vtkNormalMapBaker's own limit on SamplesPerTexel; the tool refuses more, not clamps.
 constexpr int MostSamples = 16;
+// The range of --padding (vtkNormalMapBaker clamps it silently), and of the default
+// --max-distance (the baker checks a given one: rays are single precision, so the distance
+// stays far from float's range).
+constexpr int MostPadding = 1024;
+constexpr double LeastMaxDistance = 1e-30;
+constexpr double MostMaxDistance = 1e15;
 // The default --max-distance, as a fraction of the low-poly's bounding-box diagonal: far
 // enough for a high-poly made from the low-poly, near enough not to hit the far side.
 constexpr double DefaultMaxDistanceFraction = 0.01;
@@ -77,9 +83,14 @@ void Configure(vtkNormalMapBaker* baker, const Arguments& args, vtkPolyData* low
   baker->SetNormalSpace(Choice("--space", args.String("--space", "tangent"),
     { { "tangent", vtkNormalMapBaker::TANGENT_SPACE },
       { "object", vtkNormalMapBaker::OBJECT_SPACE } }));
-  baker->SetMaxRayDistance(
-    args.Number("--max-distance", DefaultMaxDistanceFraction * low->GetLength()));
-  baker->SetPadding(args.Integer("--padding", DefaultPadding));
+  const double fallback = DefaultMaxDistanceFraction * low->GetLength();
+  if (!args.Has("--max-distance") && !(fallback >= LeastMaxDistance && fallback <= MostMaxDistance))
+  {
+    throw Failure("the low-poly mesh's size is " + std::to_string(low->GetLength()) +
+      " (NaN or infinite points?): give --max-distance");
+  }
+  baker->SetMaxRayDistance(args.Number("--max-distance", fallback));
+  baker->SetPadding(args.IntegerInRange("--padding", DefaultPadding, 0, MostPadding));
   baker->SetSamplesPerTexel(args.IntegerInRange("--samples", DefaultSamples, 1, MostSamples));
   baker->SetRayEngine(Choice("--engine", args.String("--engine", "embree"),
     { { "embree", vtkNormalMapBaker::EMBREE }, { "locator", vtkNormalMapBaker::CELL_LOCATOR } }));

@@ -26,6 +26,8 @@ const char* const Usage =
 
 // The default --mid-level: a height of 0 leaves a point where it is.
 constexpr double DefaultMidLevel = 0.0;
+// The largest --height-scale and --mid-level (either sign), as vtkWarpByHeightMap's.
+constexpr double MostMagnitude = 1e15;
 // --subdivide: none by default, and at most 8, a bound on the output's size: each
 // subdivision makes four triangles of one, so 8 makes 65,536 of each input triangle.
 constexpr int DefaultSubdivisions = 0;
@@ -60,8 +62,10 @@ int Run(const Arguments& args)
   watch.On(warp);
   warp->SetInputData(mesh);
   warp->SetHeightMapData(heights);
-  warp->SetHeightScale(args.Number("--height-scale", DefaultHeightScale));
-  warp->SetMidLevel(args.Number("--mid-level", DefaultMidLevel));
+  warp->SetHeightScale(
+    args.NumberInRange("--height-scale", DefaultHeightScale, -MostMagnitude, MostMagnitude));
+  warp->SetMidLevel(
+    args.NumberInRange("--mid-level", DefaultMidLevel, -MostMagnitude, MostMagnitude));
   watch.Update(warp);
   WriteMesh(warp->GetOutput(), args.Positional[2], watch);
   return 0;

@@ -27,6 +27,9 @@ const char* const Usage =
 
 // The default of each --size value: the UV square is a unit square.
 constexpr double DefaultSurfaceSize = 1.0;
+// The largest --height-scale (either sign), as vtkWarpByHeightMap's; --size is checked by
+// vtkHeightMapToNormalMap.
+constexpr double MostMagnitude = 1e15;
 // --bits 8 and 16 encode 0.5 n + 0.5 in unsigned char and unsigned short; the default is
 // 8, what most normal maps are.
 constexpr int ByteBits = 8;
@@ -57,7 +60,8 @@ int OutputEncoding(int bits)
 // The filter's settings from the command line, in the order the original tool read them.
 void Configure(vtkHeightMapToNormalMap* filter, const Arguments& args, int bits)
 {
-  filter->SetHeightScale(args.Number("--height-scale", DefaultHeightScale));
+  filter->SetHeightScale(
+    args.NumberInRange("--height-scale", DefaultHeightScale, -MostMagnitude, MostMagnitude));
   // The second --size value is read first, as the tool always has (its one call took both
   // as arguments, which GCC evaluates right to left): "--size a b" reports "b".
   const double height = args.Number("--size", DefaultSurfaceSize, 1);

@@ -19,14 +19,54 @@
 // errors) and DetailMapIO (reading and writing meshes and images).
 #include "DetailMapCommands.h"
 #include "DetailMapFailure.h"
+#include "DetailMapProgress.h"
+
+#include "vtkNew.h"
+#include "vtkObjectFactory.h"
+#include "vtkOutputWindow.h"
 
 #include <cstdio>
+#include <exception>
+#include <new>
 #include <string>
 #include <vector>
 
 namespace
 {
 using detailmap::Subcommand;
+
+// Where VTK's messages from objects no Watch observes (readers, writers, executives) go:
+// the first error is kept for the one line the program ends with, each warning is one
+// line, and the executives' pipeline dumps ("returned failure for request: vtkInformation
+// ...") are dropped, since the error of the algorithm that failed says why.
+class OneLineOutputWindow : public vtkOutputWindow
+{
+public:
+  static OneLineOutputWindow* New();
+  vtkTypeMacro(OneLineOutputWindow, vtkOutputWindow);
+
+  void DisplayText(const char* text) override { this->Warn(text); }
+  void DisplayErrorText(const char* text) override
+  {
+    const std::string line = detailmap::MessageText(text);
+    if (this->FirstError.empty() && line.find("returned failure for request") == std::string::npos)
+    {
+      this->FirstError = line;
+    }
+  }
+  void DisplayWarningText(const char* text) override { this->Warn(text); }
+  void DisplayGenericWarningText(const char* text) override { this->Warn(text); }
+  void DisplayDebugText(const char*) override {}
+
+  std::string FirstError;
+
+private:
+  void Warn(const char* text)
+  {
+    std::fprintf(stderr, "warning: %s\n", detailmap::MessageText(text).c_str());
+  }
+};
+vtkStandardNewMacro(OneLineOutputWindow);
 
 // "usage: detailmap A|B|... ... (detailmap COMMAND --help)", the tool's own usage line.
 std::string TopLevelUsage(const std::vector<Subcommand>& commands)
@@ -53,8 +93,16 @@ const Subcommand* Find(const std::vector<Subcommand>& commands, const std::strin
 
 // Parses the subcommand's arguments, then prints its usage for --help or runs it; a
 // Failure becomes the one line "detailmap NAME: MESSAGE" on stderr and its exit status.
-int Run(const Subcommand& command, int argc, char* argv[])
+// Any other exception (std::bad_alloc, VTK readers' std::length_error, ...) and an error
+// VTK reported where no Watch saw it also end in one line, with exit status 1.
+int Run(const Subcommand& command, int argc, char* argv[], OneLineOutputWindow* window)
 {
+  const char* name = command.Name.c_str();
+  auto fail = [&](const std::string& message)
+  {
+    std::fprintf(stderr, "detailmap %s: %s\n", name, message.c_str());
+    return detailmap::BadInputStatus;
+  };
   try
   {
     const detailmap::Arguments args(argc, argv, command.Options);
@@ -63,12 +111,30 @@ int Run(const Subcommand& command, int argc, char* argv[])
       std::fputs(command.Usage, stdout);
       return 0;
     }
-    return command.Run(args);
+    const int status = command.Run(args);
+    return status == 0 && !window->FirstError.empty() ? fail(window->FirstError) : status;
   }
   catch (const detailmap::Failure& failure)
   {
-    std::fprintf(stderr, "detailmap %s: %s\n", command.Name.c_str(), failure.what());
+    std::string message = failure.what();
+    if (!window->FirstError.empty() && message.find(window->FirstError) == std::string::npos)
+    {
+      message += " (" + window->FirstError + ")";
+    }
+    std::fprintf(stderr, "detailmap %s: %s\n", name, message.c_str());
     return failure.Status;
+  }
+  catch (const std::bad_alloc&)
+  {
+    return fail("out of memory");
+  }
+  catch (const std::exception& exception)
+  {
+    return fail(std::string("internal error: ") + exception.what());
+  }
+  catch (...)
+  {
+    return fail("internal error: an unknown exception");
   }
 }
 }
@@ -85,5 +151,7 @@ int main(int argc, char* argv[])
     std::fputs(TopLevelUsage(commands).c_str(), help ? stdout : stderr);
     return help ? 0 : detailmap::BadCommandLineStatus;
   }
-  return Run(*command, argc - 2, argv + 2);
+  vtkNew<OneLineOutputWindow> window;
+  vtkOutputWindow::SetInstance(window);
+  return Run(*command, argc - 2, argv + 2, window);
 }
