@@ -23,6 +23,7 @@ set(detailmapping_unit_tests
   TestWarpByHeightMapSphere
   TestWarpByHeightMapParity
   TestWarpByHeightMapBadInput
+  TestDetailMappingBadInput
   TestDetailMappingFallbacks
   TestDetailMappingConsistency
   TestDetailMappingFidelity)
