@@ -21,6 +21,7 @@
 #include "DetailMapFailure.h"
 #include "DetailMapProgress.h"
 
+#include "vtkLogger.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkOutputWindow.h"
@@ -153,5 +154,8 @@ int main(int argc, char* argv[])
   }
   vtkNew<OneLineOutputWindow> window;
   vtkOutputWindow::SetInstance(window);
+  // VTK's logger prints errors to stderr on its own (the executives' pipeline dumps
+  // among them); the window above is the one way out.
+  vtkLogger::SetStderrVerbosity(vtkLogger::VERBOSITY_OFF);
   return Run(*command, argc - 2, argv + 2, window);
 }

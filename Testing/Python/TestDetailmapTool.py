@@ -199,6 +199,71 @@ class TestDetailmapTool(Testing.vtkTest):
                          "unknown mesh format")
         self.assertFails(["bake", "--nope"], "unknown option", status=2)
 
+    def testHostileInput(self):
+        """Inconsistent files and non-finite options: one line, no pipeline dump."""
+        def one_line(args, needle, status=1):
+            code, _, err = run(*args)
+            self.assertEqual(code, status, err)
+            last = err.strip().splitlines()[-1]
+            self.assertTrue(last.startswith("detailmap "), err)
+            self.assertIn(needle, last)
+            for word in ("vtkInformation", "ERR|", "ERROR:", "Request:"):
+                self.assertNotIn(word, err)
+
+        # VTK's OBJ reader makes 4 texture coordinates for 5 points (one vertex unused).
+        obj = temp("unused-vertex.obj")
+        with open(obj, "w") as f:
+            f.write("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\n"
+                    "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n")
+        one_line(["tangents", obj, temp("x.vtp")], "4 tuples for 5 points")
+
+        plane = vtkPlaneSource()
+        plane.Update()
+        writer = vtkXMLPolyDataWriter()
+        writer.SetInputData(plane.GetOutput())
+        writer.SetDataModeToAscii()
+        ascii = temp("ascii.vtp")
+        writer.SetFileName(ascii)
+        writer.Write()
+        with open(ascii) as f:
+            text = f.read()
+        # NumberOfComponents="-1": VTK's XML reader throws std::length_error.
+        negative = temp("negative-components.vtp")
+        with open(negative, "w") as f:
+            f.write(text.replace('NumberOfComponents="2"', 'NumberOfComponents="-1"'))
+        one_line(["tangents", negative, temp("x.vtp")], "error")
+        # A triangle's point id past the end.
+        polys = text.index("<Polys>")
+        start = text.index(">", text.index('Name="connectivity"', polys)) + 1
+        end = text.index("<", start)
+        ids = text[start:end].split()
+        ids[1] = "99"
+        broken = temp("cell-past-end.vtp")
+        with open(broken, "w") as f:
+            f.write(text[:start] + " ".join(ids) + text[end:])
+        one_line(["tangents", broken, temp("x.vtp")], "point id 99")
+        one_line(["displace", broken, data("bricks-height.png"), temp("x.vtp")], "point id 99")
+        one_line(["bake", "--low", broken, "--high", ascii, "--out", temp("b"), "--size", "8"],
+                 "point id 99")
+
+        height = data("bricks-height.png")
+        for value in ("nan", "inf", "-inf"):
+            one_line(["displace", ascii, height, temp("x.vtp"), "--height-scale", value],
+                     "--height-scale", status=2)
+            one_line(["displace", ascii, height, temp("x.vtp"), "--mid-level", value],
+                     "--mid-level", status=2)
+            one_line(["height2normal", height, temp("x.png"), "--height-scale", value],
+                     "--height-scale", status=2)
+            one_line(["bake", "--low", ascii, "--high", ascii, "--out", temp("b"),
+                      "--max-distance", value], "--max-distance", status=2)
+        one_line(["displace", ascii, height, temp("x.vtp"), "--height-scale", "1e30"],
+                 "--height-scale", status=2)
+        # Finite as a double, infinite as a ray's float.
+        one_line(["bake", "--low", ascii, "--high", ascii, "--out", temp("b"), "--size", "8",
+                  "--max-distance", "1e30"], "MaxRayDistance")
+        one_line(["bake", "--low", ascii, "--high", ascii, "--out", temp("b"), "--size", "8",
+                  "--padding", "-1"], "--padding", status=2)
+
 
 if __name__ == "__main__":
     Testing.main([(TestDetailmapTool, "test")])
