@@ -289,6 +289,11 @@ int vtkSeamPreservingDecimation::RequestData(
   this->UpdateProgress(0.9);
 
   KeepUsedPoints(mesh, simplified, output);
+  if (simplified.empty())
+  {
+    vtkWarningMacro("The simplified mesh has no triangles left (TargetNumberOfTriangles "
+      << this->TargetNumberOfTriangles << ", MaxError " << this->MaxError << ").");
+  }
   this->UpdateProgress(1.0);
   return 1;
 }

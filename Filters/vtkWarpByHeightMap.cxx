@@ -738,6 +738,57 @@ void ReportNonFinite(vtkWarpByHeightMap* self, const WarpWork& work)
   }
 }
 
+// Points the displacement left with a non-finite coordinate (NaN or infinite input
+// points) are placed at the origin, and their computed normals, frames and heights given
+// finite defaults, so that the output holds no NaN or infinity. Returns how many there were.
+// A pass over the output that changes nothing where every point is finite.
+vtkIdType RepairNonFinitePoints(const WarpOutput& out)
+{
+  vtkDataArray* points = out.Points->GetData();
+  const vtkIdType n = points->GetNumberOfTuples();
+  vtkIdType repaired = 0;
+  auto scan = [&](auto* x)
+  {
+    for (vtkIdType p = 0; p < n; ++p)
+    {
+      if (std::isfinite(x[3 * p]) && std::isfinite(x[3 * p + 1]) && std::isfinite(x[3 * p + 2]))
+      {
+        continue;
+      }
+      ++repaired;
+      x[3 * p] = x[3 * p + 1] = x[3 * p + 2] = 0;
+      const double zero[4] = { 0.0, 0.0, 0.0, 1.0 };
+      const double up[3] = { 0.0, 0.0, 1.0 };
+      const double tangent[4] = { 1.0, 0.0, 0.0, 1.0 };
+      if (out.Normals && p < out.Normals->GetNumberOfTuples())
+      {
+        out.Normals->SetTuple(p, up);
+      }
+      if (out.Tangents && p < out.Tangents->GetNumberOfTuples())
+      {
+        out.Tangents->SetTuple(p, tangent);
+      }
+      for (vtkFloatArray* array :
+        { out.DPdu.GetPointer(), out.DPdv.GetPointer(), out.Height.GetPointer() })
+      {
+        if (array && p < array->GetNumberOfTuples())
+        {
+          array->SetTuple(p, zero);
+        }
+      }
+    }
+  };
+  if (points->GetDataType() == VTK_FLOAT)
+  {
+    scan(static_cast<vtkFloatArray*>(points)->GetPointer(0));
+  }
+  else if (points->GetDataType() == VTK_DOUBLE)
+  {
+    scan(static_cast<vtkDoubleArray*>(points)->GetPointer(0));
+  }
+  return repaired;
+}
+
 // The output: the input's cells and data, the displaced points, and the new arrays.
 void AssembleOutput(vtkPolyData* input, vtkDataArray* normals, const WarpWork& work,
   const WarpOutput& out, vtkPolyData* output)
@@ -883,6 +934,12 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     return 1; // aborted
   }
   ReportNonFinite(this, work);
+  if (const vtkIdType repaired = RepairNonFinitePoints(out))
+  {
+    vtkWarningMacro(<< repaired
+                    << " point(s) have NaN or infinite coordinates: they are placed at the "
+                       "origin.");
+  }
   AssembleOutput(input, normals, work, out, output);
   return 1;
 }

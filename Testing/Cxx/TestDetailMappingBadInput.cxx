@@ -266,5 +266,41 @@ int TestDetailMappingBadInput(int, char*[])
       "vtkHeightMapToNormalMap, a height of " + std::to_string(bad) +
         ": one warning, finite normals");
   }
+  for (double bad : { NaN, Inf })
+  {
+    auto mesh = Plane();
+    mesh->GetPoints()->SetPoint(40, 0.5, bad, 0.0);
+    vtkNew<dmtest::MessageCatcher> catcher;
+    vtkNew<vtkWarpByHeightMap> warp;
+    catcher->Watch(warp);
+    warp->SetInputData(mesh);
+    warp->SetHeightMapData(Ramp());
+    warp->OutputTangentFramesOn();
+    warp->OutputHeightOn();
+    warp->Update();
+    vtkPolyData* out = warp->GetOutput();
+    vtkPointData* pd = out->GetPointData();
+    check(catcher->Errors.empty() && catcher->WarningMentions({ "1 point(s)", "NaN or infinite" }),
+      "vtkWarpByHeightMap, a non-finite point: one warning");
+    check(out->GetNumberOfPoints() == 81 && Finite(out->GetPoints()->GetData()) &&
+        Finite(pd->GetNormals()) && Finite(pd->GetArray("MikkTSpaceTangents")) &&
+        Finite(pd->GetArray("Height")),
+      "vtkWarpByHeightMap, a non-finite point: finite output");
+  }
+
+  // Class 6: settings that leave nothing: a warning, not silence.
+  for (vtkIdType target : { 0, -5 })
+  {
+    vtkNew<dmtest::MessageCatcher> catcher;
+    vtkNew<vtkSeamPreservingDecimation> decimate;
+    catcher->Watch(decimate);
+    decimate->SetInputData(Plane());
+    decimate->SetTargetNumberOfTriangles(target);
+    decimate->Update();
+    check(decimate->GetOutput()->GetNumberOfPolys() > 0 ||
+        catcher->WarningMentions({ "no triangles left" }),
+      "vtkSeamPreservingDecimation, TargetNumberOfTriangles " + std::to_string(target) +
+        ": triangles, or a warning");
+  }
   return check.Result();
 }
