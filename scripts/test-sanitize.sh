@@ -20,10 +20,9 @@ args=(-S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
   "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
   "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
   -DDETAILMAPPING_WRAP_PYTHON=OFF -DDETAILMAPPING_BUILD_BENCHMARKS=OFF)
-if command -v ccache >/dev/null 2>&1; then
-  export CCACHE_DIR="${CCACHE_DIR:-$HOME/.cache/ccache}"
-  args+=(-DCMAKE_C_COMPILER_LAUNCHER=ccache -DCMAKE_CXX_COMPILER_LAUNCHER=ccache)
-fi
+# shellcheck source=ccache-env.sh
+source "$root/scripts/ccache-env.sh"
+args+=("${ccache_args[@]}")
 [ -n "${VTK_DIR:-}" ] && args+=("-DVTK_DIR=$VTK_DIR")
 cmake "${args[@]}" >/dev/null
 cmake --build "$build"
