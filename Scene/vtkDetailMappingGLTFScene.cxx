@@ -4,6 +4,7 @@
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
+#include "vtkCamera.h"
 #include "vtkDataArray.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkFloatArray.h"
@@ -12,6 +13,8 @@
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationDoubleVectorKey.h"
+#include "vtkLight.h"
+#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
@@ -269,6 +272,37 @@ int vtkDetailMappingGLTFScene::Apply(vtkRenderer* renderer)
     ++this->NumberOfSwitchedActors;
   }
   return this->NumberOfSwitchedActors;
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingGLTFScene::AddDefaultViewAndLight(
+  vtkGLTFImporter* importer, vtkRenderer* renderer)
+{
+  if (!importer || !renderer)
+  {
+    return;
+  }
+  if (importer->GetNumberOfCameras() == 0)
+  {
+    vtkCamera* camera = renderer->GetActiveCamera();
+    camera->SetPosition(0.0, 0.0, 1.0);
+    camera->SetFocalPoint(0.0, 0.0, 0.0);
+    camera->SetViewUp(0.0, 1.0, 0.0);
+    renderer->ResetCamera();
+    camera->Zoom(1.8);
+  }
+  if (renderer->GetLights()->GetNumberOfItems() == 0)
+  {
+    renderer->AutomaticLightCreationOff();
+    vtkNew<vtkLight> light;
+    light->SetLightTypeToCameraLight();
+    light->PositionalOff();
+    light->SetPosition(-0.5, 1.0, 1.0);
+    light->SetFocalPoint(0.0, 0.0, 0.0);
+    light->SetIntensity(3.0);
+    renderer->AddLight(light);
+  }
+  renderer->ResetCameraClippingRange();
 }
 
 //------------------------------------------------------------------------------

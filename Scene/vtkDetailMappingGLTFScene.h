@@ -60,6 +60,13 @@ public:
   int Apply(vtkRenderer* renderer);
 
   /**
+   * For a file without a camera, a front view of the whole scene; for one without lights, a
+   * light from the upper left that follows the camera, so that the relief shows. What the
+   * GLTFViewer example and `detailmap render` show.
+   */
+  static void AddDefaultViewAndLight(vtkGLTFImporter* importer, vtkRenderer* renderer);
+
+  /**
    * The number of actors the last Apply switched.
    */
   vtkGetMacro(NumberOfSwitchedActors, int);

@@ -10,10 +10,7 @@
 #include "vtkOIIOImageWriter.h"
 
 #include "vtkActorCollection.h"
-#include "vtkCamera.h"
 #include "vtkGLTFImporter.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -83,28 +80,8 @@ int Run(const Arguments& args)
   std::fprintf(stderr, "render: %d actor(s) drawn by vtkDetailMappingMapper\n",
     scene->GetNumberOfSwitchedActors());
 
-  if (importer->GetNumberOfCameras() == 0)
-  {
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.0, 0.0, 1.0);
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetViewUp(0.0, 1.0, 0.0);
-    renderer->ResetCamera();
-    camera->Zoom(1.8);
-  }
-  if (renderer->GetLights()->GetNumberOfItems() == 0)
-  {
-    renderer->AutomaticLightCreationOff();
-    vtkNew<vtkLight> light;
-    light->SetLightTypeToCameraLight();
-    light->PositionalOff();
-    light->SetPosition(-0.5, 1.0, 1.0);
-    light->SetFocalPoint(0.0, 0.0, 0.0);
-    light->SetIntensity(3.0);
-    renderer->AddLight(light);
-  }
+  vtkDetailMappingGLTFScene::AddDefaultViewAndLight(importer, renderer);
   renderer->SetBackground(0.12, 0.14, 0.18);
-  renderer->ResetCameraClippingRange();
   window->Render();
 
   vtkNew<vtkWindowToImageFilter> grab;

@@ -11,10 +11,7 @@
 #include "ExampleOutput.h"
 #include "vtkDetailMappingGLTFScene.h"
 
-#include "vtkCamera.h"
 #include "vtkGLTFImporter.h"
-#include "vtkLight.h"
-#include "vtkLightCollection.h"
 #include "vtkNew.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderWindowInteractor.h"
@@ -69,28 +66,8 @@ int main(int argc, char* argv[])
 
   // The file's camera when it has one, else a front view; a light from the upper left
   // when it has none, so that the relief shows.
-  if (importer->GetNumberOfCameras() == 0)
-  {
-    vtkCamera* camera = renderer->GetActiveCamera();
-    camera->SetPosition(0.0, 0.0, 1.0);
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetViewUp(0.0, 1.0, 0.0);
-    renderer->ResetCamera();
-    camera->Zoom(1.8);
-  }
-  if (renderer->GetLights()->GetNumberOfItems() == 0)
-  {
-    renderer->AutomaticLightCreationOff();
-    vtkNew<vtkLight> light;
-    light->SetLightTypeToCameraLight();
-    light->PositionalOff();
-    light->SetPosition(-0.5, 1.0, 1.0);
-    light->SetFocalPoint(0.0, 0.0, 0.0);
-    light->SetIntensity(3.0);
-    renderer->AddLight(light);
-  }
+  vtkDetailMappingGLTFScene::AddDefaultViewAndLight(importer, renderer);
   renderer->SetBackground(0.12, 0.14, 0.18);
-  renderer->ResetCameraClippingRange();
 
   vtkNew<vtkRenderWindowInteractor> interactor;
   interactor->SetRenderWindow(window);

@@ -13,7 +13,7 @@ import argparse
 import sys
 
 from vtkmodules.vtkIOImport import vtkGLTFImporter
-from vtkmodules.vtkRenderingCore import vtkLight, vtkRenderWindow
+from vtkmodules.vtkRenderingCore import vtkRenderWindow
 import vtkmodules.vtkRenderingOpenGL2  # noqa: F401  (the OpenGL back end)
 
 from detailmapping import vtkDetailMappingGLTFScene
@@ -41,24 +41,8 @@ def make_scene(file_name, offscreen=True, vtk_shading=False):
 
     # The file's camera when it has one, else a front view; a light from the upper left
     # when it has none, so that the relief shows.
-    if importer.GetNumberOfCameras() == 0:
-        camera = renderer.GetActiveCamera()
-        camera.SetPosition(0.0, 0.0, 1.0)
-        camera.SetFocalPoint(0.0, 0.0, 0.0)
-        camera.SetViewUp(0.0, 1.0, 0.0)
-        renderer.ResetCamera()
-        camera.Zoom(1.8)
-    if renderer.GetLights().GetNumberOfItems() == 0:
-        renderer.AutomaticLightCreationOff()
-        light = vtkLight()
-        light.SetLightTypeToCameraLight()
-        light.PositionalOff()
-        light.SetPosition(-0.5, 1.0, 1.0)
-        light.SetFocalPoint(0.0, 0.0, 0.0)
-        light.SetIntensity(3.0)
-        renderer.AddLight(light)
+    vtkDetailMappingGLTFScene.AddDefaultViewAndLight(importer, renderer)
     renderer.SetBackground(0.12, 0.14, 0.18)
-    renderer.ResetCameraClippingRange()
     window._importer = importer  # keep the importer as long as the window
     return window
 
