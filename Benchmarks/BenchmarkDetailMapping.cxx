@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Frame times of vtkDetailMappingMapper at 1024 x 768, offscreen, on the brick plane seen at
 // 45 degrees: every technique against plain shading and against VTK's own PBR normal
-// mapping (normalTex); then the lecture's claim, a low-poly mesh with parallax-occlusion
+// mapping (normalTex); then the claim of Tatarchuk 2006, a low-poly mesh with parallax-occlusion
 // mapping against dense meshes with true displacement: frame time and PSNR against a
 // 1024 x 1024-quad reference, and the dense mesh that matches POM's fidelity.
 #include "DetailMappingSceneUtilities.h"

@@ -217,7 +217,7 @@ bool ComputeFrames(vtkTangentFrames* self, vtkPolyData* input, const Surface& su
     mikk.Derivatives = derivatives;
     mikk.Handedness = self->GetFlipHandedness() ? -1.0f : 1.0f;
     mikk.Tangents = frames.Tangents;
-    mikk.TangentsXYZ = frames.XYZ;
+    mikk.VTKTangents = frames.XYZ;
     mikk.Du = frames.Du;
     mikk.Dv = frames.Dv;
     const bool done = mikk.Execute();

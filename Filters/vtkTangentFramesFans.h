@@ -162,7 +162,7 @@ public:
   // Outputs: one frame (its xyz part too, and derivatives) per input point, and the points
   // to add.
   float* Tangents = nullptr;
-  float* TangentsXYZ = nullptr;
+  float* VTKTangents = nullptr;
   float* Du = nullptr;
   float* Dv = nullptr;
   std::vector<ExtraPoint> Extras;
@@ -548,10 +548,10 @@ private:
   void WritePoint(Index p, const PointClass& pc) const
   {
     std::memcpy(this->Tangents + 4 * static_cast<vtkIdType>(p), &pc.Frame[0], 4 * sizeof(float));
-    if (this->TangentsXYZ)
+    if (this->VTKTangents)
     {
       std::memcpy(
-        this->TangentsXYZ + 3 * static_cast<vtkIdType>(p), &pc.Frame[0], 3 * sizeof(float));
+        this->VTKTangents + 3 * static_cast<vtkIdType>(p), &pc.Frame[0], 3 * sizeof(float));
     }
     if (this->Derivatives)
     {

@@ -1,6 +1,6 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""BakePipeline: the lecture's "Creating Normal Maps", end to end.
+"""BakePipeline: making a normal map from detailed geometry (Cignoni et al. 1998), end to end.
 
 A dense, displaced sphere (vtkWarpByHeightMap on a subdivided sphere, about 590,000
 triangles) is simplified to about 1,000 triangles with its UV seams kept

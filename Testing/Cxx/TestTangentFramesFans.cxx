@@ -65,7 +65,7 @@ Output Run(vtkPolyData* mesh, bool simpleFans)
   mikk.Derivatives = true;
   mikk.SimpleFans = simpleFans;
   mikk.Tangents = out.Tangents.data();
-  mikk.TangentsXYZ = out.XYZ.data();
+  mikk.VTKTangents = out.XYZ.data();
   mikk.Du = out.Du.data();
   mikk.Dv = out.Dv.data();
   mikk.Execute();
