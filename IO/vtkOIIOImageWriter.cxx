@@ -68,7 +68,7 @@ int vtkOIIOImageWriter::FillInputPortInformation(int, vtkInformation* info)
 }
 
 //------------------------------------------------------------------------------
-void vtkOIIOImageWriter::WriteData()
+bool vtkOIIOImageWriter::WriteImage()
 {
   this->SetErrorCode(vtkErrorCode::NoError);
   const char* name = this->FileName ? this->FileName : "";
@@ -76,7 +76,7 @@ void vtkOIIOImageWriter::WriteData()
   {
     vtkErrorMacro("No FileName was set.");
     this->SetErrorCode(vtkErrorCode::NoFileNameError);
-    return;
+    return false;
   }
   vtkImageData* input = this->GetInput();
   vtkDataArray* scalars = input ? input->GetPointData()->GetScalars() : nullptr;
@@ -90,14 +90,14 @@ void vtkOIIOImageWriter::WriteData()
     vtkErrorMacro("Cannot write \"" << name << "\": the input image is empty (" << dims[0] << "x"
                                     << dims[1] << ") or has no point scalars.");
     this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
+    return false;
   }
   if (dims[2] != 1)
   {
     vtkErrorMacro("Cannot write \"" << name << "\": the input is a 3D image with " << dims[2]
                                     << " slices; only 2D images can be written.");
     this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
+    return false;
   }
   const int channels = scalars->GetNumberOfComponents();
   if (channels < 1 || channels > 4)
@@ -105,7 +105,7 @@ void vtkOIIOImageWriter::WriteData()
     vtkErrorMacro("Cannot write \"" << name << "\": the image has " << channels
                                     << " components; 1 to 4 can be written.");
     this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
+    return false;
   }
   const OIIO::TypeDesc memFormat = TypeDescForArray(scalars->GetDataType());
   if (memFormat == OIIO::TypeDesc::UNKNOWN)
@@ -113,7 +113,7 @@ void vtkOIIOImageWriter::WriteData()
     vtkErrorMacro("Cannot write \"" << name << "\": scalars of type "
                                     << scalars->GetDataTypeAsString() << " are not supported.");
     this->SetErrorCode(vtkErrorCode::UnknownError);
-    return;
+    return false;
   }
   OIIO::TypeDesc fileFormat = memFormat;
   switch (this->BitDepth)
@@ -133,7 +133,7 @@ void vtkOIIOImageWriter::WriteData()
       vtkErrorMacro("Cannot write \"" << name << "\": BitDepth " << this->BitDepth
                                       << " is not one of 0, 8, 16 or 32.");
       this->SetErrorCode(vtkErrorCode::UnknownError);
-      return;
+      return false;
   }
 
   auto output = OIIO::ImageOutput::create(name);
@@ -141,7 +141,7 @@ void vtkOIIOImageWriter::WriteData()
   {
     vtkErrorMacro("Cannot write \"" << name << "\": " << OIIO::geterror());
     this->SetErrorCode(vtkErrorCode::FileFormatError);
-    return;
+    return false;
   }
   if (std::string(output->format_name()) == "pnm" && fileFormat != OIIO::TypeDesc::UINT8 &&
     fileFormat != OIIO::TypeDesc::FLOAT)
@@ -151,7 +151,7 @@ void vtkOIIOImageWriter::WriteData()
                                     << "OpenImageIO (" << OIIO_VERSION_STRING << "); write 8 bits "
                                     << "(BitDepth 8), or 16 bits to PNG or TIFF.");
     this->SetErrorCode(vtkErrorCode::FileFormatError);
-    return;
+    return false;
   }
   OIIO::ImageSpec spec(dims[0], dims[1], channels, fileFormat);
   // The pixels are written as they are: alpha is not associated with colour, and integer
@@ -165,7 +165,7 @@ void vtkOIIOImageWriter::WriteData()
   {
     vtkErrorMacro("Cannot write \"" << name << "\": " << output->geterror());
     this->SetErrorCode(vtkErrorCode::CannotOpenFileError);
-    return;
+    return false;
   }
   // VTK's row 0 is the bottom of the picture; files store the top row first.
   const OIIO::stride_t pixelBytes = static_cast<OIIO::stride_t>(memFormat.size()) * channels;
@@ -184,10 +184,24 @@ void vtkOIIOImageWriter::WriteData()
   {
     vtkErrorMacro("Cannot write \"" << name << "\": " << output->geterror());
     this->SetErrorCode(vtkErrorCode::OutOfDiskSpaceError);
-    return;
+    return false;
   }
   this->UpdateProgress(1.0);
+  return true;
 }
+
+//------------------------------------------------------------------------------
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 7, 0)
+bool vtkOIIOImageWriter::WriteDataAndReturn()
+{
+  return this->WriteImage();
+}
+#else
+void vtkOIIOImageWriter::WriteData()
+{
+  this->WriteImage();
+}
+#endif
 
 //------------------------------------------------------------------------------
 void vtkOIIOImageWriter::PrintSelf(ostream& os, vtkIndent indent)

@@ -30,6 +30,7 @@
 #define vtkOIIOImageWriter_h
 
 #include "DetailMappingIOModule.h" // For export macro
+#include "vtkVersionMacros.h" // For VTK_VERSION_CHECK
 #include "vtkWriter.h"
 
 class vtkImageData;
@@ -67,7 +68,13 @@ protected:
   vtkOIIOImageWriter();
   ~vtkOIIOImageWriter() override;
 
+  // VTK 9.7 replaced vtkWriter::WriteData with WriteDataAndReturn, and its default
+  // implementation fails for a writer that overrides only WriteData.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 7, 0)
+  bool WriteDataAndReturn() override;
+#else
   void WriteData() override;
+#endif
   int FillInputPortInformation(int port, vtkInformation* info) override;
 
   char* FileName = nullptr;
@@ -76,6 +83,9 @@ protected:
 private:
   vtkOIIOImageWriter(const vtkOIIOImageWriter&) = delete;
   void operator=(const vtkOIIOImageWriter&) = delete;
+
+  // Writes the input to FileName; false (with ErrorCode set) on failure.
+  bool WriteImage();
 };
 
 #endif

@@ -10,6 +10,9 @@
 # does nothing, a changed key rebuilds. Compiles go through ccache (~/.cache/ccache). The
 # first build takes about 40-50 minutes on 2 cores; its log is $prefix.log, and a failed
 # build prints the log's tail and fails.
+# DETAILMAPPING_VTK_BUILD_MINUTES=N stops the compile after N minutes (scripts/test.sh sets
+# it so that a cold run stays within CI's time); the steps done so far are kept, the next
+# run goes on from there, and the script exits 75 (EX_TEMPFAIL) saying how far it got.
 # Afterwards: VTK_DIR=$prefix/lib/cmake/vtk-9.7, PYTHONPATH=$prefix/lib/python3/site-packages.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
@@ -19,6 +22,13 @@ work="$prefix-build"
 stamp="$prefix/.detailmapping-vtk-key"
 log="$prefix.log"
 jobs="${CMAKE_BUILD_PARALLEL_LEVEL:-$(nproc)}"
+minutes="${DETAILMAPPING_VTK_BUILD_MINUTES:-0}"
+case "$minutes" in
+  '' | *[!0-9]*)
+    echo "build-vtk: DETAILMAPPING_VTK_BUILD_MINUTES must be a whole number of minutes" >&2
+    exit 1
+    ;;
+esac
 
 if [ ! -f "$source_tar" ]; then
   echo "build-vtk: no VTK source at $source_tar (set DETAILMAPPING_VTK_SOURCE)" >&2
@@ -83,9 +93,22 @@ trap failed ERR
     cmake -S "$src" -B "$work/build" "${vtk_args[@]}" "${ccache_args[@]}"
     echo "$key" >"$work/key"
   fi
-  cmake --build "$work/build" -j "$jobs"
-  cmake --install "$work/build"
 } >>"$log" 2>&1
+# ninja, not cmake --build, so that the time limit's SIGTERM reaches the process that stops
+# its compiles cleanly and records the finished steps.
+limit=()
+[ "$minutes" = 0 ] || limit=(timeout --signal=TERM --kill-after=120 "${minutes}m")
+built=0
+"${limit[@]}" ninja -C "$work/build" -j "$jobs" >>"$log" 2>&1 || built=$?
+if [ "$built" = 124 ]; then
+  trap - ERR
+  left="$(ninja -C "$work/build" -n 2>/dev/null | grep -c '^\[' || true)"
+  echo "build-vtk: stopped at the $minutes-minute limit with $left build steps left; the" \
+    "steps done are kept in $work and the next run goes on from there" >&2
+  exit 75
+fi
+[ "$built" = 0 ] || false
+cmake --install "$work/build" >>"$log" 2>&1
 echo "$key" >"$stamp"
 rm -rf "$work"
 echo "build-vtk: done; VTK_DIR=$prefix/lib/cmake/vtk-9.7"

@@ -6,11 +6,13 @@
 #     against that install as a downstream project would (scripts/build-examples.sh), and
 #     runs every test of the build and of the examples under one virtual X server
 #     (scripts/with-xvfb.sh);
-#  2. with --with-egl-lane: VTK 9.7 headless through EGL, with no X server at all
-#     (scripts/test-egl.sh; its VTK is built once by scripts/build-vtk.sh, 40-50 minutes on
-#     2 cores, then cached outside the clone). Not yet part of the default run: that VTK
-#     has not yet been built to the end on this project's machines (see README).
-#   scripts/test.sh [--no-setup] [--with-egl-lane] [ctest arguments...]
+#  2. VTK 9.7 headless through EGL, with no X server at all (scripts/test-egl.sh). Its VTK
+#     is built once by scripts/build-vtk.sh and cached outside the clone; that build is
+#     longer than CI allows on 2 cores, so here it stops after
+#     DETAILMAPPING_VTK_BUILD_MINUTES (default 40) and the next run goes on where it
+#     stopped. Until it has finished, lane 2 is reported NOT RUN (loudly, and as a failure
+#     with DETAILMAPPING_REQUIRE_EGL_LANE=1); --no-egl-lane skips it.
+#   scripts/test.sh [--no-setup] [--no-egl-lane] [ctest arguments...]
 # First it installs what the machine lacks (scripts/setup.sh: apt-get and npm, as root or
 # with sudo); --no-setup skips that on a machine that is already set up. Other arguments go
 # to ctest (-L unit, say).
@@ -19,11 +21,12 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
 
 setup=1
-egl=0
+egl=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-setup) setup=0 ;;
-    --with-egl-lane) egl=1 ;;
+    --no-egl-lane) egl=0 ;;
+    --with-egl-lane) egl=1 ;; # the default since lane 2 joined; kept for older commands
     *) break ;;
   esac
   shift
@@ -40,11 +43,28 @@ status=0
   'ctest --test-dir "$1" --output-on-failure -j2 "${@:3}"; a=$?;
    ctest --test-dir "$2" --output-on-failure -j2 "${@:3}"; b=$?;
    exit $((a || b))' _ "$build" "$build/examples" "$@" || status=1
+lane1_status="$status"
 
+lane2="not run (--no-egl-lane)"
 if [ "$egl" = 1 ]; then
   echo "Lane 2: VTK 9.7 through EGL, no X server"
-  "$root/scripts/test-egl.sh" --no-setup "$@" || status=1
-else
-  echo "Lane 2 (VTK 9.7 through EGL) not run: scripts/test.sh --with-egl-lane runs it"
+  egl_status=0
+  DETAILMAPPING_VTK_BUILD_MINUTES="${DETAILMAPPING_VTK_BUILD_MINUTES:-40}" \
+    "$root/scripts/test-egl.sh" --no-setup "$@" || egl_status=$?
+  case "$egl_status" in
+    0) lane2="passed" ;;
+    75)
+      lane2="NOT RUN: its VTK 9.7 build is not finished yet (see above); run scripts/test.sh again to go on with it"
+      [ "${DETAILMAPPING_REQUIRE_EGL_LANE:-0}" = 1 ] && status=1
+      ;;
+    *)
+      lane2="FAILED"
+      status=1
+      ;;
+  esac
 fi
+lane1="passed"
+[ "$lane1_status" = 0 ] || lane1="FAILED"
+echo "Lane 1 (VTK 9.1, Xvfb): $lane1"
+echo "Lane 2 (VTK 9.7, EGL): $lane2"
 exit "$status"
