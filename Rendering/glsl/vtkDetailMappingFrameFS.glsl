@@ -59,12 +59,17 @@ dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
   // vB = w cross(vN, vT); vT = |vN| AnyPerpendicular(vN / |vN|) where vT is parallel to vN.
   // The marches keep using T, B and dP/du, dP/dv above.
 #ifdef DM_TANGENTS
-  vec3 vN = dmInterpolatedNormalVC;
+  // An actor's scale s lengthens vT (model-view matrix) by s and shortens vN (normal matrix)
+  // by 1 / s. Both are divided out, so that the decoding is the model-space one, rotated, as
+  // the baker encoded it (exactly when the scale is uniform; |det| of the normal matrix is
+  // 1 / s^3).
+  float normalScale = pow(abs(determinant(dmMCVCNormalMatrix)), 1.0 / 3.0);
+  vec3 vN = dmInterpolatedNormalVC / normalScale;
   if (!(dot(vN, vN) > 0.0))
   {
     vN = front; // no interpolated normal (VTK computes one per fragment)
   }
-  vec3 vT = dmTangentVCVSOutput.xyz;
+  vec3 vT = dmTangentVCVSOutput.xyz * normalScale;
   vec3 c = cross(vN, vT);
   if (!(dot(c, c) > dmMikkTSpaceParallelSine2 * dot(vN, vN) * dot(vT, vT)))
   {
@@ -90,4 +95,13 @@ dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
   vec3 view = dmCameraParallel == 1 ? vec3(0.0, 0.0, 1.0) : normalize(-positionVC);
   f.View = vec3(dot(view, f.T), dot(view, f.B), dot(view, f.N));
   return f;
+}
+
+// The shading normal, on the side being seen, of the tangent-space normal t in the decoding
+// frame: detailmapping::MikkTSpaceFrame::Decode, normalize(t.x vT + t.y vB + t.z vN), nothing
+// normalized before the sum. Normal maps and Bump both decode with it, so that they agree with
+// each other and with the bakers of other tools.
+vec3 dmDecodeTangentSpace(vec3 t, dmFrame f)
+{
+  return f.Side * normalize(t.x * f.MT + t.y * f.MB + t.z * f.MN);
 }

@@ -11,17 +11,15 @@ vec3 dmShadingNormal(vec2 uv, dmFrame f)
   vec3 n = 2.0 * textureGrad(dmNormalTex, uv, dmUVdx, dmUVdy).rgb - 1.0;
 #endif
 #if defined(DM_NORMAL_OBJECT_SPACE)
-  vec3 front = dmMCVCNormalMatrix * n;
+  return f.Side * normalize(dmMCVCNormalMatrix * n);
 #elif defined(DM_NORMAL_WORLD_SPACE)
-  vec3 front = dmWCVCMatrix * n;
+  return f.Side * normalize(dmWCVCMatrix * n);
 #else
 #ifdef DM_NORMAL_DIRECTX
   n.y = -n.y; // DirectX maps store Y down
 #endif
-  // MikkTSpace decoding (Mikkelsen 2008): B = w cross(N, T), so mirrored charts decode like the others.
-  // detailmapping::MikkTSpaceFrame::Decode: normalize(t.x vT + t.y vB + t.z vN), nothing
-  // normalized before the sum.
-  vec3 front = n.x * f.MT + n.y * f.MB + n.z * f.MN;
+  // MikkTSpace decoding (Mikkelsen 2008): B = w cross(N, T), so mirrored charts decode like
+  // the others.
+  return dmDecodeTangentSpace(n, f);
 #endif
-  return f.Side * normalize(front);
 }

@@ -12,7 +12,8 @@
 // with the analytic normal at the surface point a ray cast of the pixel's centre finds.
 // The gates hold for the pixels whose trilinear texture footprint stays clear of chart borders
 // (over 90% of them); a per-pixel table goes to <-T>/TestMikkTSpaceFrame.csv.
-// An orthonormal (Gram-Schmidt) per-pixel frame fails this test by a factor of 6 or more.
+// An orthonormal (Gram-Schmidt) per-pixel frame fails this test by a factor of 2.5 or more.
+// Bump is checked in the same frame: it shades like the normal map of its own normals.
 // The CPU helper is checked too: Decode(Encode(n)) == n, and Encode equals the solve.
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTangentSpace.h"
@@ -36,11 +37,13 @@
 #include "vtkTexturedSphereSource.h"
 
 #include <glm/glm.hpp>
+#include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_inverse.hpp>
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <random>
 #include <string>
 #include <vector>
@@ -61,6 +64,20 @@ glm::dvec3 Analytic(const glm::dvec3& p)
     0.45 *
       glm::dvec3(
         std::cos(4.0 * p.y) * std::sin(3.0 * p.z), std::sin(5.0 * p.y), std::sin(6.0 * p.x)));
+}
+
+// The height map of the Bump check, in the mirrored chart's texture space, and its gradient.
+constexpr double BumpScale = 0.3;
+double Height(const glm::dvec2& uv)
+{
+  return 0.5 + 0.25 * std::sin(8.0 * glm::pi<double>() * uv.x) * std::sin(6.0 * glm::pi<double>() * uv.y);
+}
+glm::dvec2 HeightGradient(const glm::dvec2& uv)
+{
+  const double pi = glm::pi<double>();
+  return 0.25 *
+    glm::dvec2(8.0 * pi * std::cos(8.0 * pi * uv.x) * std::sin(6.0 * pi * uv.y),
+      6.0 * pi * std::sin(8.0 * pi * uv.x) * std::cos(6.0 * pi * uv.y));
 }
 
 // The mikktspace.h pixel shader: n = normalize(t.x vT + t.y vB + t.z vN), vB = w cross(vN,
@@ -123,6 +140,26 @@ struct Chart
     this->FindBorders();
   }
 
+  // The tangent-space normal (b_u, b_v, 1) of Bump mapping at uv in triangle k, for
+  // displacements scale * (Height - 1/2): b is minus the displacement's gradient along the
+  // orthonormal T and B of the interpolated normal and tangent, in mesh units (what the
+  // mapper's height normal computes), normalized.
+  glm::dvec3 BumpNormal(int k, const glm::dvec2& uv, double scale) const
+  {
+    const Tri& t = this->Tris[k];
+    const glm::dvec3 bc = this->Bary(t, uv);
+    const glm::dvec3 n = glm::normalize(bc.x * t.N[0] + bc.y * t.N[1] + bc.z * t.N[2]);
+    const glm::dvec4 vT = bc.x * t.T[0] + bc.y * t.T[1] + bc.z * t.T[2];
+    const glm::dvec3 tangent = glm::normalize(glm::dvec3(vT) - n * glm::dot(n, glm::dvec3(vT)));
+    const glm::dvec3 bitangent = (vT.w < 0.0 ? -1.0 : 1.0) * glm::cross(n, tangent);
+    glm::dvec3 dPdu(0.0), dPdv(0.0);
+    detailmapping::TriangleDerivatives(t.P[0], t.P[1], t.P[2], t.UV[0], t.UV[1], t.UV[2], dPdu, dPdv);
+    const glm::dmat2 uvToLateral(glm::dvec2(glm::dot(dPdu, tangent), glm::dot(dPdu, bitangent)),
+      glm::dvec2(glm::dot(dPdv, tangent), glm::dot(dPdv, bitangent)));
+    const glm::dvec2 b = -(glm::transpose(glm::inverse(uvToLateral)) * (scale * HeightGradient(uv)));
+    return glm::normalize(glm::dvec3(b, 1.0));
+  }
+
   // The chart borders: texture-space edges with triangles on one side only (the map's
   // edges, the seam, the poles, and the mirror lines where the halves fold onto each other).
   void FindBorders()
@@ -158,6 +195,7 @@ struct Chart
     }
     for (const Edge& e : edges)
     {
+      this->Edges.emplace_back(e.A, e.B);
       if (e.Left == 0 || e.Right == 0)
       {
         this->Borders.emplace_back(e.A, e.B);
@@ -165,11 +203,13 @@ struct Chart
     }
   }
 
-  // The distance from uv to the nearest chart border, in texels.
-  double BorderDistance(const glm::dvec2& uv) const
+  using Segments = std::vector<std::pair<glm::dvec2, glm::dvec2>>;
+
+  // The distance from uv to the nearest of the texture-space segments, in texels.
+  static double Distance(const glm::dvec2& uv, const Segments& segments)
   {
     double nearest = 1e300;
-    for (const auto& border : this->Borders)
+    for (const auto& border : segments)
     {
       const glm::dvec2 d = border.second - border.first;
       const double t = glm::clamp(glm::dot(uv - border.first, d) / glm::dot(d, d), 0.0, 1.0);
@@ -177,7 +217,9 @@ struct Chart
     }
     return nearest * MapSize;
   }
-  std::vector<std::pair<glm::dvec2, glm::dvec2>> Borders;
+  double BorderDistance(const glm::dvec2& uv) const { return Distance(uv, this->Borders); }
+  Segments Borders; // chart borders
+  Segments Edges;   // every triangle's edges
 
   // Barycentric coordinates of uv in triangle t.
   glm::dvec3 Bary(const Tri& t, const glm::dvec2& uv) const
@@ -217,30 +259,43 @@ struct Chart
   }
 };
 
-// The map of the analytic field on `chart`. Float RGB, c = 0.5 n + 0.5.
-vtkSmartPointer<vtkImageData> EncodeMap(const Chart& chart, bool objectSpace)
+// A MapSize x MapSize float map whose texel at uv holds texel(uv, values).
+vtkSmartPointer<vtkImageData> FloatMap(
+  int components, const std::function<void(const glm::dvec2&, float*)>& texel)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
   image->SetDimensions(MapSize, MapSize, 1);
   image->SetSpacing(1.0 / MapSize, 1.0 / MapSize, 1.0);
   image->SetOrigin(0.5 / MapSize, 0.5 / MapSize, 0.0);
-  vtkNew<vtkFloatArray> colours;
-  colours->SetName("Normals");
-  colours->SetNumberOfComponents(3);
-  colours->SetNumberOfTuples(MapSize * MapSize);
+  vtkNew<vtkFloatArray> values;
+  values->SetName(components == 1 ? "Heights" : "Normals");
+  values->SetNumberOfComponents(components);
+  values->SetNumberOfTuples(MapSize * MapSize);
   for (int j = 0; j < MapSize; ++j)
   {
     for (int i = 0; i < MapSize; ++i)
     {
-      const glm::dvec2 uv((i + 0.5) / MapSize, (j + 0.5) / MapSize);
-      const glm::dvec3 n = chart.Texel(chart.Owner(uv), uv, objectSpace);
-      const float c[3] = { static_cast<float>(0.5 * n.x + 0.5), static_cast<float>(0.5 * n.y + 0.5),
-        static_cast<float>(0.5 * n.z + 0.5) };
-      colours->SetTypedTuple(j * MapSize + i, c);
+      texel(glm::dvec2((i + 0.5) / MapSize, (j + 0.5) / MapSize),
+        values->GetPointer(components * (j * MapSize + i)));
     }
   }
-  image->GetPointData()->SetScalars(colours);
+  image->GetPointData()->SetScalars(values);
   return image;
+}
+
+// A normal map, c = 0.5 n + 0.5, of the unit vectors normal(owner triangle, uv).
+vtkSmartPointer<vtkImageData> NormalMapOf(
+  const Chart& chart, const std::function<glm::dvec3(int, const glm::dvec2&)>& normal)
+{
+  return FloatMap(3,
+    [&](const glm::dvec2& uv, float* c)
+    {
+      const glm::dvec3 n = normal(chart.Owner(uv), uv);
+      for (int k = 0; k < 3; ++k)
+      {
+        c[k] = static_cast<float>(0.5 * n[k] + 0.5);
+      }
+    });
 }
 
 // vtkTexturedSphereSource splits every quad along the same diagonal, so mirroring u maps
@@ -501,7 +556,8 @@ int TestMikkTSpaceFrame(int argc, char* argv[])
     // share texels between the mirrored halves).
     mapper->SetInputData(objectSpace ? reference.GetPointer() : mesh);
     mapper->SetTechniqueToNormalMap();
-    mapper->SetNormalMap(EncodeMap(charts[objectSpace], objectSpace != 0));
+    mapper->SetNormalMap(NormalMapOf(charts[objectSpace],
+      [&](int k, const glm::dvec2& uv) { return charts[objectSpace].Texel(k, uv, objectSpace); }));
     mapper->SetWrapToClamp();
     if (objectSpace)
     {
@@ -524,7 +580,7 @@ int TestMikkTSpaceFrame(int argc, char* argv[])
   // texels, or those of another part of the surface, which no frame can decode right.
   const std::vector<PixelHit> hits[2] = { CastPixels(charts[0], camera.WorldToClip),
     CastPixels(charts[1], camera.WorldToClip) };
-  auto footprintClear = [&](int m, int x, int y)
+  auto footprintClear = [&](int m, int x, int y, const Chart::Segments& borders)
   {
     const PixelHit& hit = hits[m][y * WindowSize + x];
     double texelsPerPixel = 0.0;
@@ -546,11 +602,12 @@ int TestMikkTSpaceFrame(int argc, char* argv[])
     }
     const double lod = texelsPerPixel > 0.0 ? std::log2(texelsPerPixel) : 0.0;
     const double coarsest = std::exp2(std::max(0.0, std::ceil(lod))); // its texel, in texels
-    return charts[m].BorderDistance(hit.UV) > 1.5 * std::sqrt(2.0) * coarsest;
+    return Chart::Distance(hit.UV, borders) > 1.5 * std::sqrt(2.0) * coarsest;
   };
 
   const glm::dmat3 worldToView(camera.WorldToView);
   std::vector<double> angles[3], meaningful[3]; // tangent vs analytic, object vs analytic, both
+  std::vector<bool> edgeClearPixels(WindowSize * WindowSize, false);
   const std::string temp = dmtest::Argument(argc, argv, "-T");
   FILE* table = temp.empty() ? nullptr : std::fopen((temp + "/TestMikkTSpaceFrame.csv").c_str(), "w");
   if (table)
@@ -573,7 +630,9 @@ int TestMikkTSpaceFrame(int argc, char* argv[])
       const double angle[3] = { glm::degrees(std::acos(std::min(1.0, glm::dot(a, truth)))),
         glm::degrees(std::acos(std::min(1.0, glm::dot(b, truth)))),
         glm::degrees(std::acos(std::min(1.0, glm::dot(a, b)))) };
-      const bool clear = footprintClear(0, x, y) && footprintClear(1, x, y);
+      const bool clear =
+        footprintClear(0, x, y, charts[0].Borders) && footprintClear(1, x, y, charts[1].Borders);
+      edgeClearPixels[p] = footprintClear(0, x, y, charts[0].Edges);
       for (int k = 0; k < 3; ++k)
       {
         angles[k].push_back(angle[k]);
@@ -625,5 +684,65 @@ int TestMikkTSpaceFrame(int argc, char* argv[])
   check(clear[0].Max < 1.0, "largest angle below 1.0 deg");
   // The object-space path, the same bounds: the reference is sound.
   check(clear[1].Max < 1.0, "object-space map: largest angle below 1.0 deg");
+
+  // Bump decodes its tangent-space normal (b_u, b_v, 1) like a normal map, in the MikkTSpace
+  // frame: on this mesh it shades like the normal map that holds those normals. Only pixels
+  // whose footprint is clear of every triangle edge count: b depends on the flat triangle's
+  // dP/du and dP/dv, so it jumps across each edge, which the normal map's filtering blurs
+  // (7 deg at worst near the poles, where the triangles differ most).
+  {
+    const Chart& chart = charts[0];
+    vtkSmartPointer<vtkImageData> heights =
+      FloatMap(1, [](const glm::dvec2& uv, float* h) { h[0] = static_cast<float>(Height(uv)); });
+    vtkSmartPointer<vtkImageData> slopes = NormalMapOf(
+      chart, [&](int k, const glm::dvec2& uv) { return chart.BumpNormal(k, uv, BumpScale); });
+    std::vector<glm::dvec3> shaded[2];
+    for (int technique = 0; technique < 2; ++technique)
+    {
+      vtkNew<vtkDetailMappingMapper> mapper;
+      mapper->SetInputData(mesh);
+      mapper->SetWrapToClamp();
+      if (technique == 0)
+      {
+        mapper->SetTechniqueToBump();
+        mapper->SetHeightMap(heights);
+        mapper->SetHeightScale(BumpScale);
+        mapper->SetMidLevel(0.5);
+      }
+      else
+      {
+        mapper->SetTechniqueToNormalMap();
+        mapper->SetNormalMap(slopes);
+      }
+      shaded[technique] = ShadingNormals(mapper, camera);
+      check(mapper->GetRenderedTechnique() ==
+          (technique == 0 ? vtkDetailMappingMapper::BUMP : vtkDetailMappingMapper::NORMAL_MAP),
+        "the mapper renders Bump, then NormalMap");
+    }
+    std::vector<double> bumpAngles;
+    for (size_t p = 0; p < edgeClearPixels.size(); ++p)
+    {
+      const glm::dvec3 &a = shaded[0][p], &b = shaded[1][p];
+      if (edgeClearPixels[p] && glm::dot(a, a) > 0.5 && glm::dot(b, b) > 0.5)
+      {
+        bumpAngles.push_back(glm::degrees(std::acos(std::min(1.0, glm::dot(a, b)))));
+      }
+    }
+    check(bumpAngles.size() > 0.4 * angles[0].size(),
+      "over 40% of the sphere's pixels are clear of triangle edges");
+    if (bumpAngles.empty())
+    {
+      return check.Result();
+    }
+    const AngleStats bump = Summarize(bumpAngles);
+    std::printf("Bump vs NormalMap of its normals, %zu pixels clear of triangle edges: mean %.3f, "
+                "p99 %.3f, p99.9 %.3f, max %.3f deg\n",
+      bumpAngles.size(), bump.Mean, bump.P99, bump.P999, bump.Max);
+    // Measured here (llvmpipe): 0.006 deg mean, 0.220 p99, 0.317 max; Bump in the old
+    // orthonormal frame, N + b_u T + b_v B, 0.777 mean, 1.681 p99, 1.880 max.
+    check(bump.Mean < 0.15, "Bump vs NormalMap: mean angle below 0.15 deg");
+    check(bump.P99 < 0.4, "Bump vs NormalMap: 99th percentile below 0.4 deg");
+    check(bump.Max < 1.0, "Bump vs NormalMap: largest angle below 1.0 deg");
+  }
   return check.Result();
 }
