@@ -25,11 +25,18 @@
 #include "vtkRenderer.h"
 #include "vtkTangentFrames.h"
 #include "vtkTexture.h"
+#include "vtkVersion.h"
 
 #include <vtksys/SystemTools.hxx>
 
 #include <cmath>
+#include <cstddef>
+#include <map>
+#include <sstream>
+#include <stack>
 #include <string>
+#include <utility>
+#include <vector>
 
 vtkStandardNewMacro(vtkDetailMappingGLTFScene);
 
@@ -67,7 +74,178 @@ vtkSmartPointer<vtkImageData> ScaledNormalMap(vtkImageData* image, double scale)
   out->GetPointData()->SetScalars(texels);
   return out;
 }
+
+// A texture's UV set: glTF's texCoord (VTK's loaders set 0 where the file leaves it out).
+int SetOf(const vtkGLTFDocumentLoader::TextureInfo& info)
+{
+  return info.TexCoord > 0 ? info.TexCoord : 0;
 }
+
+std::string SetName(int set)
+{
+  return "TEXCOORD_" + std::to_string(set);
+}
+
+// The textures of a material other than its normal texture that VTK's importer may put on
+// the property, with their names.
+std::vector<std::pair<const char*, const vtkGLTFDocumentLoader::TextureInfo*>> OtherTextures(
+  const vtkGLTFDocumentLoader::Material& material)
+{
+  std::vector<std::pair<const char*, const vtkGLTFDocumentLoader::TextureInfo*>> textures;
+  for (const auto& texture : { std::make_pair("base colour",
+                                 &material.PbrMetallicRoughness.BaseColorTexture),
+         std::make_pair(
+           "metallic-roughness", &material.PbrMetallicRoughness.MetallicRoughnessTexture),
+         std::make_pair("occlusion", &material.OcclusionTexture),
+         std::make_pair("emissive", &material.EmissiveTexture) })
+  {
+    if (texture.second->Index >= 0)
+    {
+      textures.push_back(texture);
+    }
+  }
+  return textures;
+}
+
+// The (mesh, primitive) of each actor vtkGLTFImporter::ImportActors adds, in its order (the
+// same in VTK 9.1 and 9.7): the default scene's root nodes go on a stack; each node taken
+// from it adds an actor per primitive of its mesh, then pushes its children. (-1, -1): an
+// actor that shows no primitive.
+std::vector<std::pair<int, int>> ImportOrder(
+  const vtkGLTFDocumentLoader::Model& model, vtkGLTFImporter* importer)
+{
+  std::vector<std::pair<int, int>> order;
+  if (model.DefaultScene < 0 || model.DefaultScene >= static_cast<int>(model.Scenes.size()))
+  {
+    return order;
+  }
+  std::stack<int> nodes;
+  for (int node : model.Scenes[model.DefaultScene].Nodes)
+  {
+    nodes.push(node);
+  }
+  while (!nodes.empty())
+  {
+    const int id = nodes.top();
+    nodes.pop();
+    if (id < 0 || id >= static_cast<int>(model.Nodes.size()))
+    {
+      continue;
+    }
+    const auto& node = model.Nodes[id];
+    if (node.Mesh >= 0 && node.Mesh < static_cast<int>(model.Meshes.size()))
+    {
+      for (std::size_t p = 0; p < model.Meshes[node.Mesh].Primitives.size(); ++p)
+      {
+        order.emplace_back(node.Mesh, static_cast<int>(p));
+      }
+    }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 7, 0)
+    // VTK 9.7's importer can also add an actor for a skinned node's armature after the node's
+    // primitives (vtkImporter::ImportArmature, off by default); 9.1 has no such option. Which
+    // release between them added it was not verified.
+    if (importer->GetImportArmature() && node.Skin >= 0 &&
+      node.Skin < static_cast<int>(model.Skins.size()) && model.Skins[node.Skin].Skeleton >= 0)
+    {
+      order.emplace_back(-1, -1);
+    }
+#else
+    (void)importer;
+#endif
+    for (int child : node.Children)
+    {
+      nodes.push(child);
+    }
+  }
+  return order;
+}
+
+// The actors the importer added, in its order.
+std::vector<vtkActor*> ImportedActors(vtkGLTFImporter* importer, std::size_t count)
+{
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 7, 0)
+  // VTK 9.7's vtkImporter keeps the list (GetImportedActors); 9.1's does not, and its
+  // importer's actors are the last ones it added to its renderer. Which release between
+  // them added the list was not verified.
+  vtkActorCollection* collection = importer->GetImportedActors();
+#else
+  vtkActorCollection* collection =
+    importer->GetRenderer() ? importer->GetRenderer()->GetActors() : nullptr;
+#endif
+  std::vector<vtkActor*> actors;
+  vtkCollectionSimpleIterator it;
+  if (collection)
+  {
+    collection->InitTraversal(it);
+    while (vtkActor* actor = collection->GetNextActor(it))
+    {
+      actors.push_back(actor);
+    }
+  }
+  if (actors.size() > count)
+  {
+    actors.erase(actors.begin(), actors.end() - static_cast<std::ptrdiff_t>(count));
+  }
+  return actors;
+}
+
+// The number of vertices of a primitive, from its POSITION accessor; -1 where it has none.
+vtkIdType VertexCount(
+  const vtkGLTFDocumentLoader::Model& model, const vtkGLTFDocumentLoader::Primitive& primitive)
+{
+  const auto position = primitive.AttributeIndices.find("POSITION");
+  if (position == primitive.AttributeIndices.end() || position->second < 0 ||
+    position->second >= static_cast<int>(model.Accessors.size()))
+  {
+    return -1;
+  }
+  return model.Accessors[position->second].Count;
+}
+
+// The number of points an actor's mapper draws; -1 where it has no poly data.
+vtkIdType PointCount(vtkActor* actor)
+{
+  auto* mapper = vtkPolyDataMapper::SafeDownCast(actor->GetMapper());
+  if (!mapper)
+  {
+    return -1;
+  }
+  mapper->Update();
+  return mapper->GetInput() ? mapper->GetInput()->GetNumberOfPoints() : -1;
+}
+
+// Loads the buffers of a file whose metadata `loader` holds: the primitives' attributes (all
+// of them, TEXCOORD_n included) land in Primitive::AttributeValues.
+bool LoadData(vtkGLTFDocumentLoader* loader, const std::string& fileName)
+{
+  std::vector<char> glb;
+  if (vtksys::SystemTools::GetFilenameLastExtension(fileName) == ".glb" &&
+    !loader->LoadFileBuffer(fileName, glb))
+  {
+    return false;
+  }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 5, 0)
+  // VTK 9.5 added these switches (its release notes); 9.1 always loads everything.
+  loader->LoadImagesOff();
+  loader->LoadAnimationOff();
+  loader->LoadSkinMatrixOff();
+#endif
+  return loader->LoadModelData(glb);
+}
+}
+
+// What Apply(vtkGLTFImporter*) learned of the primitives of the importer's actors.
+struct vtkDetailMappingGLTFScene::UVSets
+{
+  struct Need
+  {
+    int Set = 0;          // the normal texture's TEXCOORD_<Set>
+    bool Missing = false; // the primitive lacks it: the actor is left as it is
+    bool FromFile = false; // the importer's active coordinates may be another set
+    vtkSmartPointer<vtkDataArray> Coordinates; // the set, read from the file
+  };
+  std::map<vtkActor*, Need> Actors;
+};
 
 //------------------------------------------------------------------------------
 vtkDetailMappingGLTFScene::vtkDetailMappingGLTFScene() = default;
@@ -84,64 +262,160 @@ int vtkDetailMappingGLTFScene::Apply(vtkGLTFImporter* importer)
   }
   const char* fileName = importer->GetFileName();
   vtkNew<vtkGLTFDocumentLoader> loader;
-  if (fileName && loader->LoadModelMetaDataFromFile(fileName))
+  if (!fileName || !loader->LoadModelMetaDataFromFile(fileName))
   {
-    auto model = loader->GetInternalModel();
-    const std::string folder = vtksys::SystemTools::GetFilenamePath(fileName);
-    for (const auto& image : model->Images)
+    if (fileName)
     {
-      if (!image.Uri.empty() && image.Uri.compare(0, 5, "data:") != 0)
-      {
-        const std::string path =
-          vtksys::SystemTools::CollapseFullPath(image.Uri, folder.empty() ? "." : folder);
-        if (!vtksys::SystemTools::FileExists(path, true))
-        {
-          vtkErrorMacro(<< fileName << ": the image file '" << image.Uri << "' (" << path
-                        << ") is missing; VTK's importer then loads no part of the scene.");
-        }
-      }
+      vtkWarningMacro(<< "Could not read the glTF metadata of " << fileName
+                      << "; switching the imported actors without checking the file.");
     }
-    for (std::size_t m = 0; m < model->Meshes.size(); ++m)
+    return this->Switch(importer->GetRenderer(), nullptr);
+  }
+  auto model = loader->GetInternalModel();
+  const std::string folder = vtksys::SystemTools::GetFilenamePath(fileName);
+  for (const auto& image : model->Images)
+  {
+    if (!image.Uri.empty() && image.Uri.compare(0, 5, "data:") != 0)
     {
-      const auto& primitives = model->Meshes[m].Primitives;
-      for (std::size_t p = 0; p < primitives.size(); ++p)
+      const std::string path =
+        vtksys::SystemTools::CollapseFullPath(image.Uri, folder.empty() ? "." : folder);
+      if (!vtksys::SystemTools::FileExists(path, true))
       {
-        const int material = primitives[p].Material;
-        if (material < 0 || material >= static_cast<int>(model->Materials.size()))
-        {
-          continue;
-        }
-        const auto& info = model->Materials[material].NormalTexture;
-        if (info.Index < 0)
-        {
-          continue;
-        }
-        const std::string set = "TEXCOORD_" + std::to_string(info.TexCoord);
-        if (!primitives[p].AttributeIndices.count(set))
-        {
-          vtkErrorMacro(<< fileName << ": mesh " << m << ", primitive " << p << ": material "
-                        << material << "'s normal texture uses " << set
-                        << ", which the primitive lacks; it is shown without its normal map.");
-        }
-        else if (info.TexCoord != 0)
-        {
-          vtkWarningMacro(<< fileName << ": mesh " << m << ", primitive " << p << ": material "
-                          << material << "'s normal texture uses " << set
-                          << "; VTK's importer reads one UV set (TEXCOORD_0) and drops the map.");
-        }
+        vtkErrorMacro(<< fileName << ": the image file '" << image.Uri << "' (" << path
+                      << ") is missing; VTK's importer then loads no part of the scene.");
       }
     }
   }
-  else if (fileName)
+
+  // What each primitive with a normal texture needs, by (mesh, primitive).
+  std::map<std::pair<int, int>, UVSets::Need> needs;
+  bool fromFile = false;
+  for (std::size_t m = 0; m < model->Meshes.size(); ++m)
   {
-    vtkWarningMacro(<< "Could not read the glTF metadata of " << fileName
-                    << "; switching the imported actors without checking the file.");
+    const auto& primitives = model->Meshes[m].Primitives;
+    for (std::size_t p = 0; p < primitives.size(); ++p)
+    {
+      const int material = primitives[p].Material;
+      if (material < 0 || material >= static_cast<int>(model->Materials.size()) ||
+        model->Materials[material].NormalTexture.Index < 0)
+      {
+        continue;
+      }
+      const auto& info = model->Materials[material];
+      UVSets::Need need;
+      need.Set = SetOf(info.NormalTexture);
+      const std::string set = SetName(need.Set);
+      std::ostringstream where;
+      where << fileName << ": mesh " << m << ", primitive " << p << ": material " << material
+            << "'s normal texture uses " << set;
+      if (!primitives[p].AttributeIndices.count(set))
+      {
+        vtkErrorMacro(<< where.str()
+                      << ", which the primitive lacks; the actor is left as VTK rendered it.");
+        need.Missing = true;
+      }
+      else
+      {
+        std::string others;
+        need.FromFile = need.Set != 0;
+        for (const auto& texture : OtherTextures(info))
+        {
+          const int other = SetOf(*texture.second);
+          need.FromFile = need.FromFile || other != 0;
+          if (other != need.Set)
+          {
+            others += std::string(others.empty() ? "" : ", ") + "the " + texture.first +
+              " texture " + SetName(other);
+          }
+        }
+        if (!others.empty())
+        {
+          vtkWarningMacro(<< where.str() << ", " << others
+                          << "; vtkDetailMappingMapper reads all of an actor's textures with "
+                             "one UV set, so these are read with "
+                          << set << " too.");
+        }
+        fromFile = fromFile || need.FromFile;
+      }
+      needs[{ static_cast<int>(m), static_cast<int>(p) }] = need;
+    }
   }
-  return this->Apply(importer->GetRenderer());
+
+  // The importer's actors, matched to their primitives.
+  const std::vector<std::pair<int, int>> order = ImportOrder(*model, importer);
+  const std::vector<vtkActor*> actors = ImportedActors(importer, order.size());
+  bool matched = actors.size() == order.size();
+  for (std::size_t i = 0; matched && i < order.size(); ++i)
+  {
+    matched = order[i].first < 0 ||
+      VertexCount(*model, model->Meshes[order[i].first].Primitives[order[i].second]) ==
+        PointCount(actors[i]);
+  }
+  if (!matched)
+  {
+    if (needs.empty())
+    {
+      return this->Switch(importer->GetRenderer(), nullptr);
+    }
+    vtkErrorMacro(<< fileName << ": the importer's " << actors.size()
+                  << " actors do not match the file's " << order.size()
+                  << " primitives in the default scene, so their normal textures' UV sets are "
+                     "unknown; no actor is switched.");
+    return 0;
+  }
+
+  const bool loaded = fromFile && LoadData(loader, fileName);
+  if (fromFile && !loaded)
+  {
+    vtkErrorMacro(<< fileName << ": could not load the file's buffers; the actors whose "
+                                 "textures use a UV set other than TEXCOORD_0 are left as "
+                                 "VTK rendered them.");
+  }
+  for (auto& item : needs)
+  {
+    UVSets::Need& need = item.second;
+    if (!need.FromFile)
+    {
+      continue;
+    }
+    const auto& primitive = model->Meshes[item.first.first].Primitives[item.first.second];
+    const auto found = primitive.AttributeValues.find(SetName(need.Set));
+    vtkDataArray* uv = found != primitive.AttributeValues.end() ? found->second.Get() : nullptr;
+    if (uv && uv->GetNumberOfComponents() == 2 &&
+      uv->GetNumberOfTuples() == VertexCount(*model, primitive))
+    {
+      need.Coordinates = uv;
+      continue;
+    }
+    need.Missing = true;
+    if (loaded)
+    {
+      vtkErrorMacro(<< fileName << ": mesh " << item.first.first << ", primitive "
+                    << item.first.second << ": its " << SetName(need.Set)
+                    << " could not be read as one 2-component coordinate per vertex; the "
+                       "actor is left as VTK rendered it.");
+    }
+  }
+  UVSets sets;
+  for (std::size_t i = 0; i < order.size(); ++i)
+  {
+    const auto need = needs.find(order[i]);
+    if (need != needs.end())
+    {
+      sets.Actors[actors[i]] = need->second;
+    }
+  }
+  return this->Switch(importer->GetRenderer(), &sets);
 }
 
 //------------------------------------------------------------------------------
 int vtkDetailMappingGLTFScene::Apply(vtkRenderer* renderer)
+{
+  return this->Switch(renderer, nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkDetailMappingGLTFScene::Switch(vtkRenderer* renderer, const UVSets* sets)
 {
   this->NumberOfSwitchedActors = 0;
   if (!renderer)
@@ -173,6 +447,16 @@ int vtkDetailMappingGLTFScene::Apply(vtkRenderer* renderer)
       vtkErrorMacro(<< "Actor " << index << " has a normal texture but no vtkPolyDataMapper.");
       continue;
     }
+    const UVSets::Need* need = nullptr;
+    if (sets)
+    {
+      const auto found = sets->Actors.find(actor);
+      need = found != sets->Actors.end() ? &found->second : nullptr;
+    }
+    if (need && need->Missing)
+    {
+      continue; // Apply(vtkGLTFImporter*) said why
+    }
     mapper->Update();
     vtkPolyData* input = mapper->GetInput();
     if (texture->GetInputAlgorithm())
@@ -188,9 +472,12 @@ int vtkDetailMappingGLTFScene::Apply(vtkRenderer* renderer)
                        "texture file missing?); the actor is left as it is.");
       continue;
     }
-    vtkDataArray* tcoords = input ? input->GetPointData()->GetTCoords() : nullptr;
+    vtkDataArray* tcoords = need && need->Coordinates ? need->Coordinates.Get()
+      : input ? input->GetPointData()->GetTCoords()
+              : nullptr;
     if (!input || input->GetNumberOfPoints() == 0 || !tcoords ||
-      tcoords->GetNumberOfComponents() < 2)
+      tcoords->GetNumberOfComponents() < 2 ||
+      tcoords->GetNumberOfTuples() != input->GetNumberOfPoints())
     {
       vtkErrorMacro(<< "Actor " << index
                     << ": the primitive has no texture coordinates for its normal texture; "
@@ -210,7 +497,8 @@ int vtkDetailMappingGLTFScene::Apply(vtkRenderer* renderer)
     vtkNew<vtkPolyData> surface;
     surface->ShallowCopy(input);
     vtkNew<vtkFloatArray> uv;
-    uv->SetName(tcoords->GetName() ? tcoords->GetName() : "TEXCOORD_0");
+    uv->SetName(need ? SetName(need->Set).c_str()
+                     : tcoords->GetName() ? tcoords->GetName() : "TEXCOORD_0");
     uv->SetNumberOfComponents(2);
     uv->SetNumberOfTuples(tcoords->GetNumberOfTuples());
     for (vtkIdType i = 0; i < tcoords->GetNumberOfTuples(); ++i)
