@@ -6,21 +6,28 @@
 // green in its bottom half (as the image is viewed). glTF's V runs down the image. Lit from
 // above, both halves must shade the same (the mirrored half's handedness is right), brighter
 // than lit from below (up is up), and red on top (the textures are not upside down). The
-// same through a .glb; the normal texture's scale 0 must flatten the relief. Bad input: a
-// missing texture file, a normal texture whose UV set the primitive lacks, a primitive
-// without normals.
+// same through a .glb; the normal texture's scale 0 must flatten the relief. A second UV
+// set: TEXCOORD_1 as above, TEXCOORD_0 upside down (v0 = 1 - v1), both textures on
+// texCoord 1: the same checks must pass, and the frames and coordinates must be those of
+// TEXCOORD_1 (with TEXCOORD_0 the relief and the colour would be upside down); the normal
+// texture alone on texCoord 1 must follow TEXCOORD_1 too, with a warning for the base
+// colour. Bad input: a missing texture file, a normal texture whose UV set the primitive
+// lacks (left as VTK rendered it), a primitive without normals.
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkActor.h"
 #include "vtkActorCollection.h"
 #include "vtkCamera.h"
 #include "vtkDetailMappingGLTFScene.h"
+#include "vtkDataArray.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkGLTFImporter.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
 #include "vtkOIIOImageWriter.h"
 #include "vtkPNGWriter.h"
+#include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -31,6 +38,7 @@
 #include <vtksys/Base64.h>
 #include <vtksys/SystemTools.hxx>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -47,6 +55,8 @@ struct Options
   double NormalScale = 1.0;
   bool Normals = true;
   int NormalTexCoord = 0;
+  int ColorTexCoord = 0;
+  bool SecondUV = false; // TEXCOORD_1 as TEXCOORD_0 was, TEXCOORD_0 upside down
   std::string NormalImage = "normal.png";
 };
 
@@ -56,8 +66,9 @@ void Append(std::string& buffer, const std::vector<T>& values)
   buffer.append(reinterpret_cast<const char*>(values.data()), values.size() * sizeof(T));
 }
 
-// The geometry: positions, normals, UVs (glTF's: v = 0 at the top), uint16 indices.
-std::string GeometryBuffer(bool normals, std::vector<size_t>& offsets)
+// The geometry: positions, normals, UVs (glTF's: v = 0 at the top), uint16 indices, and
+// with a second UV set, TEXCOORD_1 (the UVs; TEXCOORD_0 is then upside down).
+std::string GeometryBuffer(const Options& options, std::vector<size_t>& offsets)
 {
   const std::vector<float> positions = { -1, -0.5f, 0, 0, -0.5f, 0, 0, 0.5f, 0, -1, 0.5f, 0, //
     0, -0.5f, 0, 1, -0.5f, 0, 1, 0.5f, 0, 0, 0.5f, 0 };
@@ -68,20 +79,30 @@ std::string GeometryBuffer(bool normals, std::vector<size_t>& offsets)
   }
   // Left quad: u = 0..1 left to right; right quad mirrored: u = 1..0.
   const std::vector<float> uvs = { 0, 1, 1, 1, 1, 0, 0, 0, 1, 1, 0, 1, 0, 0, 1, 0 };
+  std::vector<float> upsideDown = uvs;
+  for (size_t i = 1; i < upsideDown.size(); i += 2)
+  {
+    upsideDown[i] = 1.0f - upsideDown[i];
+  }
   const std::vector<uint16_t> indices = { 0, 1, 2, 0, 2, 3, 4, 5, 6, 4, 6, 7 };
   std::string buffer;
   offsets.push_back(buffer.size());
   Append(buffer, positions);
   offsets.push_back(buffer.size());
-  if (normals)
+  if (options.Normals)
   {
     Append(buffer, normal);
   }
   offsets.push_back(buffer.size());
-  Append(buffer, uvs);
+  Append(buffer, options.SecondUV ? upsideDown : uvs);
   offsets.push_back(buffer.size());
   Append(buffer, indices);
   offsets.push_back(buffer.size());
+  if (options.SecondUV)
+  {
+    Append(buffer, uvs);
+    offsets.push_back(buffer.size());
+  }
   return buffer;
 }
 
@@ -91,7 +112,7 @@ std::string Document(const Options& options, const std::string& bufferUri, size_
 {
   std::ostringstream attributes;
   attributes << "\"POSITION\": 0, " << (options.Normals ? "\"NORMAL\": 1, " : "")
-             << "\"TEXCOORD_0\": 2";
+             << "\"TEXCOORD_0\": 2" << (options.SecondUV ? ", \"TEXCOORD_1\": 4" : "");
   std::ostringstream json;
   json << "{\"asset\": {\"version\": \"2.0\"}, \"scene\": 0, \"scenes\": [{\"nodes\": [0]}],\n"
        << "\"nodes\": [{\"mesh\": 0}],\n"
@@ -99,14 +120,15 @@ std::string Document(const Options& options, const std::string& bufferUri, size_
        << "}, \"indices\": 3, \"material\": 0}]}],\n"
        << "\"materials\": [{\"normalTexture\": {\"index\": 0, \"scale\": " << options.NormalScale
        << ", \"texCoord\": " << options.NormalTexCoord << "},\n"
-       << "  \"pbrMetallicRoughness\": {\"baseColorTexture\": {\"index\": 1}, "
-          "\"metallicFactor\": 0.0, \"roughnessFactor\": 1.0}}],\n"
+       << "  \"pbrMetallicRoughness\": {\"baseColorTexture\": {\"index\": 1"
+       << ", \"texCoord\": " << options.ColorTexCoord
+       << "}, \"metallicFactor\": 0.0, \"roughnessFactor\": 1.0}}],\n"
        << "\"textures\": [{\"source\": 0}, {\"source\": 1}],\n"
        << "\"images\": [{\"uri\": \"" << options.NormalImage << "\"}, {\"uri\": \"color.png\"}],\n"
        << "\"buffers\": [{\"byteLength\": " << length
        << (bufferUri.empty() ? "" : ", \"uri\": \"" + bufferUri + "\"") << "}],\n"
        << "\"bufferViews\": [";
-  for (int v = 0; v < 4; ++v)
+  for (size_t v = 0; v + 1 < offsets.size(); ++v)
   {
     json << (v ? ", " : "") << "{\"buffer\": 0, \"byteOffset\": " << offsets[v]
          << ", \"byteLength\": " << offsets[v + 1] - offsets[v] << "}";
@@ -115,14 +137,18 @@ std::string Document(const Options& options, const std::string& bufferUri, size_
           "\"type\": \"VEC3\", \"min\": [-1, -0.5, 0], \"max\": [1, 0.5, 0]}, "
        << "{\"bufferView\": 1, \"componentType\": 5126, \"count\": 8, \"type\": \"VEC3\"}, "
        << "{\"bufferView\": 2, \"componentType\": 5126, \"count\": 8, \"type\": \"VEC2\"}, "
-       << "{\"bufferView\": 3, \"componentType\": 5123, \"count\": 12, \"type\": \"SCALAR\"}]}\n";
+       << "{\"bufferView\": 3, \"componentType\": 5123, \"count\": 12, \"type\": \"SCALAR\"}"
+       << (options.SecondUV
+              ? ", {\"bufferView\": 4, \"componentType\": 5126, \"count\": 8, \"type\": \"VEC2\"}"
+              : "")
+       << "]}\n";
   return json.str();
 }
 
 void WriteGLTF(const std::string& path, const Options& options)
 {
   std::vector<size_t> offsets;
-  const std::string buffer = GeometryBuffer(options.Normals, offsets);
+  const std::string buffer = GeometryBuffer(options, offsets);
   std::vector<unsigned char> encoded(buffer.size() * 2 + 8);
   const size_t n = vtksysBase64_Encode(
     reinterpret_cast<const unsigned char*>(buffer.data()), buffer.size(), encoded.data(), 0);
@@ -134,7 +160,7 @@ void WriteGLTF(const std::string& path, const Options& options)
 void WriteGLB(const std::string& path, const Options& options)
 {
   std::vector<size_t> offsets;
-  std::string bin = GeometryBuffer(options.Normals, offsets);
+  std::string bin = GeometryBuffer(options, offsets);
   std::string json = Document(options, "", bin.size(), offsets);
   json.append((4 - json.size() % 4) % 4, ' ');
   bin.append((4 - bin.size() % 4) % 4, '\0');
@@ -315,6 +341,44 @@ void CheckScene(dmtest::Checker& check, const std::string& what, Imported& scene
       what + ": the base colour texture is upright (red on top)");
   }
 }
+
+// The first actor's surface after Apply: its texture coordinates and MikkTSpace bitangents
+// B = w cross(N, T) must be those of TEXCOORD_1 in VTK's orientation (v up): u = 1 - |x|,
+// v = y + 0.5, B = +y. With TEXCOORD_0 of the two-set files, v = 0.5 - y and B = -y.
+void CheckFrames(dmtest::Checker& check, const std::string& what, Imported& scene)
+{
+  vtkActor* actor = vtkActor::SafeDownCast(scene.Renderer()->GetActors()->GetItemAsObject(0));
+  auto* mapper = actor ? vtkDetailMappingMapper::SafeDownCast(actor->GetMapper()) : nullptr;
+  vtkPolyData* surface = mapper ? mapper->GetInput() : nullptr;
+  vtkPointData* pd = surface ? surface->GetPointData() : nullptr;
+  vtkDataArray* uv = pd ? pd->GetTCoords() : nullptr;
+  vtkDataArray* normals = pd ? pd->GetNormals() : nullptr;
+  vtkDataArray* tangents = pd ? pd->GetArray(mapper->GetTangentsArrayName()) : nullptr;
+  if (!check(uv && normals && tangents && tangents->GetNumberOfComponents() == 4,
+        what + ": the detail mapper's surface has coordinates, normals and MikkTSpace tangents"))
+  {
+    return;
+  }
+  double uvError = 0.0;
+  double minUp = 1.0;
+  for (vtkIdType i = 0; i < surface->GetNumberOfPoints(); ++i)
+  {
+    double x[3];
+    surface->GetPoint(i, x);
+    uvError = std::max({ uvError, std::abs(uv->GetComponent(i, 0) - (1.0 - std::abs(x[0]))),
+      std::abs(uv->GetComponent(i, 1) - (x[1] + 0.5)) });
+    double t[4];
+    tangents->GetTuple(i, t);
+    const glm::dvec3 b =
+      t[3] * glm::cross(dmtest::Tuple3(normals, i), glm::dvec3(t[0], t[1], t[2]));
+    minUp = std::min(minUp, glm::dot(glm::normalize(b), glm::dvec3(0.0, 1.0, 0.0)));
+  }
+  std::cout << what << ": " << surface->GetNumberOfPoints()
+            << " points, largest texture-coordinate error " << uvError
+            << ", smallest bitangent . (0, 1, 0) " << minUp << "\n";
+  check(uvError < 1e-6, what + ": the texture coordinates are TEXCOORD_1's, flipped to VTK's");
+  check(minUp > 0.999, what + ": every bitangent points up (the frames follow TEXCOORD_1)");
+}
 }
 
 int TestDetailMappingGLTFScene(int argc, char* argv[])
@@ -367,6 +431,42 @@ int TestDetailMappingGLTFScene(int argc, char* argv[])
     CheckScene(check, "normal scale 0", scene, "", true);
   }
 
+  // A second UV set: TEXCOORD_1 the good one, TEXCOORD_0 upside down.
+  for (const char* extension : { ".gltf", ".glb" })
+  {
+    Options two;
+    two.SecondUV = true;
+    two.NormalTexCoord = 1;
+    two.ColorTexCoord = 1;
+    const std::string path = folder + "/uv-both1" + extension;
+    (std::string(extension) == ".glb" ? WriteGLB : WriteGLTF)(path, two);
+    Imported scene(path);
+    const std::string what = std::string("both textures on TEXCOORD_1 (") + extension + ")";
+    check(scene.Switched == 1, what + ": one actor switched");
+    dmtest::CheckNoMessages(check, *scene.Messages);
+    CheckFrames(check, what, scene);
+    CheckScene(check, what, scene, folder + "/uv-both1" + extension + ".png");
+  }
+  {
+    Options mixed;
+    mixed.SecondUV = true;
+    mixed.NormalTexCoord = 1;
+    WriteGLTF(folder + "/uv-normal1.gltf", mixed);
+    Imported scene(folder + "/uv-normal1.gltf");
+    const std::string what = "the normal texture alone on TEXCOORD_1";
+    check(scene.Switched == 1, what + ": one actor switched");
+    check(scene.Messages->WarningMentions({ "base colour", "TEXCOORD_0", "TEXCOORD_1" }),
+      what + ": a warning says the base colour texture (TEXCOORD_0) is read with TEXCOORD_1");
+    check(scene.Messages->Errors.empty(), what + ": no errors");
+    CheckFrames(check, what, scene);
+    const Shot above = scene.Render(1.0);
+    const Shot below = scene.Render(-1.0);
+    std::cout << what << ": lit from above left " << above.Left << " right " << above.Right
+              << "; from below left " << below.Left << " right " << below.Right << "\n";
+    check(above.Left > 1.5 * below.Left && above.Right > 1.5 * below.Right,
+      what + ": up is up (the normal map follows TEXCOORD_1)");
+  }
+
   // Bad input.
   {
     Options missing;
@@ -385,6 +485,10 @@ int TestDetailMappingGLTFScene(int argc, char* argv[])
     Imported scene(folder + "/uv1.gltf");
     check(scene.Messages->ErrorMentions({ "TEXCOORD_1", "lacks" }),
       "a normal texture's missing UV set: an error names it");
+    vtkActor* actor = vtkActor::SafeDownCast(scene.Renderer()->GetActors()->GetItemAsObject(0));
+    check(scene.Switched == 0 && actor && !vtkDetailMappingMapper::SafeDownCast(actor->GetMapper()) &&
+        actor->GetProperty()->GetTexture("normalTex"),
+      "a normal texture's missing UV set: the actor is left as VTK rendered it");
     scene.Render(1.0);
   }
   {
