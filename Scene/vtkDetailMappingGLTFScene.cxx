@@ -400,9 +400,18 @@ int vtkDetailMappingGLTFScene::Apply(vtkGLTFImporter* importer)
   for (std::size_t i = 0; i < order.size(); ++i)
   {
     const auto need = needs.find(order[i]);
-    if (need != needs.end())
+    if (need == needs.end())
     {
-      sets.Actors[actors[i]] = need->second;
+      continue;
+    }
+    sets.Actors[actors[i]] = need->second;
+    if (!need->second.Missing && !actors[i]->GetProperty()->GetTexture("normalTex"))
+    {
+      vtkWarningMacro(<< fileName << ": mesh " << order[i].first << ", primitive "
+                      << order[i].second
+                      << ": VTK's importer gave its actor no normal texture (VTK 9.1 sets one "
+                         "only where the material has a base colour texture); it is shown "
+                         "without its normal map.");
     }
   }
   return this->Switch(importer->GetRenderer(), &sets);

@@ -11,7 +11,8 @@
 // texCoord 1: the same checks must pass, and the frames and coordinates must be those of
 // TEXCOORD_1 (with TEXCOORD_0 the relief and the colour would be upside down); the normal
 // texture alone on texCoord 1 must follow TEXCOORD_1 too, with a warning for the base
-// colour. Bad input: a missing texture file, a normal texture whose UV set the primitive
+// colour. A material without a base colour texture (VTK 9.1's importer drops its normal
+// texture: a warning). Bad input: a missing texture file, a normal texture whose UV set the primitive
 // lacks (left as VTK rendered it), a primitive without normals.
 #include "DetailMappingTestUtilities.h"
 
@@ -56,6 +57,7 @@ struct Options
   bool Normals = true;
   int NormalTexCoord = 0;
   int ColorTexCoord = 0;
+  bool ColorTexture = true;
   bool SecondUV = false; // TEXCOORD_1 as TEXCOORD_0 was, TEXCOORD_0 upside down
   std::string NormalImage = "normal.png";
 };
@@ -120,9 +122,11 @@ std::string Document(const Options& options, const std::string& bufferUri, size_
        << "}, \"indices\": 3, \"material\": 0}]}],\n"
        << "\"materials\": [{\"normalTexture\": {\"index\": 0, \"scale\": " << options.NormalScale
        << ", \"texCoord\": " << options.NormalTexCoord << "},\n"
-       << "  \"pbrMetallicRoughness\": {\"baseColorTexture\": {\"index\": 1"
-       << ", \"texCoord\": " << options.ColorTexCoord
-       << "}, \"metallicFactor\": 0.0, \"roughnessFactor\": 1.0}}],\n"
+       << "  \"pbrMetallicRoughness\": {"
+       << (options.ColorTexture ? "\"baseColorTexture\": {\"index\": 1, \"texCoord\": " +
+               std::to_string(options.ColorTexCoord) + "}, "
+                                : std::string())
+       << "\"metallicFactor\": 0.0, \"roughnessFactor\": 1.0}}],\n"
        << "\"textures\": [{\"source\": 0}, {\"source\": 1}],\n"
        << "\"images\": [{\"uri\": \"" << options.NormalImage << "\"}, {\"uri\": \"color.png\"}],\n"
        << "\"buffers\": [{\"byteLength\": " << length
@@ -490,6 +494,21 @@ int TestDetailMappingGLTFScene(int argc, char* argv[])
         actor->GetProperty()->GetTexture("normalTex"),
       "a normal texture's missing UV set: the actor is left as VTK rendered it");
     scene.Render(1.0);
+  }
+  {
+    Options plain;
+    plain.ColorTexture = false;
+    WriteGLTF(folder + "/nocolor.gltf", plain);
+    Imported scene(folder + "/nocolor.gltf");
+    // VTK 9.1's importer drops the normal texture of a material without a base colour
+    // texture; 9.7's keeps it.
+    const bool dropped = scene.Switched == 0;
+    std::cout << "no base colour texture: VTK's importer " << (dropped ? "dropped" : "kept")
+              << " the normal texture\n";
+    check(dropped ? scene.Messages->WarningMentions({ "no normal texture", "base colour" })
+                  : scene.Switched == 1 && scene.Messages->Warnings.empty(),
+      "no base colour texture: switched, or a warning says the importer dropped the map");
+    check(scene.Messages->Errors.empty(), "no base colour texture: no errors");
   }
   {
     Options bare;
