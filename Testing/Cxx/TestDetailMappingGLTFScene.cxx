@@ -24,6 +24,7 @@
 #include "vtkDetailMappingMapper.h"
 #include "vtkGLTFImporter.h"
 #include "vtkLight.h"
+#include "vtkMapper.h"
 #include "vtkNew.h"
 #include "vtkOIIOImageWriter.h"
 #include "vtkPNGWriter.h"
@@ -240,6 +241,17 @@ struct Shot
   double Left = 0.0;  // brightness of the left quad's middle
   double Right = 0.0; // of the right quad's
 };
+
+// Whether the first actor's mapper input has point normals.
+bool FirstActorInputHasNormals(vtkRenderer* renderer)
+{
+  vtkActorCollection* actors = renderer->GetActors();
+  actors->InitTraversal();
+  vtkActor* actor = actors->GetNextActor();
+  vtkPolyData* input =
+    actor && actor->GetMapper() ? vtkPolyData::SafeDownCast(actor->GetMapper()->GetInput()) : nullptr;
+  return input && input->GetPointData()->GetNormals();
+}
 
 struct Imported
 {
@@ -514,9 +526,15 @@ int TestDetailMappingGLTFScene(int argc, char* argv[])
     Options bare;
     bare.Normals = false;
     WriteGLTF(folder + "/nonormals.gltf", bare);
-    Imported scene(folder + "/nonormals.gltf");
+    Imported scene(folder + "/nonormals.gltf", false);
+    // VTK 9.7's importer (and maybe some releases before it) already computes normals, with
+    // vtkPolyDataNormals, for a primitive whose normal map needs tangents; VTK 9.1's leaves
+    // the primitive without, and then Apply computes them and says so.
+    const bool importerComputed = FirstActorInputHasNormals(scene.Renderer());
+    scene.Switched = scene.Scene->Apply(scene.Importer.Get());
     check(scene.Switched == 1, "no normals: one actor switched");
-    check(scene.Messages->WarningMentions({ "no normals" }), "no normals: a warning says so");
+    check(importerComputed || scene.Messages->WarningMentions({ "no normals" }),
+      "no normals: a warning says so, unless VTK's importer computed them");
     check(scene.Messages->Errors.empty(), "no normals: no errors");
     CheckScene(check, "no normals", scene, folder + "/nonormals.png");
   }

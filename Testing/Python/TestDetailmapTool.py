@@ -8,6 +8,7 @@ import subprocess
 
 from vtkmodules.test import Testing
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
+from vtkmodules.vtkIOGeometry import vtkOBJReader
 from vtkmodules.vtkIOXML import vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 
 from detailmapping import (vtkHeightMapToNormalMap, vtkOIIOImageReader, vtkTangentFrames,
@@ -234,7 +235,15 @@ class TestDetailmapTool(Testing.vtkTest):
         with open(obj, "w") as f:
             f.write("v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 5 5 5\n"
                     "vt 0 0\nvt 1 0\nvt 1 1\nvt 0 1\nf 1/1 2/2 3/3\nf 1/1 3/3 4/4\n")
-        one_line(["tangents", obj, temp("x.vtp")], "4 tuples for 5 points")
+        reader = vtkOBJReader()
+        reader.SetFileName(obj)
+        reader.Update()
+        read = reader.GetOutput()
+        if read.GetPointData().GetTCoords().GetNumberOfTuples() != read.GetNumberOfPoints():
+            one_line(["tangents", obj, temp("x.vtp")], "4 tuples for 5 points")
+        else:  # VTK 9.7's reader gives every point its coordinates: nothing hostile is left
+            code, _, err = run("tangents", obj, temp("x.vtp"))
+            self.assertEqual(code, 0, err)
 
         plane = vtkPlaneSource()
         plane.Update()
