@@ -19,8 +19,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <iomanip>
 #include <mutex>
 #include <set>
+#include <sstream>
 #include <string>
 
 vtkStandardNewMacro(vtkOIIOImageReader);
@@ -219,6 +221,24 @@ int vtkOIIOImageReader::RequestInformation(
   {
     scalarType = VTK_FLOAT;
   }
+  // Each factor is below 2^31 and the product is formed in double (exact to 2^53, far
+  // above any limit; above that it only rounds), so nothing overflows.
+  const int channelBytes = static_cast<int>(TypeDescFor(scalarType).size());
+  const double bytes =
+    static_cast<double>(spec.width) * spec.height * spec.depth * spec.nchannels * channelBytes;
+  if (bytes > static_cast<double>(this->MaximumImageBytes))
+  {
+    std::ostringstream size;
+    size << std::fixed << std::setprecision(0) << bytes;
+    vtkErrorMacro("Image file \"" << this->FileName << "\" is " << spec.width << " x "
+                                  << spec.height << " x " << spec.depth << " pixels of "
+                                  << spec.nchannels << " channel(s) of " << channelBytes
+                                  << " byte(s): " << size.str()
+                                  << " bytes, above MaximumImageBytes (" << this->MaximumImageBytes
+                                  << "); not read.");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
   int extent[6] = { 0, spec.width - 1, 0, spec.height - 1, 0, spec.depth - 1 };
   outInfo->Set(vtkStreamingDemandDrivenPipeline::WHOLE_EXTENT(), extent, 6);
   double spacing[3] = { 1.0, 1.0, 1.0 };
@@ -325,6 +345,7 @@ void vtkOIIOImageReader::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SubImage: " << this->SubImage << "\n";
   os << indent << "MipLevel: " << this->MipLevel << "\n";
   os << indent << "ConvertSRGBToLinear: " << this->ConvertSRGBToLinear << "\n";
+  os << indent << "MaximumImageBytes: " << this->MaximumImageBytes << "\n";
   os << indent << "ColorSpace: " << this->ColorSpace << "\n";
   os << indent << "FormatName: " << this->FormatName << "\n";
   os << indent << "FileDataType: " << this->FileDataType << "\n";

@@ -19,6 +19,11 @@
  * SubImage and MipLevel pick another subimage (multi-part EXR, multi-page TIFF) or
  * MIP level of the file.
  *
+ * Before anything is allocated, the reader refuses an image whose pixels would take more than
+ * MaximumImageBytes in memory (width x height x depth x channels x bytes per channel of the
+ * output type), with a vtkErrorMacro that states the image's size: one flipped byte in a
+ * header can declare billions of pixels.
+ *
  * On a file that cannot be read the reader reports OpenImageIO's message and the file
  * name through vtkErrorMacro, sets ErrorCode, and produces an empty image.
  *
@@ -62,6 +67,18 @@ public:
   vtkSetMacro(ConvertSRGBToLinear, bool);
   vtkGetMacro(ConvertSRGBToLinear, bool);
   vtkBooleanMacro(ConvertSRGBToLinear, bool);
+  ///@}
+
+  ///@{
+  /**
+   * The most memory, in bytes, that the pixels of an image may take in the output
+   * (width x height x depth x channels x bytes per channel of the output type); larger
+   * images are refused with an error before anything is allocated. The default,
+   * 4 GiB (4294967296), fits a 64-bit desktop and holds a 16384 x 16384 image of 4 float
+   * channels. At least 1.
+   */
+  vtkSetClampMacro(MaximumImageBytes, vtkTypeInt64, 1, VTK_TYPE_INT64_MAX);
+  vtkGetMacro(MaximumImageBytes, vtkTypeInt64);
   ///@}
 
   /**
@@ -116,6 +133,7 @@ protected:
   int SubImage = 0;
   int MipLevel = 0;
   bool ConvertSRGBToLinear = false;
+  vtkTypeInt64 MaximumImageBytes = vtkTypeInt64(1) << 32;
 
   std::string ColorSpace;
   std::string FormatName;

@@ -11,6 +11,7 @@
 #include "vtkOIIOImageWriter.h"
 #include "vtkPointData.h"
 
+#include <cstdint>
 #include <fstream>
 #include <random>
 #include <vtksys/SystemTools.hxx>
@@ -128,6 +129,59 @@ int TestOIIOImageBadInput(int argc, char* argv[])
     reader->Update();
     check(catcher->Errors.empty() && reader->GetOutput()->GetNumberOfPoints() == 64 * 64,
       "the reader recovers once the request is valid");
+  }
+
+  // MaximumImageBytes: refused before anything is allocated, with the size in the message.
+  {
+    vtkNew<vtkOIIOImageReader> reader;
+    vtkNew<dmtest::MessageCatcher> catcher;
+    catcher->Watch(reader);
+    check(reader->GetMaximumImageBytes() == (vtkTypeInt64(1) << 32),
+      "MaximumImageBytes is 4 GiB by default");
+    reader->SetFileName(whole.c_str());
+    reader->SetMaximumImageBytes(64 * 64 * 3 - 1);
+    reader->Update();
+    check(catcher->ErrorMentions({ whole, "64 x 64 x 1 pixels of 3 channel(s) of 1 byte(s)",
+            "12288 bytes", "MaximumImageBytes (12287)" }),
+      "an image one byte above MaximumImageBytes is refused, with its size");
+    check(reader->GetOutput()->GetNumberOfPoints() == 0, "empty output above the limit");
+    catcher->Clear();
+    reader->SetMaximumImageBytes(64 * 64 * 3);
+    reader->Update();
+    check(catcher->Errors.empty() && reader->GetOutput()->GetNumberOfPoints() == 64 * 64,
+      "an image of exactly MaximumImageBytes is read");
+  }
+  {
+    // Changed numbers in an OpenEXR header (the attribute has no checksum) declare a data
+    // window of 8,323,088 x 130 pixels, 4.3 GB as float: refused under the default limit,
+    // at once. (Zeros appended give OpenEXR the line offset table such a window needs;
+    // without them OpenEXR refuses the file itself.)
+    const std::string small = temp + "/small.exr";
+    vtkNew<vtkOIIOImageWriter> writer;
+    writer->SetInputData(MakeImage(4, 4, 1));
+    writer->SetFileName(small.c_str());
+    writer->Write();
+    std::string exr = ReadBytes(small);
+    const std::string attribute = std::string("dataWindow\0box2i\0", 17);
+    const size_t at = exr.find(attribute);
+    check(at != std::string::npos, "the EXR header has a dataWindow");
+    if (at != std::string::npos)
+    {
+      const int32_t window[4] = { 0, 0, 8323087, 129 };
+      exr.replace(at + attribute.size() + 4, sizeof(window),
+        std::string(reinterpret_cast<const char*>(window), sizeof(window)));
+      const std::string huge = temp + "/huge-window.exr";
+      WriteBytes(huge, exr + std::string(4096, '\0'));
+      vtkNew<vtkOIIOImageReader> reader;
+      vtkNew<dmtest::MessageCatcher> catcher;
+      catcher->Watch(reader);
+      reader->SetFileName(huge.c_str());
+      reader->Update();
+      check(catcher->ErrorMentions({ huge, "8323088 x 130 x 1 pixels", "4328005760 bytes",
+              "MaximumImageBytes (4294967296)" }),
+        "a header declaring 8,323,088 x 130 pixels is refused under the default limit");
+      check(reader->GetOutput()->GetNumberOfPoints() == 0, "empty output for the huge header");
+    }
   }
 
   // Images and files the writer must refuse.
