@@ -27,12 +27,14 @@
 
 #include <embree3/rtcore.h>
 #include <glm/gtc/type_ptr.hpp>
+#include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
 #include <array>
 #include <atomic>
 #include <cmath>
 #include <memory>
+#include <new>
 #include <string>
 #include <vector>
 
@@ -250,6 +252,39 @@ struct Texel
   int Covered = 0;
   bool Contested = false;
 };
+
+// Bytes the bake keeps per texel besides struct Texel: the resolved normal, height,
+// coverage and filled flag (Maps), the padding's second filled flag, and the output's
+// Normals, Height and Coverage (float); with OutputTangentFrames also FrameNormals and
+// FrameTangents (float).
+constexpr vtkTypeInt64 MapBytesPerTexel = 24 + 8 + 4 + 1 + 1 + 12 + 4 + 4;
+constexpr vtkTypeInt64 FrameBytesPerTexel = 12 + 16;
+
+// Bytes per mesh element in the copies the bake makes: a low-poly point after
+// vtkTangentFrames (double point, float normal, UV, 4-component tangent, and its work
+// arrays, about twice that), a high-poly point (the float copy in Embree, a double copy
+// when non-finite points are repaired, a float normal), a high-poly triangle (its three
+// corners, Embree's index triple and its BVH, about 64 bytes a triangle).
+constexpr vtkTypeInt64 LowPointBytes = 2 * (24 + 12 + 8 + 16);
+constexpr vtkTypeInt64 HighPointBytes = 12 + 24 + 12;
+constexpr vtkTypeInt64 HighTriangleBytes = 3 * sizeof(vtkIdType) + 12 + 64;
+
+// The triangles a mesh's polygons and strips make (a polygon of n corners makes n - 2).
+vtkTypeInt64 TriangleCount(vtkPolyData* mesh)
+{
+  vtkTypeInt64 count = 0;
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
+  {
+    count += std::max<vtkTypeInt64>(0,
+      static_cast<vtkTypeInt64>(cells->GetNumberOfConnectivityIds()) -
+        2 * static_cast<vtkTypeInt64>(cells->GetNumberOfCells()));
+  }
+  return count;
+}
+
+// The memory vtkNormalMapBaker::RequestData will need for `low` and `high` (see
+// vtkNormalMapBaker::GetEstimatedMemory), in double: it cannot overflow.
+double EstimateBakeMemory(vtkNormalMapBaker* self, vtkPolyData* low, vtkPolyData* high);
 
 // The steps of vtkNormalMapBaker::RequestData, in order. Each one that can fail reports why
 // (on `self`) and returns false or null.
@@ -692,6 +727,22 @@ struct RowBaker
   }
 };
 
+double EstimateBakeMemory(vtkNormalMapBaker* self, vtkPolyData* low, vtkPolyData* high)
+{
+  const double texels = static_cast<double>(self->GetResolution()[0]) * self->GetResolution()[1];
+  const double k = self->GetSamplesPerTexel();
+  const double perTexel =
+    sizeof(Texel) + MapBytesPerTexel + (self->GetOutputTangentFrames() ? FrameBytesPerTexel : 0);
+  const double claims = static_cast<double>(vtkSMPTools::GetEstimatedNumberOfThreads()) *
+    self->GetResolution()[0] * k * k * sizeof(RowBaker::Claim);
+  const double lowTriangles = static_cast<double>(TriangleCount(low));
+  const double lowBytes = lowTriangles * (sizeof(LowTriangle) + sizeof(int)) +
+    static_cast<double>(low->GetNumberOfPoints()) * LowPointBytes;
+  const double highBytes = static_cast<double>(TriangleCount(high)) * HighTriangleBytes +
+    static_cast<double>(high->GetNumberOfPoints()) * HighPointBytes;
+  return texels * perTexel + claims + lowBytes + highBytes;
+}
+
 // Bakes all rows with vtkSMPTools, in blocks with progress and abort checks between them.
 // False when aborted.
 bool BakeRowsInBlocks(vtkNormalMapBaker* self, RowBaker& baker)
@@ -871,6 +922,10 @@ vtkNormalMapBaker::vtkNormalMapBaker()
 {
   this->SetNumberOfInputPorts(2);
   this->SetTangentsArrayName("MikkTSpaceTangents");
+  vtksys::SystemInformation system;
+  // GetHostMemoryTotal is in KiB; 0 when it cannot tell, then nothing is refused.
+  const long long kib = system.GetHostMemoryTotal();
+  this->MaximumMemory = kib > 0 ? static_cast<vtkTypeInt64>(kib) * 1024 : VTK_TYPE_INT64_MAX;
 }
 
 //------------------------------------------------------------------------------
@@ -914,10 +969,38 @@ int vtkNormalMapBaker::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
   this->NumberOfRays = this->NumberOfContestedTexels = this->NumberOfCoveredTexels = 0;
+  this->EstimatedMemory = 0;
   if (!CheckSettingsAndInputs(this, lowInput, highInput))
   {
     return 0;
   }
+  const double estimate = EstimateBakeMemory(this, lowInput, highInput);
+  this->EstimatedMemory = static_cast<vtkTypeInt64>(std::min(estimate, 9e18));
+  if (estimate > static_cast<double>(this->MaximumMemory))
+  {
+    vtkErrorMacro("The bake needs an estimated "
+      << this->EstimatedMemory << " bytes (" << this->EstimatedMemory / (1 << 20)
+      << " MiB), above MaximumMemory (" << this->MaximumMemory
+      << "): lower the Resolution or the "
+         "SamplesPerTexel, or raise MaximumMemory.");
+    return 0;
+  }
+  try
+  {
+    return this->Bake(lowInput, highInput, output);
+  }
+  catch (const std::bad_alloc&)
+  {
+    output->Initialize();
+    vtkErrorMacro(
+      "Out of memory while baking (the estimate was " << this->EstimatedMemory << " bytes).");
+    return 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkNormalMapBaker::Bake(vtkPolyData* lowInput, vtkPolyData* highInput, vtkImageData* output)
+{
   const int w = this->Resolution[0];
   const int h = this->Resolution[1];
 
@@ -1000,6 +1083,8 @@ void vtkNormalMapBaker::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "OutputTangentFrames: " << this->OutputTangentFrames << "\n";
   os << indent << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "")
      << "\n";
+  os << indent << "MaximumMemory: " << this->MaximumMemory << "\n";
+  os << indent << "EstimatedMemory: " << this->EstimatedMemory << "\n";
   os << indent << "NumberOfRays: " << this->NumberOfRays << "\n";
   os << indent << "NumberOfContestedTexels: " << this->NumberOfContestedTexels << "\n";
   os << indent << "NumberOfCoveredTexels: " << this->NumberOfCoveredTexels << "\n";

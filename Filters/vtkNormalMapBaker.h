@@ -36,6 +36,12 @@
  * are filled from their neighbours, so that bilinear filtering and mipmaps don't bleed
  * background into the seams.
  *
+ * Before it allocates anything, the baker estimates the memory the bake needs from the
+ * resolution, the samples per texel, the outputs asked for and the meshes' sizes
+ * (GetEstimatedMemory) and refuses a bake whose estimate exceeds MaximumMemory, with the
+ * estimate in the error. An allocation that fails all the same is an error too, with an
+ * empty output.
+ *
  * Rays are cast with Embree (the default) or with VTK's vtkStaticCellLocator
  * (SetRayEngineToCellLocator, much slower, kept for comparison and for builds without
  * Embree). The work is threaded with vtkSMPTools over rows of texels, with progress
@@ -47,6 +53,8 @@
 
 #include "DetailMappingFiltersModule.h" // For export macro
 #include "vtkImageAlgorithm.h"
+
+class vtkPolyData;
 
 class DETAILMAPPINGFILTERS_EXPORT vtkNormalMapBaker : public vtkImageAlgorithm
 {
@@ -156,6 +164,26 @@ public:
 
   ///@{
   /**
+   * The most memory, in bytes, a bake may need by the baker's estimate; a larger bake is
+   * refused with an error that states the estimate. The default is the machine's physical
+   * memory (vtksys::SystemInformation::GetHostMemoryTotal), read when the baker is made.
+   * At least 1.
+   */
+  vtkSetClampMacro(MaximumMemory, vtkTypeInt64, 1, VTK_TYPE_INT64_MAX);
+  vtkGetMacro(MaximumMemory, vtkTypeInt64);
+  ///@}
+
+  /**
+   * The memory, in bytes, that the last bake (or refused bake) was estimated to need: the
+   * texel buffers (per texel, about 190 bytes, and 28 more with OutputTangentFrames), each
+   * thread's row of sample claims (32 bytes a sample), the low-poly triangles prepared for
+   * rasterization, the copies of the meshes, and Embree's scene. 0 before the first bake or
+   * when the settings or inputs were refused before the estimate.
+   */
+  vtkGetMacro(EstimatedMemory, vtkTypeInt64);
+
+  ///@{
+  /**
    * What the last bake did: rays cast, texels that overlapping UVs contest, texels with a
    * hit.
    */
@@ -174,6 +202,9 @@ protected:
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
+  // The bake itself, once the settings, the inputs and the memory estimate are accepted.
+  int Bake(vtkPolyData* lowInput, vtkPolyData* highInput, vtkImageData* output);
+
   int Resolution[2] = { 512, 512 };
   int NormalSpace = TANGENT_SPACE;
   double MaxRayDistance = 0.1;
@@ -182,6 +213,9 @@ protected:
   int RayEngine = EMBREE;
   bool OutputTangentFrames = false;
   char* TangentsArrayName = nullptr;
+
+  vtkTypeInt64 MaximumMemory = 0;
+  vtkTypeInt64 EstimatedMemory = 0;
 
   vtkIdType NumberOfRays = 0;
   vtkIdType NumberOfContestedTexels = 0;

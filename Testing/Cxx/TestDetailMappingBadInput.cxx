@@ -302,5 +302,28 @@ int TestDetailMappingBadInput(int, char*[])
       "vtkSeamPreservingDecimation, TargetNumberOfTriangles " + std::to_string(target) +
         ": triangles, or a warning");
   }
+  // Class 7: no size limits. The baker estimates its memory before allocating and refuses
+  // a bake above MaximumMemory, with the estimate in the message.
+  {
+    auto baker = Baker(Plane(), Plane(0.1));
+    check(baker->GetMaximumMemory() > 0, "vtkNormalMapBaker, MaximumMemory defaults to RAM");
+    baker->SetMaximumMemory(1);
+    ExpectError(check, baker, "above MaximumMemory (1)", "vtkNormalMapBaker, MaximumMemory 1");
+    const vtkTypeInt64 small = baker->GetEstimatedMemory();
+    check(small > 16 * 16 * 190 && small < (vtkTypeInt64(16) << 20),
+      "vtkNormalMapBaker, a 16 x 16 bake is estimated at " + std::to_string(small) + " bytes");
+    baker->SetResolution(16384, 16384);
+    baker->SetSamplesPerTexel(4);
+    baker->SetMaximumMemory(vtkTypeInt64(8) << 30);
+    ExpectError(check, baker, "estimated", "vtkNormalMapBaker, a 16384^2 bake under 8 GiB");
+    check(baker->GetEstimatedMemory() > (vtkTypeInt64(40) << 30),
+      "vtkNormalMapBaker, a 16384^2 bake is estimated above 40 GiB");
+    baker->SetResolution(16, 16);
+    baker->SetSamplesPerTexel(1);
+    baker->SetMaximumMemory(small);
+    baker->Update();
+    check(baker->GetOutput()->GetNumberOfPoints() == 16 * 16,
+      "vtkNormalMapBaker, a bake of exactly MaximumMemory runs");
+  }
   return check.Result();
 }
