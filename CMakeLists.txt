@@ -96,7 +96,11 @@ install(FILES
   "${CMAKE_BINARY_DIR}/${detailmapping_cmake_destination}/DetailMappingConfigVersion.cmake"
   DESTINATION "${detailmapping_cmake_destination}")
 
-add_subdirectory(Utilities)
+# detailmap renders too; a build without DetailMapping::Rendering
+# (-DVTK_MODULE_ENABLE_DetailMapping_Rendering=NO, as scripts/test-fuzz.sh does) has no tool.
+if (TARGET DetailMapping::Rendering)
+  add_subdirectory(Utilities)
+endif ()
 
 if (DETAILMAPPING_BUILD_BENCHMARKS)
   add_subdirectory(Benchmarks)
