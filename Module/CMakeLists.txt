@@ -10,6 +10,7 @@ vtk_module_find_package(PACKAGE glm)
 set(nowrap_headers
   DetailMappingHeightField.h
   DetailMappingLargeArray.h
+  DetailMappingMeshFileCheck.h
   DetailMappingTangentSpace.h
   DetailMappingValidate.h
   DetailMappingVectorized.h)

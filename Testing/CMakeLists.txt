@@ -17,6 +17,7 @@ if (VTK_PYTHONPATH AND VTK_PREFIX_PATH)
 endif ()
 
 add_subdirectory(Cxx)
+add_subdirectory(Fuzz)
 if (DETAILMAPPING_WRAP_PYTHON)
   add_subdirectory(Python)
 endif ()

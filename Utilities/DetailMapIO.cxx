@@ -4,6 +4,7 @@
 
 #include "DetailMapFailure.h"
 #include "DetailMapProgress.h"
+#include "DetailMappingMeshFileCheck.h"
 
 #include "vtkOIIOImageReader.h"
 #include "vtkOIIOImageWriter.h"
@@ -65,13 +66,17 @@ vtkSmartPointer<vtkAlgorithm> NewMeshReader(const std::string& file)
   {
     return NewReader<vtkPolyDataReader>(file);
   }
-  if (ext == ".ply")
+  // VTK 9.1's PLY and OBJ readers crash on some malformed files: those are refused first.
+  if (ext == ".ply" || ext == ".obj")
   {
-    return NewReader<vtkPLYReader>(file);
-  }
-  if (ext == ".obj")
-  {
-    return NewReader<vtkOBJReader>(file);
+    const bool ply = ext == ".ply";
+    const std::string why =
+      ply ? detailmapping::CheckPLYFile(file) : detailmapping::CheckOBJIndices(file);
+    if (!why.empty())
+    {
+      throw Failure("no mesh could be read from " + file + ": " + why);
+    }
+    return ply ? NewReader<vtkPLYReader>(file) : NewReader<vtkOBJReader>(file);
   }
   throw UnknownMeshFormat(ext, file);
 }
