@@ -7,11 +7,11 @@
 #ifndef DetailMappingValidate_h
 #define DetailMappingValidate_h
 
-#include "vtkCellArray.h"  // For vtkCellArray
-#include "vtkDataArray.h"  // For vtkDataArray
-#include "vtkImageData.h"  // For vtkImageData
-#include "vtkPointData.h"  // For vtkPointData
-#include "vtkPolyData.h"   // For vtkPolyData
+#include "vtkCellArray.h" // For vtkCellArray
+#include "vtkDataArray.h" // For vtkDataArray
+#include "vtkImageData.h" // For vtkImageData
+#include "vtkPointData.h" // For vtkPointData
+#include "vtkPolyData.h"  // For vtkPolyData
 
 #include <cmath>
 #include <sstream>
@@ -62,7 +62,8 @@ inline std::string CheckAllPointArrays(vtkPointData* data, vtkIdType tuples)
 namespace detail
 {
 template <typename ArrayT>
-std::string CheckCells(ArrayT* offsets, ArrayT* connectivity, vtkIdType numberOfPoints)
+std::string CheckCells(ArrayT* offsets, ArrayT* connectivity, vtkIdType numberOfPoints,
+  vtkIdType minimumSize, const char* kind)
 {
   const auto* o = offsets->GetPointer(0);
   const auto* c = connectivity->GetPointer(0);
@@ -83,6 +84,12 @@ std::string CheckCells(ArrayT* offsets, ArrayT* connectivity, vtkIdType numberOf
     if (o[i] < o[i - 1])
     {
       why << "The cell offsets decrease at cell " << i - 1 << ".";
+      return why.str();
+    }
+    if (o[i] - o[i - 1] < minimumSize)
+    {
+      why << "Cell " << i - 1 << " is a " << kind << " of " << o[i] - o[i - 1]
+          << " point(s); it needs at least " << minimumSize << ".";
       return why.str();
     }
   }
@@ -108,21 +115,26 @@ std::string CheckCells(ArrayT* offsets, ArrayT* connectivity, vtkIdType numberOf
 }
 }
 
-// Every cell of `cells` has offsets in order and point ids in [0, numberOfPoints).
-inline std::string CheckCellIds(vtkCellArray* cells, vtkIdType numberOfPoints)
+// Every cell of `cells` has offsets in order, at least `minimumSize` points (a `kind`, for
+// the message) and point ids in [0, numberOfPoints). vtkPolyData cannot build its cell map
+// from a polygon or strip of fewer than 3 points, a line of fewer than 2 or an empty vertex
+// cell, and VTK's filters that need that map (vtkPolyDataNormals) then read a null pointer.
+inline std::string CheckCellIds(vtkCellArray* cells, vtkIdType numberOfPoints,
+  vtkIdType minimumSize = 1, const char* kind = "cell")
 {
   if (!cells)
   {
     return {};
   }
-  return cells->IsStorage64Bit() ? detail::CheckCells(cells->GetOffsetsArray64(),
-                                     cells->GetConnectivityArray64(), numberOfPoints)
-                                 : detail::CheckCells(cells->GetOffsetsArray32(),
-                                     cells->GetConnectivityArray32(), numberOfPoints);
+  return cells->IsStorage64Bit()
+    ? detail::CheckCells(cells->GetOffsetsArray64(), cells->GetConnectivityArray64(),
+        numberOfPoints, minimumSize, kind)
+    : detail::CheckCells(cells->GetOffsetsArray32(), cells->GetConnectivityArray32(),
+        numberOfPoints, minimumSize, kind);
 }
 
 // A mesh's point arrays cover its points, and its verts, lines, polys and strips name
-// only its points.
+// only its points and have enough of them.
 inline std::string CheckPolyData(vtkPolyData* mesh)
 {
   if (!mesh)
@@ -131,14 +143,10 @@ inline std::string CheckPolyData(vtkPolyData* mesh)
   }
   const vtkIdType n = mesh->GetNumberOfPoints();
   std::string why = CheckAllPointArrays(mesh->GetPointData(), n);
-  for (vtkCellArray* cells :
-    { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
-  {
-    if (why.empty())
-    {
-      why = CheckCellIds(cells, n);
-    }
-  }
+  why = why.empty() ? CheckCellIds(mesh->GetVerts(), n, 1, "vertex cell") : why;
+  why = why.empty() ? CheckCellIds(mesh->GetLines(), n, 2, "line") : why;
+  why = why.empty() ? CheckCellIds(mesh->GetPolys(), n, 3, "polygon") : why;
+  why = why.empty() ? CheckCellIds(mesh->GetStrips(), n, 3, "strip") : why;
   return why;
 }
 

@@ -116,6 +116,19 @@ void ExpectError(
   check(output && output->GetNumberOfPoints() == 0, what + ": empty output");
 }
 
+// ExpectError for vtkTangentFrames and for vtkWarpByHeightMap (on Ramp()) on `mesh`.
+void ExpectFramesAndWarpError(
+  dmtest::Checker& check, vtkPolyData* mesh, const std::string& needle, const std::string& what)
+{
+  vtkNew<vtkTangentFrames> frames;
+  frames->SetInputData(mesh);
+  ExpectError(check, frames, needle, "vtkTangentFrames, " + what);
+  vtkNew<vtkWarpByHeightMap> warp;
+  warp->SetInputData(mesh);
+  warp->SetHeightMapData(Ramp());
+  ExpectError(check, warp, needle, "vtkWarpByHeightMap, " + what);
+}
+
 vtkSmartPointer<vtkNormalMapBaker> Baker(vtkPolyData* low, vtkPolyData* high)
 {
   auto baker = vtkSmartPointer<vtkNormalMapBaker>::New();
@@ -176,13 +189,7 @@ int TestDetailMappingBadInput(int, char*[])
   {
     auto mesh = Plane();
     BreakCell(mesh);
-    vtkNew<vtkTangentFrames> frames;
-    frames->SetInputData(mesh);
-    ExpectError(check, frames, "point id 1000", "vtkTangentFrames, cell id past the end");
-    vtkNew<vtkWarpByHeightMap> warp;
-    warp->SetInputData(mesh);
-    warp->SetHeightMapData(Ramp());
-    ExpectError(check, warp, "point id 1000", "vtkWarpByHeightMap, cell id past the end");
+    ExpectFramesAndWarpError(check, mesh, "point id 1000", "cell id past the end");
     vtkNew<vtkSeamPreservingDecimation> decimate;
     decimate->SetInputData(mesh);
     ExpectError(
@@ -191,6 +198,16 @@ int TestDetailMappingBadInput(int, char*[])
     ExpectError(check, lowBaker, "point id 1000", "vtkNormalMapBaker, low-poly cell id");
     auto highBaker = Baker(Plane(), mesh);
     ExpectError(check, highBaker, "point id 1000", "vtkNormalMapBaker, high-poly cell id");
+  }
+  {
+    // A polygon of 2 points (fuzzing found it in a .vtp): vtkPolyData cannot build its cell
+    // map, and vtkPolyDataNormals, which the warp runs without input normals, read a null
+    // pointer.
+    auto mesh = Plane();
+    mesh->GetPointData()->SetNormals(nullptr);
+    const vtkIdType pair[2] = { 0, 1 };
+    mesh->GetPolys()->InsertNextCell(2, pair);
+    ExpectFramesAndWarpError(check, mesh, "a polygon of 2 point(s)", "a 2-point polygon");
   }
 
   // Class 3: images whose scalars do not cover their extent.
