@@ -7,10 +7,6 @@ set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
 
-args=(-S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=Release)
 # shellcheck source=ccache-env.sh
 source "$root/scripts/ccache-env.sh"
-args+=("${ccache_args[@]}")
-[ -n "${VTK_DIR:-}" ] && args+=("-DVTK_DIR=$VTK_DIR")
-cmake "${args[@]}" >/dev/null
-cmake --build "$build"
+configure_and_build "$root" "$build" -DCMAKE_BUILD_TYPE=Release

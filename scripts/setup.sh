@@ -16,6 +16,7 @@ packages=(
   libembree-dev                        # the baker's ray casts
   libmeshoptimizer-dev                 # simplification that keeps UV seams
   libegl-dev libegl-mesa0 libgl1-mesa-dri xvfb xauth  # headless OpenGL (Mesa llvmpipe)
+  clang libclang-rt-14-dev             # scripts/test-fuzz.sh: ASan, UBSan and libFuzzer
   python3-dev libgl-dev libx11-dev libxcursor-dev       # what scripts/build-vtk.sh builds VTK 9.7 with
 )
 command -v node >/dev/null 2>&1 || packages+=(nodejs)

@@ -4,8 +4,10 @@
 # The unit and image tests (C++ and the detailmap tool's) on Debian's VTK 9.1, built with
 # AddressSanitizer and UndefinedBehaviorSanitizer; any UBSan report is fatal
 # (-fno-sanitize-recover=undefined). Leaks are checked except those named, each with its
-# reason, in scripts/sanitize-leaks.supp. Not part of scripts/test.sh (yet): a cold build is
-# a full rebuild of the module set.
+# reason, in scripts/sanitize-leaks.supp. Not part of scripts/test.sh: its cold build (a full
+# rebuild of the module set, 22 minutes on 2 cores) does not fit CI's budget beside the other
+# lanes; scripts/test-fuzz.sh, the sanitizer lane scripts/test.sh runs, covers everything but
+# the tests that render.
 #   scripts/test-sanitize.sh [ctest arguments...]
 # The build goes to $DETAILMAPPING_SANITIZE_BUILD_DIR (default: build-sanitize/). The Python
 # tests are left out: /usr/bin/python3 would need libasan preloaded, and the unit tests
@@ -15,22 +17,26 @@ root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_SANITIZE_BUILD_DIR:-$root/build-sanitize}"
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer -g"
 
-args=(-S "$root" -B "$build" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo
-  "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags"
-  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined"
-  "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined"
-  -DDETAILMAPPING_WRAP_PYTHON=OFF -DDETAILMAPPING_BUILD_BENCHMARKS=OFF)
 # shellcheck source=ccache-env.sh
 source "$root/scripts/ccache-env.sh"
-args+=("${ccache_args[@]}")
-[ -n "${VTK_DIR:-}" ] && args+=("-DVTK_DIR=$VTK_DIR")
-cmake "${args[@]}" >/dev/null
-cmake --build "$build"
+configure_and_build "$root" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  "-DCMAKE_CXX_FLAGS=$flags" "-DCMAKE_C_FLAGS=$flags" \
+  "-DCMAKE_EXE_LINKER_FLAGS=-fsanitize=address,undefined" \
+  "-DCMAKE_SHARED_LINKER_FLAGS=-fsanitize=address,undefined" \
+  -DDETAILMAPPING_WRAP_PYTHON=OFF -DDETAILMAPPING_BUILD_BENCHMARKS=OFF
 
-# fast_unwind_on_malloc=0: with the fast unwinder, LSan reports 2 x 56 bytes from an unloaded
-# module (the GL driver) in every test that opens a render window; with full unwinding it
-# finds them reachable.
-export ASAN_OPTIONS="detect_leaks=1:fast_unwind_on_malloc=0:halt_on_error=1:detect_odr_violation=0"
+# Mesa's DRI driver stays loaded for the whole run: preloaded into every process (harmless
+# in ctest and Xvfb), with ASan told not to insist on coming first. Otherwise Mesa unloads it
+# when the last GL context goes, and LeakSanitizer reports the 2 x 56 bytes the driver still
+# holds in its globals as leaks "from an unknown module" in every test that opens a render
+# window. Evidence that they are the driver's, not ours: a 15-line program with nothing of
+# DetailMapping (a vtkRenderer in an offscreen vtkRenderWindow, one Render()) built with
+# -fsanitize=address gives the same two 56-byte reports under Xvfb (gcc's and clang's ASan
+# alike), and none with the driver preloaded. No suppression hides them: with the driver
+# mapped, LeakSanitizer finds the blocks reachable.
+dri="$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1)"
+[ -n "$dri" ] && export LD_PRELOAD="$dri"
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_odr_violation=0:verify_asan_link_order=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitize-leaks.supp:print_suppressions=0"
 "$root/scripts/with-xvfb.sh" ctest --test-dir "$build" --output-on-failure -j2 \
