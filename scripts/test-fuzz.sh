@@ -3,7 +3,8 @@
 # SPDX-License-Identifier: BSD-3-Clause
 # The sanitizer and fuzz lane, on Debian's VTK 9.1 with clang: Core, Filters and IO (no
 # Rendering, no Python, no detailmap) built with AddressSanitizer, UndefinedBehaviorSanitizer
-# (every report fatal) and libFuzzer's coverage; LeakSanitizer on, with no suppressions.
+# (every report fatal) and libFuzzer's coverage; LeakSanitizer on, with the suppressions of
+# scripts/sanitize-leaks.supp (OpenImageIO's, each with its reason).
 #  1. every test that needs no OpenGL: the C++ unit tests of DetailMappingCoreTests and the
 #     replay of the committed fuzz corpus (Testing/Data/fuzz/<target>/);
 #  2. each fuzz target (Testing/Fuzz) for $DETAILMAPPING_FUZZ_SECONDS seconds (default 60),
@@ -33,6 +34,7 @@ configure_and_build "$root" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
 
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_odr_violation=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+export LSAN_OPTIONS="suppressions=$root/scripts/sanitize-leaks.supp:print_suppressions=0"
 status=0
 ctest --test-dir "$build" --output-on-failure -j2 -L unit "$@" || status=1
 
