@@ -7,8 +7,9 @@
 # scripts/sanitize-leaks.supp (OpenImageIO's, each with its reason).
 #  1. every test that needs no OpenGL: the C++ unit tests of DetailMappingCoreTests and the
 #     replay of the committed fuzz corpus (Testing/Data/fuzz/<target>/);
-#  2. each fuzz target (Testing/Fuzz) for $DETAILMAPPING_FUZZ_SECONDS seconds (default 60),
-#     starting from the corpus; any crash, hang (10 s an input), leak or sanitizer report
+#  2. each fuzz target (Testing/Fuzz) for $DETAILMAPPING_FUZZ_SECONDS seconds (default 60;
+#     0 skips this step: scripts/test.sh passes 0, so that CI stays deterministic), starting
+#     from the corpus; any crash, hang (10 s an input), leak or sanitizer report
 #     fails the lane, and the input is left in <build>/fuzz-artifacts/.
 #   scripts/test-fuzz.sh [ctest arguments...]
 # New inputs the fuzzers find go to <build>/fuzz-corpus/<target>/, not into the committed
@@ -40,7 +41,9 @@ ctest --test-dir "$build" --output-on-failure -j2 -L unit "$@" || status=1
 
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
-for target in FuzzImageToNormalMap FuzzMeshToWarp FuzzBaker; do
+targets=(FuzzImageToNormalMap FuzzMeshToWarp FuzzBaker)
+[ "$seconds" != 0 ] || targets=()
+for target in "${targets[@]}"; do
   corpus="$build/fuzz-corpus/$target"
   mkdir -p "$corpus"
   echo "Fuzzing $target for $seconds s"
