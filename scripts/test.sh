@@ -12,7 +12,12 @@
 #     DETAILMAPPING_VTK_BUILD_MINUTES (default 40) and the next run goes on where it
 #     stopped. Until it has finished, lane 2 is reported NOT RUN (loudly, and as a failure
 #     with DETAILMAPPING_REQUIRE_EGL_LANE=1); --no-egl-lane skips it.
-#   scripts/test.sh [--no-setup] [--no-egl-lane] [ctest arguments...]
+#  3. the sanitizer lane (scripts/test-fuzz.sh): Core, Filters and IO built with clang, ASan,
+#     UBSan (fatal) and LeakSanitizer; every test that needs no OpenGL and the replay of the
+#     committed fuzz corpus. The timed fuzz runs are left to scripts/test-fuzz.sh by hand
+#     (DETAILMAPPING_FUZZ_SECONDS), so that CI's result does not depend on luck.
+#     --no-fuzz-lane skips it.
+#   scripts/test.sh [--no-setup] [--no-egl-lane] [--no-fuzz-lane] [ctest arguments...]
 # First it installs what the machine lacks (scripts/setup.sh: apt-get and npm, as root or
 # with sudo); --no-setup skips that on a machine that is already set up. Other arguments go
 # to ctest (-L unit, say).
@@ -22,10 +27,12 @@ build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
 
 setup=1
 egl=1
+fuzz=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-setup) setup=0 ;;
     --no-egl-lane) egl=0 ;;
+    --no-fuzz-lane) fuzz=0 ;;
     --with-egl-lane) egl=1 ;; # the default since lane 2 joined; kept for older commands
     *) break ;;
   esac
@@ -63,8 +70,18 @@ if [ "$egl" = 1 ]; then
       ;;
   esac
 fi
+lane3="not run (--no-fuzz-lane)"
+if [ "$fuzz" = 1 ]; then
+  echo "Lane 3: ASan, UBSan and the fuzz corpus (clang, no Rendering)"
+  lane3="passed"
+  DETAILMAPPING_FUZZ_SECONDS=0 "$root/scripts/test-fuzz.sh" "$@" || {
+    lane3="FAILED"
+    status=1
+  }
+fi
 lane1="passed"
 [ "$lane1_status" = 0 ] || lane1="FAILED"
 echo "Lane 1 (VTK 9.1, Xvfb): $lane1"
 echo "Lane 2 (VTK 9.7, EGL): $lane2"
+echo "Lane 3 (sanitizers, fuzz corpus): $lane3"
 exit "$status"
