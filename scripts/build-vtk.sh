@@ -16,7 +16,17 @@
 # Afterwards: VTK_DIR=$prefix/lib/cmake/vtk-9.7, PYTHONPATH=$prefix/lib/python3/site-packages.
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
-source_tar="${DETAILMAPPING_VTK_SOURCE:-$root/../shared/vtk/vtk-9.7.0.tar.xz}"
+# The source: $DETAILMAPPING_VTK_SOURCE, else the project's shared folder beside the clone
+# (../shared/vtk), else /work/shared/vtk, where this project's machines keep it.
+source_tar="${DETAILMAPPING_VTK_SOURCE:-}"
+if [ -z "$source_tar" ]; then
+  for candidate in "$root/../shared/vtk/vtk-9.7.0.tar.xz" /work/shared/vtk/vtk-9.7.0.tar.xz; do
+    if [ -f "$candidate" ]; then
+      source_tar="$candidate"
+      break
+    fi
+  done
+fi
 prefix="${DETAILMAPPING_VTK_PREFIX:-$HOME/.cache/detailmapping/vtk-9.7}"
 work="$prefix-build"
 stamp="$prefix/.detailmapping-vtk-key"
@@ -31,8 +41,17 @@ case "$minutes" in
 esac
 
 if [ ! -f "$source_tar" ]; then
-  echo "build-vtk: no VTK source at $source_tar (set DETAILMAPPING_VTK_SOURCE)" >&2
-  exit 1
+  # Without the source the key cannot be checked: a VTK this script built before is used
+  # as it is; with none, the lane cannot run (75, as for an unfinished build).
+  if [ -f "$prefix/.detailmapping-vtk-key" ]; then
+    echo "build-vtk: no VTK source found (set DETAILMAPPING_VTK_SOURCE); using the VTK" \
+      "built before in $prefix ($(cat "$prefix/.detailmapping-vtk-key"))" >&2
+    exit 0
+  fi
+  echo "build-vtk: no VTK 9.7 source at ${source_tar:-../shared/vtk/vtk-9.7.0.tar.xz or" \
+    "/work/shared/vtk/vtk-9.7.0.tar.xz} (set DETAILMAPPING_VTK_SOURCE) and no VTK built" \
+    "before in $prefix" >&2
+  exit 75
 fi
 
 # The modules DetailMapping, its tests and examples use; VTK adds their dependencies.

@@ -61,7 +61,7 @@ if [ "$egl" = 1 ]; then
   case "$egl_status" in
     0) lane2="passed" ;;
     75)
-      lane2="NOT RUN: its VTK 9.7 build is not finished yet (see above); run scripts/test.sh again to go on with it"
+      lane2="NOT RUN: its VTK 9.7 is not built yet: no source, or the build is unfinished (see above); run scripts/test.sh again to go on with it"
       [ "${DETAILMAPPING_REQUIRE_EGL_LANE:-0}" = 1 ] && status=1
       ;;
     *)
