@@ -48,10 +48,9 @@
  * the reference's default (1, 0, 0, -1); NaN or Inf in the input never reaches the output.
  * Points used by no triangle get (0, 0, 0, 1).
  *
- * The filter is threaded with vtkSMPTools. Its large work and output arrays come from the
- * block cache of DetailMappingLargeArray.h, which keeps up to 256 MiB of freed blocks in the
- * process, so a filter that runs again reuses memory that is already paged in
- * (detailmapping::ReleaseCachedLargeBlocks() gives them back).
+ * The filter is threaded with vtkSMPTools. Its large work and output arrays are blocks of
+ * DetailMappingLargeArray.h (on huge pages where Linux offers them); they go back to the
+ * system when freed unless vtkDetailMappingBlockCache::SetLimit() asks to keep some.
  */
 #ifndef vtkTangentFrames_h
 #define vtkTangentFrames_h

@@ -1,12 +1,13 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
 set(classes
+  vtkDetailMappingBlockCache
   vtkHeightFieldSampler)
 
 vtk_module_find_package(PACKAGE glm)
 
 # Helpers used from C++, not wrapped: header-only GLM math, and the large-block allocator
-# (DetailMappingLargeArray.cxx).
+# (DetailMappingLargeArray.cxx; vtkDetailMappingBlockCache wraps its cache limit).
 set(nowrap_headers
   DetailMappingHeightField.h
   DetailMappingLargeArray.h

@@ -3,6 +3,7 @@
 #include "DetailMappingLargeArray.h"
 
 #include <algorithm>
+#include <atomic>
 #include <cstdint>
 #include <cstdlib>
 #include <cstring>
@@ -23,15 +24,34 @@ namespace detailmapping
 namespace
 {
 constexpr std::size_t Huge = std::size_t(2) << 20;
-constexpr std::size_t Mapped = std::size_t(256) << 10; // blocks from this size on are mapped
+constexpr std::size_t Page = std::size_t(4) << 10;
 
-// The mapped blocks: the size of each, and those freed, oldest first.
+using Block = std::pair<void*, std::size_t>;
+
+// The mapped blocks: the size of each, those freed and kept (oldest first), and the limit.
 struct BlockCache
 {
   std::mutex Lock;
   std::unordered_map<void*, std::size_t> Sizes;
-  std::vector<std::pair<void*, std::size_t>> Free;
+  std::vector<Block> Free;
   std::size_t Cached = 0;
+  std::atomic<std::size_t> Limit{ 0 };
+
+  // Takes the oldest kept blocks out until at most `limit` bytes are kept; returns them
+  // (to be unmapped outside the lock). Called with the lock held.
+  std::vector<Block> TrimTo(std::size_t limit)
+  {
+    std::vector<Block> released;
+    auto oldest = this->Free.begin();
+    while (this->Cached > limit)
+    {
+      this->Cached -= oldest->second;
+      this->Sizes.erase(oldest->first);
+      released.push_back(*oldest++);
+    }
+    this->Free.erase(this->Free.begin(), oldest);
+    return released;
+  }
 };
 
 // Never destroyed: arrays may free their blocks during static destruction.
@@ -41,7 +61,15 @@ BlockCache& Cache()
   return *cache;
 }
 
-// `bytes` (a multiple of Huge) of fresh memory aligned to Huge, or null.
+void Unmap(const std::vector<Block>& blocks)
+{
+  for (const Block& block : blocks)
+  {
+    munmap(block.first, block.second);
+  }
+}
+
+// `bytes` (a multiple of Page) of fresh memory aligned to Huge, or null.
 void* Map(std::size_t bytes)
 {
   void* mapped =
@@ -63,12 +91,36 @@ void* Map(std::size_t bytes)
 #endif
   return block;
 }
+
+// The smallest kept block of at least `bytes` and at most twice that, out of the cache, or
+// null.
+void* Reuse(BlockCache& cache, std::size_t bytes)
+{
+  std::lock_guard<std::mutex> lock(cache.Lock);
+  auto best = cache.Free.end();
+  for (auto it = cache.Free.begin(); it != cache.Free.end(); ++it)
+  {
+    if (it->second >= bytes && it->second / 2 <= bytes &&
+      (best == cache.Free.end() || it->second < best->second))
+    {
+      best = it;
+    }
+  }
+  if (best == cache.Free.end())
+  {
+    return nullptr;
+  }
+  void* block = best->first;
+  cache.Cached -= best->second;
+  cache.Free.erase(best);
+  return block;
+}
 }
 
 //------------------------------------------------------------------------------
 void* AllocateLarge(std::size_t bytes)
 {
-  if (bytes < Mapped)
+  if (bytes < MappedBlockSize)
   {
     return std::malloc(bytes > 0 ? bytes : 1);
   }
@@ -76,25 +128,12 @@ void* AllocateLarge(std::size_t bytes)
   {
     return nullptr; // no such block can be mapped, and rounding it up would overflow
   }
-  const std::size_t rounded = (bytes + Huge - 1) / Huge * Huge;
+  const std::size_t rounded = (bytes + Page - 1) / Page * Page;
   BlockCache& cache = Cache();
+  if (cache.Limit.load(std::memory_order_relaxed) > 0)
   {
-    // The smallest cached block that fits, if it is no more than twice the size.
-    std::lock_guard<std::mutex> lock(cache.Lock);
-    auto best = cache.Free.end();
-    for (auto it = cache.Free.begin(); it != cache.Free.end(); ++it)
+    if (void* block = Reuse(cache, rounded))
     {
-      if (it->second >= rounded && it->second <= 2 * rounded &&
-        (best == cache.Free.end() || it->second < best->second))
-      {
-        best = it;
-      }
-    }
-    if (best != cache.Free.end())
-    {
-      void* block = best->first;
-      cache.Cached -= best->second;
-      cache.Free.erase(best);
       return block;
     }
   }
@@ -115,7 +154,7 @@ void FreeLarge(void* block)
     return;
   }
   BlockCache& cache = Cache();
-  std::vector<std::pair<void*, std::size_t>> released;
+  std::vector<Block> released;
   {
     std::unique_lock<std::mutex> lock(cache.Lock);
     const auto it = cache.Sizes.find(block);
@@ -127,19 +166,9 @@ void FreeLarge(void* block)
     }
     cache.Free.emplace_back(block, it->second);
     cache.Cached += it->second;
-    auto oldest = cache.Free.begin();
-    while (cache.Cached > LargeBlockCacheLimit)
-    {
-      cache.Cached -= oldest->second;
-      cache.Sizes.erase(oldest->first);
-      released.push_back(*oldest++);
-    }
-    cache.Free.erase(cache.Free.begin(), oldest);
+    released = cache.TrimTo(cache.Limit.load(std::memory_order_relaxed));
   }
-  for (const auto& unmapped : released)
-  {
-    munmap(unmapped.first, unmapped.second);
-  }
+  Unmap(released);
 }
 
 //------------------------------------------------------------------------------
@@ -165,6 +194,24 @@ void* ReallocateLarge(void* block, std::size_t used, std::size_t bytes)
 }
 
 //------------------------------------------------------------------------------
+void SetLargeBlockCacheLimit(std::size_t bytes)
+{
+  BlockCache& cache = Cache();
+  std::vector<Block> released;
+  {
+    std::lock_guard<std::mutex> lock(cache.Lock);
+    cache.Limit = bytes;
+    released = cache.TrimTo(bytes);
+  }
+  Unmap(released);
+}
+
+std::size_t GetLargeBlockCacheLimit()
+{
+  return Cache().Limit.load(std::memory_order_relaxed);
+}
+
+//------------------------------------------------------------------------------
 std::size_t CachedLargeBytes()
 {
   BlockCache& cache = Cache();
@@ -176,24 +223,16 @@ std::size_t CachedLargeBytes()
 void ReleaseCachedLargeBlocks()
 {
   BlockCache& cache = Cache();
-  std::vector<std::pair<void*, std::size_t>> released;
+  std::vector<Block> released;
   {
     std::lock_guard<std::mutex> lock(cache.Lock);
-    released.swap(cache.Free);
-    for (const auto& block : released)
-    {
-      cache.Sizes.erase(block.first);
-    }
-    cache.Cached = 0;
+    released = cache.TrimTo(0);
   }
-  for (const auto& block : released)
-  {
-    munmap(block.first, block.second);
-  }
+  Unmap(released);
 }
 
 #else
-// Elsewhere, every block comes from malloc.
+// Elsewhere, every block comes from malloc and nothing is kept.
 void* AllocateLarge(std::size_t bytes)
 {
   return std::malloc(bytes > 0 ? bytes : 1);
@@ -207,6 +246,21 @@ void FreeLarge(void* block)
 void* ReallocateLarge(void* block, std::size_t used, std::size_t bytes)
 {
   return bytes <= used && block ? block : std::realloc(block, bytes > 0 ? bytes : 1);
+}
+
+namespace
+{
+std::atomic<std::size_t> Limit{ 0 };
+}
+
+void SetLargeBlockCacheLimit(std::size_t bytes)
+{
+  Limit = bytes;
+}
+
+std::size_t GetLargeBlockCacheLimit()
+{
+  return Limit;
 }
 
 std::size_t CachedLargeBytes()

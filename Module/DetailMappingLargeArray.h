@@ -2,15 +2,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Uninitialized memory for large work and output arrays.
 //
-// On Linux, blocks of 256 KiB or more are mapped on their own, in whole 2 MiB pages that are
-// aligned and advised onto transparent huge pages: filling fresh memory costs a page fault
-// per page, and in a virtual machine a 4 KiB fault can cost more than the work done on the
-// page (about 17 us a fault where this was measured). Such blocks are not returned to the
-// system when freed: up to LargeBlockCacheLimit bytes of them are kept and handed out
-// again, because memory the system has taken back costs as much to fault in again as fresh
-// memory (on the virtual machine where this was measured, up to ten times more), while a
-// filter that runs again (a time step, a changed parameter) asks for blocks of the same
-// sizes. Smaller blocks come from malloc.
+// On Linux, blocks of MappedBlockSize (2 MiB) or more are mapped on their own, starting on a
+// 2 MiB boundary, in whole 4 KiB pages, and advised onto transparent huge pages: filling
+// fresh memory costs a page fault per page, and in a virtual machine a 4 KiB fault can cost
+// more than the work done on the page (4 to 17 us a fault on the machines where this was
+// measured), while a 2 MiB page is one fault. Smaller blocks come from malloc; elsewhere
+// every block does. Freed blocks go back to the system at once.
+//
+// An application that runs the filters again and again in one process (time steps, a
+// parameter sweep) on a virtual machine where faults are expensive may keep freed blocks
+// for reuse instead: SetLargeBlockCacheLimit (vtkDetailMappingBlockCache::SetLimit from
+// Python) sets how many bytes of them are kept, 0 (none) by default. The cache is process
+// wide and invisible to the rest of the application: it holds that memory until the limit
+// is lowered or ReleaseCachedLargeBlocks is called.
 //
 // Free blocks with FreeLarge, never with std::free; AdoptLarge makes one the memory of a
 // new vtkDataArray.
@@ -27,8 +31,8 @@
 
 namespace detailmapping
 {
-// Bytes of freed large blocks kept for reuse, at most; beyond them the oldest are unmapped.
-constexpr std::size_t LargeBlockCacheLimit = std::size_t(256) << 20;
+// Blocks from this size on are mapped on their own (on Linux).
+constexpr std::size_t MappedBlockSize = std::size_t(2) << 20;
 
 // At least `bytes` of uninitialized memory (never a null block for 0 bytes), or null.
 DETAILMAPPINGCORE_EXPORT void* AllocateLarge(std::size_t bytes);
@@ -40,10 +44,16 @@ DETAILMAPPINGCORE_EXPORT void FreeLarge(void* block);
 // frees unless it is the block returned), or null, leaving `block` as it was.
 DETAILMAPPINGCORE_EXPORT void* ReallocateLarge(void* block, std::size_t used, std::size_t bytes);
 
+// Bytes of freed mapped blocks kept for reuse, at most (default 0: none are kept). Beyond
+// the limit the oldest are unmapped; lowering it unmaps the kept blocks beyond the new
+// limit at once. No effect where blocks are not mapped (not Linux).
+DETAILMAPPINGCORE_EXPORT void SetLargeBlockCacheLimit(std::size_t bytes);
+DETAILMAPPINGCORE_EXPORT std::size_t GetLargeBlockCacheLimit();
+
 // The bytes of freed large blocks now kept for reuse.
 DETAILMAPPINGCORE_EXPORT std::size_t CachedLargeBytes();
 
-// Returns the kept blocks to the system (an application done with the filters may call it).
+// Returns the kept blocks to the system (the limit stays as it is).
 DETAILMAPPINGCORE_EXPORT void ReleaseCachedLargeBlocks();
 
 struct FreeLargeDeleter

@@ -1,11 +1,14 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The large-block allocator of DetailMappingLargeArray.h: small blocks from malloc, large ones
-// aligned to 2 MiB, freed large blocks kept and handed out again to requests they fit (but
-// not to ones less than half their size), the cache's limit and its release, reallocation
-// that keeps the contents, and a vtkFloatArray that frees its adopted block into the cache.
+// aligned to 2 MiB in whole 4 KiB pages; no cache by default (a freed block goes back to the
+// system); with a cache limit set, freed large blocks kept and handed out again to requests
+// they fit (but not to ones less than half their size), the limit kept, lowered and
+// released; reallocation that keeps the contents; a vtkFloatArray that frees its adopted
+// block; vtkDetailMappingBlockCache, the wrapped limit.
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTestUtilities.h"
+#include "vtkDetailMappingBlockCache.h"
 
 #include "vtkFloatArray.h"
 
@@ -21,63 +24,79 @@ int TestLargeArray(int, char*[])
   namespace dm = detailmapping;
   constexpr std::size_t MiB = std::size_t(1) << 20;
 
+  // No cache by default.
+  check(dm::GetLargeBlockCacheLimit() == 0 && vtkDetailMappingBlockCache::GetLimit() == 0,
+    "the cache is off by default");
+
   // Small blocks and empty ones.
   void* empty = dm::AllocateLarge(0);
   check(empty != nullptr, "a block of 0 bytes is not null");
   void* small = dm::AllocateLarge(1000);
   check(small != nullptr, "a small block");
   std::memset(small, 7, 1000);
-  const std::size_t before = dm::CachedLargeBytes();
   dm::FreeLarge(small);
   dm::FreeLarge(empty);
   dm::FreeLarge(nullptr);
-  check(dm::CachedLargeBytes() == before, "small blocks are not cached");
+  check(dm::CachedLargeBytes() == 0, "small blocks are not cached");
 #if defined(__linux__)
   check(dm::AllocateLarge(~std::size_t(0) - 100) == nullptr, "an impossible size gives null");
 #endif
 
-  // A large block: aligned, writable; freed into the cache and handed out again.
+  // A large block: aligned, writable; without a cache, freed to the system.
   auto* large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
   check(large != nullptr, "a 3 MiB block");
   std::memset(large, 1, 3 * MiB);
 #if defined(__linux__)
   check(
     reinterpret_cast<std::uintptr_t>(large) % (2 * MiB) == 0, "a large block is aligned to 2 MiB");
+#endif
   dm::FreeLarge(large);
-  check(dm::CachedLargeBytes() == before + 4 * MiB, "a freed 3 MiB block is cached as 4 MiB");
-  void* again = dm::AllocateLarge(3 * MiB + MiB / 2);
-  check(again == large, "a request the cached block fits gets it back");
-  check(dm::CachedLargeBytes() == before, "the block left the cache");
-  dm::FreeLarge(again);
-  void* big = dm::AllocateLarge(7 * MiB);
-  check(big != large, "a request the cached block does not fit gets a new one");
-  dm::FreeLarge(big);
-  void* two = dm::AllocateLarge(2 * MiB);
-  check(two == large, "a request gets the smallest cached block that fits");
-  void* other = dm::AllocateLarge(2 * MiB);
-  check(other != big, "a request for less than half a cached block does not get it");
-  dm::FreeLarge(two);
-  dm::FreeLarge(other);
+  check(dm::CachedLargeBytes() == 0, "without a cache limit nothing is kept");
 
   // Reallocation: in place while the block's pages hold it, moved with its contents after.
-  large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
-  for (std::size_t i = 0; i < 3 * MiB; ++i)
+  const std::size_t odd = 3 * MiB - 100;
+  large = static_cast<unsigned char*>(dm::AllocateLarge(odd));
+  for (std::size_t i = 0; i < odd; ++i)
   {
     large[i] = static_cast<unsigned char>(i * 31);
   }
-  check(dm::ReallocateLarge(large, 3 * MiB, 4 * MiB) == large,
+#if defined(__linux__)
+  check(dm::ReallocateLarge(large, odd, 3 * MiB) == large,
     "growing within the block's pages stays in place");
-  auto* moved = static_cast<unsigned char*>(dm::ReallocateLarge(large, 3 * MiB, 9 * MiB));
+#endif
+  auto* moved = static_cast<unsigned char*>(dm::ReallocateLarge(large, odd, 9 * MiB));
   check(moved != nullptr && moved != large, "growing beyond them moves the block");
   bool kept = moved != nullptr;
-  for (std::size_t i = 0; kept && i < 3 * MiB; ++i)
+  for (std::size_t i = 0; kept && i < odd; ++i)
   {
     kept = moved[i] == static_cast<unsigned char>(i * 31);
   }
   check(kept, "the moved block keeps the contents");
   dm::FreeLarge(moved);
-#else
+
+#if defined(__linux__)
+  // With a limit: freed blocks kept (in whole pages, not rounded to 2 MiB) and handed out
+  // again.
+  vtkDetailMappingBlockCache::SetLimit(64 * MiB);
+  check(dm::GetLargeBlockCacheLimit() == 64 * MiB, "the wrapped setter sets the limit");
+  large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
   dm::FreeLarge(large);
+  check(dm::CachedLargeBytes() == 3 * MiB, "a freed 3 MiB block is kept as 3 MiB");
+  void* again = dm::AllocateLarge(2 * MiB + MiB / 2);
+  check(again == large, "a request the kept block fits gets it back");
+  check(dm::CachedLargeBytes() == 0, "the block left the cache");
+  dm::FreeLarge(again);
+  void* big = dm::AllocateLarge(7 * MiB);
+  check(big != large, "a request the kept block does not fit gets a new one");
+  dm::FreeLarge(big);
+  void* two = dm::AllocateLarge(2 * MiB);
+  check(two == large, "a request gets the smallest kept block that fits");
+  void* other = dm::AllocateLarge(2 * MiB);
+  check(other != big, "a request for less than half a kept block does not get it");
+  dm::FreeLarge(two);
+  dm::FreeLarge(other);
+  check(vtkDetailMappingBlockCache::GetCachedBytes() == 7 * MiB + 3 * MiB + 2 * MiB,
+    "the wrapped class reports the kept bytes");
 #endif
 
   // A data array frees the block it adopted with FreeLarge.
@@ -92,7 +111,7 @@ int TestLargeArray(int, char*[])
     const std::size_t cached = dm::CachedLargeBytes();
     array->Initialize();
 #if defined(__linux__)
-    check(dm::CachedLargeBytes() == cached + 4 * MiB, "the array's block went back to the cache");
+    check(dm::CachedLargeBytes() == cached + 3 * MiB, "the array's block went to the cache");
 #else
     check(dm::CachedLargeBytes() == cached, "nothing is cached");
 #endif
@@ -101,7 +120,7 @@ int TestLargeArray(int, char*[])
 #if defined(__linux__)
   // The cache holds no more than its limit; the rest goes back to the system.
   std::vector<void*> blocks;
-  for (std::size_t bytes = 0; bytes <= dm::LargeBlockCacheLimit + 64 * MiB; bytes += 8 * MiB)
+  for (std::size_t bytes = 0; bytes <= 96 * MiB; bytes += 8 * MiB)
   {
     blocks.push_back(dm::AllocateLarge(8 * MiB)); // never touched: they use no memory
   }
@@ -109,14 +128,20 @@ int TestLargeArray(int, char*[])
   {
     dm::FreeLarge(block);
   }
-  check(dm::CachedLargeBytes() <= dm::LargeBlockCacheLimit, "the cache keeps to its limit");
-  check(
-    dm::CachedLargeBytes() + 8 * MiB > dm::LargeBlockCacheLimit, "the cache fills up to its limit");
+  check(dm::CachedLargeBytes() <= 64 * MiB, "the cache keeps to its limit");
+  check(dm::CachedLargeBytes() + 8 * MiB > 64 * MiB, "the cache fills up to its limit");
+  vtkDetailMappingBlockCache::SetLimit(16 * MiB);
+  check(dm::CachedLargeBytes() <= 16 * MiB && dm::CachedLargeBytes() > 0,
+    "lowering the limit frees the blocks beyond it");
 #endif
-  dm::ReleaseCachedLargeBlocks();
-  check(dm::CachedLargeBytes() == 0, "ReleaseCachedLargeBlocks empties the cache");
+  vtkDetailMappingBlockCache::Release();
+  check(dm::CachedLargeBytes() == 0, "Release empties the cache");
   void* fresh = dm::AllocateLarge(8 * MiB);
   check(fresh != nullptr, "a block after the release");
   dm::FreeLarge(fresh);
+  dm::SetLargeBlockCacheLimit(0);
+  fresh = dm::AllocateLarge(8 * MiB);
+  dm::FreeLarge(fresh);
+  check(dm::CachedLargeBytes() == 0, "a limit of 0 turns the cache off again");
   return check.Result();
 }

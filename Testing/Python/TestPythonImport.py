@@ -1,7 +1,8 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""The detailmapping package imports, its classes are VTK objects, and a round trip
-through the wrapped writer and reader keeps a 16-bit image exactly."""
+"""The detailmapping package imports, its classes are VTK objects, a round trip
+through the wrapped writer and reader keeps a 16-bit image exactly, and the block cache's
+limit is a static setter, 0 by default."""
 import os
 import sys
 
@@ -10,7 +11,7 @@ from vtkmodules.vtkCommonCore import VTK_UNSIGNED_SHORT
 from vtkmodules.vtkCommonDataModel import vtkImageData
 
 import detailmapping
-from detailmapping import vtkOIIOImageReader, vtkOIIOImageWriter
+from detailmapping import vtkDetailMappingBlockCache, vtkOIIOImageReader, vtkOIIOImageWriter
 
 
 class TestPythonImport(Testing.vtkTest):
@@ -21,6 +22,14 @@ class TestPythonImport(Testing.vtkTest):
             obj = getattr(detailmapping, name)()
             self.assertTrue(obj.IsA("vtkAlgorithm"))
             self.assertEqual(obj.GetClassName(), name)
+
+    def testBlockCache(self):
+        self.assertEqual(vtkDetailMappingBlockCache.GetLimit(), 0)
+        vtkDetailMappingBlockCache.SetLimit(256 << 20)
+        self.assertEqual(vtkDetailMappingBlockCache.GetLimit(), 256 << 20)
+        vtkDetailMappingBlockCache.SetLimit(0)
+        vtkDetailMappingBlockCache.Release()
+        self.assertEqual(vtkDetailMappingBlockCache.GetCachedBytes(), 0)
 
     def testRoundTrip(self):
         image = vtkImageData()
