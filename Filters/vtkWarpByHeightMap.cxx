@@ -21,6 +21,7 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
+#include "vtkSMPThreadLocal.h"
 #include "vtkSMPTools.h"
 #include "vtkSmartPointer.h"
 
@@ -30,10 +31,12 @@
 #include <atomic>
 #include <cmath>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <string>
 #include <type_traits>
+#include <utility>
 #include <vector>
 
 vtkStandardNewMacro(vtkWarpByHeightMap);
@@ -65,107 +68,183 @@ vtkDataArray* ValidPointArray(vtkDataArray* array, int components, vtkIdType num
     : nullptr;
 }
 
-using Derivatives = detailmapping::LargeArray<glm::dvec4>;
-
-// The area-weighted average, over the triangles (of polygons and strips) around each
-// point, of the triangles' derivatives d/du and d/dv of (P, h); h is 0 without heights.
-// Points without a triangle of non-degenerate UVs get zeros. False when out of memory.
-// The points are split into one contiguous range per thread; each thread reads every
-// cell but works only on the triangles that touch its range, and adds only to its points,
-// so no two threads write the same point.
-bool AverageTriangleDerivatives(vtkPolyData* input, const TupleReader& points,
-  const TupleReader& tcoords, const TupleReader& heights, double midLevel, Derivatives& du,
-  Derivatives& dv)
+// Sums, over the triangles (of polygons and strips) around a point, of area * (dP/du, h_u),
+// area * (dP/dv, h_v) and the area (h_u, h_v are 0 without heights). Their quotients are
+// the area-weighted averages of the triangles' derivatives; a point without a triangle of
+// non-degenerate UVs has zero sums and zero averages.
+struct DerivativeSums
 {
-  const vtkIdType n = input->GetNumberOfPoints();
-  du = detailmapping::NewLargeArray<glm::dvec4>(n);
-  dv = detailmapping::NewLargeArray<glm::dvec4>(n);
-  auto weights = detailmapping::NewLargeArray<double>(n);
-  if (!du || !dv || !weights)
+  glm::dvec4 DU;
+  glm::dvec4 DV;
+  double Area;
+
+  void Average(glm::dvec4& du, glm::dvec4& dv) const
   {
-    return false;
+    du = this->DU;
+    dv = this->DV;
+    if (this->Area > 0.0)
+    {
+      du /= this->Area;
+      dv /= this->Area;
+    }
   }
-  auto vertex = [&](vtkIdType id)
+};
+
+using SumsArray = detailmapping::LargeArray<DerivativeSums>;
+
+// Points are summed in blocks of 2^MinSumBlockBits to 2^MaxSumBlockBits (a block's sums, 72
+// bytes a point, stay in the cache while the block is warped) ...
+constexpr int MinSumBlockBits = 13;
+constexpr int MaxSumBlockBits = 16;
+// ... when the polygons that touch each block lie within a range of cells no longer than
+// this many times the cells over all blocks together (as in meshes from sources and most
+// files, whose cells follow their points); otherwise all points' sums are made first, each
+// thread reading every cell for the triangles of its own points.
+constexpr vtkIdType LocalSpanFactor = 3;
+
+#if defined(__GNUC__)
+#define DETAILMAPPING_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define DETAILMAPPING_ALWAYS_INLINE inline
+#endif
+
+// The polygons of a cell array, read from its storage: offsets and connectivity of IdT.
+template <typename IdT>
+struct PolygonView
+{
+  const IdT* Offsets = nullptr;
+  const IdT* Connectivity = nullptr;
+  vtkIdType NumberOfCells = 0;
+};
+
+// Adds the triangles that touch the points lo .. hi - 1 into sums[id - lo]: the fans of the
+// polygons firstCell .. lastCell - 1, and then, with `strips`, every strip of the input.
+// The value type of the points, texture coordinates and heights is ValueT (see TupleReader).
+// The order of the additions to a point is that of its cells, whichever block it is in.
+template <typename ValueT, typename IdT>
+struct TriangleSums
+{
+  PolygonView<IdT> Polys;
+  vtkCellArray* Strips = nullptr;
+  TupleReader Points;
+  TupleReader TCoords;
+  TupleReader Heights;
+  double Mid = 0.0;
+
+  glm::dvec4 Vertex(vtkIdType id) const
   {
     double h = 0.0;
-    if (heights)
+    if (this->Heights)
     {
-      h = heights.Get(id, 0);
-      h = std::isfinite(h) ? h : midLevel;
+      h = this->Heights.template Get<ValueT>(id, 0);
+      h = std::isfinite(h) ? h : this->Mid;
     }
-    return glm::dvec4(points.Vec3(id), h);
-  };
-  const vtkIdType pieces = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  vtkSMPTools::For(0, pieces, 1,
-    [&](vtkIdType firstPiece, vtkIdType lastPiece)
+    return glm::dvec4(this->Points.template Get<ValueT>(id, 0),
+      this->Points.template Get<ValueT>(id, 1), this->Points.template Get<ValueT>(id, 2), h);
+  }
+
+  DETAILMAPPING_ALWAYS_INLINE void AddTriangle(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType lo, vtkIdType hi,
+    DerivativeSums* sums) const
+  {
+    const bool inA = a >= lo && a < hi, inB = b >= lo && b < hi, inC = c >= lo && c < hi;
+    if (!(inA || inB || inC))
     {
-      for (vtkIdType piece = firstPiece; piece < lastPiece; ++piece)
+      return;
+    }
+    const glm::dvec4 p0 = this->Vertex(a), p1 = this->Vertex(b), p2 = this->Vertex(c);
+    const TupleReader& t = this->TCoords;
+    glm::dvec4 dPdu, dPdv;
+    if (!detailmapping::TriangleDerivatives(p0, p1, p2, t.template Vec2<ValueT>(a),
+          t.template Vec2<ValueT>(b), t.template Vec2<ValueT>(c), dPdu, dPdv))
+    {
+      return;
+    }
+    const double area = 0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
+    if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
+    {
+      return;
+    }
+    auto add = [&](bool in, vtkIdType id)
+    {
+      if (in)
       {
-        const vtkIdType lo = n * piece / pieces, hi = n * (piece + 1) / pieces;
-        auto mine = [lo, hi](vtkIdType id) { return id >= lo && id < hi; };
-        std::fill(du.get() + lo, du.get() + hi, glm::dvec4(0.0));
-        std::fill(dv.get() + lo, dv.get() + hi, glm::dvec4(0.0));
-        std::fill(weights.get() + lo, weights.get() + hi, 0.0);
-        auto addTriangle = [&](vtkIdType a, vtkIdType b, vtkIdType c)
+        DerivativeSums& s = sums[id - lo];
+        s.DU += area * dPdu;
+        s.DV += area * dPdv;
+        s.Area += area;
+      }
+    };
+    add(inA, a);
+    add(inB, b);
+    add(inC, c);
+  }
+
+  void Sum(vtkIdType firstCell, vtkIdType lastCell, bool strips, vtkIdType lo, vtkIdType hi,
+    DerivativeSums* sums) const
+  {
+    std::fill(sums, sums + (hi - lo), DerivativeSums{ glm::dvec4(0.0), glm::dvec4(0.0), 0.0 });
+    const IdT* offsets = this->Polys.Offsets;
+    const IdT* ids = this->Polys.Connectivity;
+    for (vtkIdType cell = firstCell; cell < lastCell; ++cell)
+    {
+      const vtkIdType begin = offsets[cell], end = offsets[cell + 1];
+      for (vtkIdType k = begin + 1; k + 1 < end; ++k)
+      {
+        this->AddTriangle(ids[begin], ids[k], ids[k + 1], lo, hi, sums);
+      }
+    }
+    if (!strips || !this->Strips)
+    {
+      return;
+    }
+    vtkIdType size;
+    const vtkIdType* strip;
+    auto it = vtk::TakeSmartPointer(this->Strips->NewIterator());
+    for (it->GoToFirstCell(); !it->IsDoneWithTraversal(); it->GoToNextCell())
+    {
+      it->GetCurrentCell(size, strip);
+      for (vtkIdType k = 0; k + 2 < size; ++k)
+      {
+        this->AddTriangle(strip[k], strip[k + 1], strip[k + 2], lo, hi, sums);
+      }
+    }
+  }
+};
+
+// For each block of 2^blockBits points, the first and one past the last polygon with a
+// corner in it (first >= last where none has).
+template <typename IdT>
+std::vector<std::pair<vtkIdType, vtkIdType>> CellSpans(
+  const PolygonView<IdT>& polys, vtkIdType numberOfPoints, int blockBits)
+{
+  using Spans = std::vector<std::pair<vtkIdType, vtkIdType>>;
+  const vtkIdType blocks = ((numberOfPoints - 1) >> blockBits) + 1;
+  const Spans none(blocks, { std::numeric_limits<vtkIdType>::max(), 0 });
+  vtkSMPThreadLocal<Spans> local(none);
+  vtkSMPTools::For(0, polys.NumberOfCells,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      Spans& spans = local.Local();
+      for (vtkIdType cell = first; cell < last; ++cell)
+      {
+        for (vtkIdType k = polys.Offsets[cell]; k < polys.Offsets[cell + 1]; ++k)
         {
-          if (!mine(a) && !mine(b) && !mine(c))
-          {
-            return;
-          }
-          const glm::dvec4 p0 = vertex(a), p1 = vertex(b), p2 = vertex(c);
-          glm::dvec4 dPdu, dPdv;
-          if (!detailmapping::TriangleDerivatives(
-                p0, p1, p2, tcoords.Vec2(a), tcoords.Vec2(b), tcoords.Vec2(c), dPdu, dPdv))
-          {
-            return;
-          }
-          const double area =
-            0.5 * glm::length(glm::cross(glm::dvec3(p1 - p0), glm::dvec3(p2 - p0)));
-          if (!(area > 0.0) || !std::isfinite(area + glm::dot(dPdu, dPdu) + glm::dot(dPdv, dPdv)))
-          {
-            return;
-          }
-          for (const vtkIdType id : { a, b, c })
-          {
-            if (mine(id))
-            {
-              du[id] += area * dPdu;
-              dv[id] += area * dPdv;
-              weights[id] += area;
-            }
-          }
-        };
-        vtkIdType size;
-        const vtkIdType* ids;
-        auto polys = vtk::TakeSmartPointer(input->GetPolys()->NewIterator());
-        for (polys->GoToFirstCell(); !polys->IsDoneWithTraversal(); polys->GoToNextCell())
-        {
-          polys->GetCurrentCell(size, ids);
-          for (vtkIdType k = 1; k + 1 < size; ++k)
-          {
-            addTriangle(ids[0], ids[k], ids[k + 1]);
-          }
-        }
-        auto strips = vtk::TakeSmartPointer(input->GetStrips()->NewIterator());
-        for (strips->GoToFirstCell(); !strips->IsDoneWithTraversal(); strips->GoToNextCell())
-        {
-          strips->GetCurrentCell(size, ids);
-          for (vtkIdType k = 0; k + 2 < size; ++k)
-          {
-            addTriangle(ids[k], ids[k + 1], ids[k + 2]);
-          }
-        }
-        for (vtkIdType id = lo; id < hi; ++id)
-        {
-          if (weights[id] > 0.0)
-          {
-            du[id] /= weights[id];
-            dv[id] /= weights[id];
-          }
+          auto& span = spans[static_cast<vtkIdType>(polys.Connectivity[k]) >> blockBits];
+          span.first = std::min(span.first, cell);
+          span.second = std::max(span.second, cell + 1);
         }
       }
     });
-  return true;
+  Spans spans = none;
+  for (const Spans& mine : local)
+  {
+    for (vtkIdType b = 0; b < blocks; ++b)
+    {
+      spans[b].first = std::min(spans[b].first, mine[b].first);
+      spans[b].second = std::max(spans[b].second, mine[b].second);
+    }
+  }
+  return spans;
 }
 
 // Everything the per-point work reads and writes.
@@ -176,8 +255,12 @@ struct WarpWork
   TupleReader Scalars; // point-scalar mode
   TupleReader DPdu;    // the input's dPdu/dPdv, if any
   TupleReader DPdv;
-  const glm::dvec4* DU = nullptr; // or else the triangles' averages (w: h_u, h_v)
-  const glm::dvec4* DV = nullptr;
+  // Or else the triangles' averages (with h_u, h_v in w), from sums that SumTriangles
+  // makes for a range of points.
+  bool Derived = false;
+  std::function<void(vtkIdType firstCell, vtkIdType lastCell, bool strips, vtkIdType lo,
+    vtkIdType hi, DerivativeSums* sums)>
+    SumTriangles;
   detailmapping::HeightField Field;
   bool Texture = true;
   double Scale = 1.0;
@@ -230,8 +313,8 @@ struct WarpWork
   // ValueT is float when every input array read is float or absent.
   template <bool Texture, detailmapping::Interpolation Mode, detailmapping::Wrap WrapMode,
     typename ValueT>
-  void Heights(vtkIdType first, int count, FrameBatch& f, vtkIdType& badCoordinates,
-    vtkIdType& badHeights) const
+  void Heights(vtkIdType first, int count, FrameBatch& f, const DerivativeSums* sums,
+    vtkIdType base, vtkIdType& badCoordinates, vtkIdType& badHeights) const
   {
     if constexpr (Texture)
     {
@@ -265,20 +348,39 @@ struct WarpWork
         ++badHeights;
         f.H[k] = this->Mid;
       }
-      f.Hu[k] = this->DU ? this->DU[id].w : 0.0;
-      f.Hv[k] = this->DU ? this->DV[id].w : 0.0;
+      f.Hu[k] = f.Hv[k] = 0.0;
+      if (sums)
+      {
+        glm::dvec4 du, dv;
+        sums[id - base].Average(du, dv);
+        f.Hu[k] = du.w;
+        f.Hv[k] = dv.w;
+      }
     }
   }
 
-  // Fills the batch's input with the points first .. first + count - 1 (heights already in).
+  // Fills the batch's input with the points first .. first + count - 1 (heights already in),
+  // dP/du and dP/dv from the input or else from `sums` (of the points from `base` on).
   template <typename ValueT>
-  void GatherFrames(vtkIdType first, int count, FrameBatch& f) const
+  void GatherFrames(
+    vtkIdType first, int count, FrameBatch& f, const DerivativeSums* sums, vtkIdType base) const
   {
     for (int k = 0; k < count; ++k)
     {
       const vtkIdType id = first + k;
-      const glm::dvec3 pu = this->DPdu ? this->DPdu.Vec3<ValueT>(id) : glm::dvec3(this->DU[id]);
-      const glm::dvec3 pv = this->DPdv ? this->DPdv.Vec3<ValueT>(id) : glm::dvec3(this->DV[id]);
+      glm::dvec3 pu, pv;
+      if (this->DPdu)
+      {
+        pu = this->DPdu.Vec3<ValueT>(id);
+        pv = this->DPdv.Vec3<ValueT>(id);
+      }
+      else
+      {
+        glm::dvec4 du, dv;
+        sums[id - base].Average(du, dv);
+        pu = glm::dvec3(du);
+        pv = glm::dvec3(dv);
+      }
       for (int i = 0; i < 3; ++i)
       {
         f.N[i][k] = this->Normals.Get<ValueT>(id, i);
@@ -392,7 +494,8 @@ struct WarpWork
   // The points begin .. end - 1, with a loop compiled for each height source, normal mode,
   // sampling mode and, for all-float input, the value type.
   template <typename PointT>
-  void Run(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
+  void Run(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end,
+    const DerivativeSums* sums, vtkIdType base)
   {
     const bool allFloat = this->Normals.EmptyOrFloat() && this->TCoords.EmptyOrFloat() &&
       this->Scalars.EmptyOrFloat() && this->DPdu.EmptyOrFloat() && this->DPdv.EmptyOrFloat();
@@ -404,8 +507,9 @@ struct WarpWork
       {
         constexpr auto Mode = decltype(mode)::value;
         constexpr auto WrapMode = decltype(wrap)::value;
-        allFloat ? this->Loop<Texture, Recompute, Mode, WrapMode, float>(in, out, begin, end)
-                 : this->Loop<Texture, Recompute, Mode, WrapMode, void>(in, out, begin, end);
+        allFloat
+          ? this->Loop<Texture, Recompute, Mode, WrapMode, float>(in, out, begin, end, sums, base)
+          : this->Loop<Texture, Recompute, Mode, WrapMode, void>(in, out, begin, end, sums, base);
       };
       if constexpr (Texture)
       {
@@ -433,7 +537,8 @@ struct WarpWork
   // Points are done in batches: the heights and positions of the batch, then its normals.
   template <bool Texture, bool Recompute, detailmapping::Interpolation Mode,
     detailmapping::Wrap WrapMode, typename ValueT, typename PointT>
-  void Loop(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end)
+  void Loop(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end,
+    const DerivativeSums* sums, vtkIdType base)
   {
     FrameBatch frames;
     vtkIdType badCoordinates = 0;
@@ -442,7 +547,7 @@ struct WarpWork
     {
       const int count = static_cast<int>(std::min<vtkIdType>(end - first, FrameBatch::Size));
       this->Heights<Texture, Mode, WrapMode, ValueT>(
-        first, count, frames, badCoordinates, badHeights);
+        first, count, frames, sums, base, badCoordinates, badHeights);
       for (int k = 0; k < count; ++k)
       {
         const vtkIdType id = first + k;
@@ -459,7 +564,7 @@ struct WarpWork
       }
       if constexpr (Recompute)
       {
-        this->GatherFrames<ValueT>(first, count, frames);
+        this->GatherFrames<ValueT>(first, count, frames, sums, base);
         this->ComputeFrames(count, frames);
         this->ScatterFrames(first, count, frames);
       }
@@ -608,11 +713,21 @@ vtkSmartPointer<vtkPoints> FloatOrDoublePoints(vtkPolyData* input)
   return points;
 }
 
+// How the triangles' sums reach the warp: made per block of points as the warp goes (Block
+// and the polygons each block needs, in Spans), or else made for all points first (All).
+struct DerivativePlan
+{
+  vtkIdType Block = 0;
+  std::vector<std::pair<vtkIdType, vtkIdType>> Spans;
+  SumsArray All;
+};
+
 // What normal recomputation reads: the input's dP/du and dP/dv where it has both (texture
-// mode), or else the triangles' averages (with h_u, h_v for point scalars) in du, dv.
+// mode), or else the triangles' averages (with h_u, h_v for point scalars), planned in
+// `plan`.
 bool SetUpDerivatives(vtkWarpByHeightMap* self, vtkPolyData* input, vtkPoints* inPoints,
   vtkDataArray* tcoords, vtkDataArray* scalars, const char* dPduName, const char* dPdvName,
-  WarpWork& work, Derivatives& du, Derivatives& dv)
+  WarpWork& work, DerivativePlan& plan)
 {
   const vtkIdType numPts = input->GetNumberOfPoints();
   vtkPointData* inPD = input->GetPointData();
@@ -627,14 +742,79 @@ bool SetUpDerivatives(vtkWarpByHeightMap* self, vtkPolyData* input, vtkPoints* i
   {
     return true;
   }
-  if (!AverageTriangleDerivatives(input, TupleReader(inPoints->GetData()), TupleReader(tcoords),
-        TupleReader(scalars), self->GetMidLevel(), du, dv))
+  work.Derived = true;
+  vtkCellArray* polys = input->GetPolys();
+  const vtkIdType numCells = polys->GetNumberOfCells();
+  const TupleReader points(inPoints->GetData()), uv(tcoords), heights(scalars);
+  const bool allFloat = points.EmptyOrFloat() && uv.EmptyOrFloat() && heights.EmptyOrFloat();
+  const bool local = input->GetNumberOfStrips() == 0 && numCells > 0;
+  int blockBits = MinSumBlockBits;
+  while (blockBits < MaxSumBlockBits && (numPts >> (blockBits + 4)) > 0)
+  {
+    ++blockBits; // up to a sixteenth of the points
+  }
+  plan.Block = vtkIdType(1) << blockBits;
+  auto setUp = [&](auto value, auto* offsets, auto* connectivity)
+  {
+    using ValueT = decltype(value);
+    using IdT = std::remove_pointer_t<decltype(offsets)>;
+    TriangleSums<ValueT, IdT> sums;
+    sums.Polys = { offsets, connectivity, numCells };
+    sums.Strips = input->GetStrips();
+    sums.Points = points;
+    sums.TCoords = uv;
+    sums.Heights = heights;
+    sums.Mid = self->GetMidLevel();
+    work.SumTriangles = [sums](vtkIdType firstCell, vtkIdType lastCell, bool strips,
+                          vtkIdType lo, vtkIdType hi, DerivativeSums* out)
+    { sums.Sum(firstCell, lastCell, strips, lo, hi, out); };
+    if (local)
+    {
+      plan.Spans = CellSpans(sums.Polys, numPts, blockBits);
+    }
+  };
+  auto withIds = [&](auto value)
+  {
+    if (polys->IsStorage64Bit())
+    {
+      setUp(value, polys->GetOffsetsArray64()->GetPointer(0),
+        polys->GetConnectivityArray64()->GetPointer(0));
+    }
+    else
+    {
+      setUp(value, polys->GetOffsetsArray32()->GetPointer(0),
+        polys->GetConnectivityArray32()->GetPointer(0));
+    }
+  };
+  allFloat ? withIds(float()) : withIds(double());
+  vtkIdType span = 0;
+  for (const auto& s : plan.Spans)
+  {
+    span += std::max<vtkIdType>(0, s.second - s.first);
+  }
+  if (local && span <= LocalSpanFactor * numCells)
+  {
+    return true;
+  }
+  // Cells out of the points' order (or strips): all points' sums first, in one contiguous
+  // range of points per thread; each thread reads every cell but adds only to its points.
+  plan.Spans.clear();
+  plan.All = detailmapping::NewLargeArray<DerivativeSums>(numPts);
+  if (!plan.All)
   {
     vtkErrorWithObjectMacro(self, "Out of memory for the tangents of " << numPts << " points.");
     return false;
   }
-  work.DU = du.get();
-  work.DV = dv.get();
+  const vtkIdType pieces = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
+  vtkSMPTools::For(0, pieces, 1,
+    [&](vtkIdType firstPiece, vtkIdType lastPiece)
+    {
+      for (vtkIdType piece = firstPiece; piece < lastPiece; ++piece)
+      {
+        const vtkIdType lo = numPts * piece / pieces, hi = numPts * (piece + 1) / pieces;
+        work.SumTriangles(0, numCells, true, lo, hi, plan.All.get() + lo);
+      }
+    });
   return true;
 }
 
@@ -691,19 +871,43 @@ bool AllocateOutput(vtkWarpByHeightMap* self, vtkIdType numPts, int pointType,
 }
 
 // Runs the work over all points with vtkSMPTools, in blocks between which progress is
-// reported and abort is checked. False when aborted.
-bool WarpInBlocks(
-  vtkWarpByHeightMap* self, WarpWork& work, vtkPoints* inPoints, vtkPoints* outPoints)
+// reported and abort is checked; where the plan has spans, each block of plan.Block
+// points first sums its triangles' derivatives. False when aborted.
+bool WarpInBlocks(vtkWarpByHeightMap* self, WarpWork& work, const DerivativePlan& plan,
+  vtkPoints* inPoints, vtkPoints* outPoints)
 {
   const vtkIdType numPts = inPoints->GetNumberOfPoints();
-  const vtkIdType block = std::max<vtkIdType>(numPts / ProgressSteps + 1, MinimumBlockSize);
-  for (vtkIdType begin = 0; begin < numPts; begin += block)
+  const bool local = work.Derived && !plan.Spans.empty();
+  // Progress blocks: whole blocks of plan.Block points in local mode.
+  const vtkIdType unit = local ? plan.Block : 1;
+  const vtkIdType units = (numPts + unit - 1) / unit;
+  const vtkIdType step =
+    std::max<vtkIdType>(units / ProgressSteps + 1, local ? 1 : MinimumBlockSize);
+  vtkSMPThreadLocal<std::vector<DerivativeSums>> buffers;
+  for (vtkIdType begin = 0; begin < units; begin += step)
   {
-    const vtkIdType end = std::min(numPts, begin + block);
+    const vtkIdType end = std::min(units, begin + step);
     auto run = [&](auto* in, auto* out)
     {
-      vtkSMPTools::For(
-        begin, end, [&](vtkIdType first, vtkIdType last) { work.Run(in, out, first, last); });
+      if (!local)
+      {
+        vtkSMPTools::For(begin, end,
+          [&](vtkIdType first, vtkIdType last)
+          { work.Run(in, out, first, last, plan.All.get(), 0); });
+        return;
+      }
+      vtkSMPTools::For(begin, end, 1,
+        [&](vtkIdType firstBlock, vtkIdType lastBlock)
+        {
+          std::vector<DerivativeSums>& sums = buffers.Local();
+          sums.resize(plan.Block);
+          for (vtkIdType b = firstBlock; b < lastBlock; ++b)
+          {
+            const vtkIdType lo = b * plan.Block, hi = std::min(numPts, lo + plan.Block);
+            work.SumTriangles(plan.Spans[b].first, plan.Spans[b].second, false, lo, hi, sums.data());
+            work.Run(in, out, lo, hi, sums.data(), lo);
+          }
+        });
     };
     if (inPoints->GetDataType() == VTK_FLOAT)
     {
@@ -715,7 +919,7 @@ bool WarpInBlocks(
       run(vtkDoubleArray::SafeDownCast(inPoints->GetData())->GetPointer(0),
         vtkDoubleArray::SafeDownCast(outPoints->GetData())->GetPointer(0));
     }
-    self->UpdateProgress(static_cast<double>(end) / numPts);
+    self->UpdateProgress(static_cast<double>(end) / units);
     if (self->GetAbortExecute())
     {
       return false;
@@ -968,9 +1172,9 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
   const char* dPduName = this->DPduArrayName ? this->DPduArrayName : "";
   const char* dPdvName = this->DPdvArrayName ? this->DPdvArrayName : "";
-  Derivatives du, dv;
+  DerivativePlan plan;
   if (recompute &&
-    !SetUpDerivatives(this, input, inPoints, tcoords, scalars, dPduName, dPdvName, work, du, dv))
+    !SetUpDerivatives(this, input, inPoints, tcoords, scalars, dPduName, dPdvName, work, plan))
   {
     return 0;
   }
@@ -987,7 +1191,7 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   {
     return 0;
   }
-  if (!WarpInBlocks(this, work, inPoints, out.Points))
+  if (!WarpInBlocks(this, work, plan, inPoints, out.Points))
   {
     return 1; // aborted
   }
