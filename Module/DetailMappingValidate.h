@@ -12,7 +12,9 @@
 #include "vtkImageData.h"  // For vtkImageData
 #include "vtkPointData.h"  // For vtkPointData
 #include "vtkPolyData.h"   // For vtkPolyData
+#include "vtkSMPTools.h"   // For vtkSMPTools
 
+#include <atomic>
 #include <cmath>
 #include <sstream>
 #include <string>
@@ -61,6 +63,28 @@ inline std::string CheckAllPointArrays(vtkPointData* data, vtkIdType tuples)
 
 namespace detail
 {
+// Whether test(i) holds for some i in [begin, end), tested for every i on vtkSMPTools'
+// threads.
+template <typename Test>
+bool AnyOf(vtkIdType begin, vtkIdType end, const Test& test)
+{
+  std::atomic<bool> any(false);
+  vtkSMPTools::For(begin, end,
+    [&](vtkIdType first, vtkIdType last)
+    {
+      bool found = false;
+      for (vtkIdType i = first; i < last; ++i)
+      {
+        found |= test(i);
+      }
+      if (found)
+      {
+        any = true;
+      }
+    });
+  return any;
+}
+
 template <typename ArrayT>
 std::string CheckCells(ArrayT* offsets, ArrayT* connectivity, vtkIdType numberOfPoints)
 {
@@ -78,20 +102,20 @@ std::string CheckCells(ArrayT* offsets, ArrayT* connectivity, vtkIdType numberOf
     why << "The cell offsets do not span the connectivity (" << size << " ids).";
     return why.str();
   }
-  for (vtkIdType i = 1; i < numberOfOffsets; ++i)
+  // Passes with no early exit, threaded and vectorized; the slow search runs only on failure.
+  if (AnyOf(1, numberOfOffsets, [o](vtkIdType i) { return o[i] < o[i - 1]; }))
   {
-    if (o[i] < o[i - 1])
+    for (vtkIdType i = 1; i < numberOfOffsets; ++i)
     {
-      why << "The cell offsets decrease at cell " << i - 1 << ".";
-      return why.str();
+      if (o[i] < o[i - 1])
+      {
+        why << "The cell offsets decrease at cell " << i - 1 << ".";
+        return why.str();
+      }
     }
   }
-  // One pass with no early exit vectorizes; the slow search runs only on failure.
-  bool bad = false;
-  for (vtkIdType i = 0; i < size; ++i)
-  {
-    bad |= c[i] < 0 || c[i] >= numberOfPoints;
-  }
+  const bool bad =
+    AnyOf(0, size, [c, numberOfPoints](vtkIdType i) { return c[i] < 0 || c[i] >= numberOfPoints; });
   if (bad)
   {
     for (vtkIdType i = 0; i < size; ++i)
