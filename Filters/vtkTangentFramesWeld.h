@@ -216,19 +216,40 @@ public:
       });
   }
 
-  // One concurrent hash table as large as twice the points, whose slots hold a point id
-  // and 32 bits of its hash.
+  // One concurrent hash table whose slots hold a point id and 32 bits of its hash: first one
+  // for a quarter of the points as distinct keys (unindexed triangles have about a sixth),
+  // at most half full, which is a quarter of the memory to fault in and to miss the cache
+  // on; where more keys than that are distinct, one for all of them.
   void WeldInTable(const MeshView& mesh)
   {
     this->Mesh = mesh;
     const vtkIdType n = mesh.NumberOfPoints;
+    if (!this->TryWeldInTable(n, 2 * (n / ExpectedDistinctShare)))
+    {
+      this->TryWeldInTable(n, 2 * n);
+    }
+  }
+
+private:
+  // WeldInTable in a table of at least `slots` slots, given up (false) when more than half
+  // of them fill.
+  bool TryWeldInTable(vtkIdType n, vtkIdType slots)
+  {
     this->Canonical = NewLargeArray<Index>(n);
+    const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
     size_t size = MinTable;
-    while (size < static_cast<size_t>(2 * n))
+    while (size < static_cast<size_t>(std::max(slots, 64 * threads * PrefetchBatch)))
     {
       size *= 2;
     }
     const size_t mask = size - 1;
+    // The filled slots, counted in steps of about `flush` per thread: the table is never more
+    // than half full, plus what the threads have not counted yet (at most an eighth, plus a
+    // batch each, a 64th), so that a free slot is always found.
+    const vtkIdType flush = std::min<vtkIdType>(1024, size / (8 * threads));
+    const vtkIdType limit = static_cast<vtkIdType>(size / 2);
+    std::atomic<vtkIdType> filled(0);
+    std::atomic<bool> overflow(false);
     LargeArray<std::atomic<std::uint64_t>> table = NewLargeArray<std::atomic<std::uint64_t>>(size);
     vtkSMPTools::For(0, static_cast<vtkIdType>(size),
       [&](vtkIdType begin, vtkIdType end)
@@ -245,8 +266,21 @@ public:
       {
         vtkIdType& bad = nonFinite.Local();
         vtkIdType& merged = welded.Local();
+        vtkIdType inserted = 0;
         for (vtkIdType first = begin; first < end; first += PrefetchBatch)
         {
+          if (inserted >= flush)
+          {
+            if (filled.fetch_add(inserted) + inserted > limit)
+            {
+              overflow = true;
+            }
+            inserted = 0;
+          }
+          if (overflow.load(std::memory_order_relaxed))
+          {
+            return;
+          }
           const vtkIdType size = std::min(PrefetchBatch, end - first);
           float keys[PrefetchBatch][KeySize];
           std::uint64_t hashes[PrefetchBatch];
@@ -277,6 +311,7 @@ public:
               std::uint64_t current = table[slot].load(std::memory_order_acquire);
               if (current == Empty && table[slot].compare_exchange_strong(current, mine))
               {
+                ++inserted;
                 break;
               }
               // The slot is taken (perhaps just now): is it this point's class?
@@ -296,6 +331,10 @@ public:
           }
         }
       });
+    if (overflow)
+    {
+      return false;
+    }
     for (vtkIdType bad : nonFinite)
     {
       this->NonFinitePoints += bad;
@@ -304,9 +343,9 @@ public:
     {
       this->Welded = this->Welded || merged > 0;
     }
+    return true;
   }
 
-private:
   // A key: position, normal, texture coordinate.
   static constexpr int KeySize = 8;
   // An empty table slot or bucket entry (no point id reaches 2^32 - 1).
@@ -324,6 +363,9 @@ private:
   // Chunks of the counting sort: twice the threads for balance, at most 16 since each
   // chunk has a count per bucket.
   static constexpr int MaxBucketChunks = 16;
+  // WeldInTable's first table is for at most 1 / ExpectedDistinctShare of the points as
+  // distinct keys.
+  static constexpr vtkIdType ExpectedDistinctShare = 4;
   // The smallest table of a bucket, and of WeldInTable: powers of two, small enough to
   // clear in no time.
   static constexpr size_t MinBucketTable = 16;
