@@ -1,25 +1,48 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
-// Benchmark of vtkNormalMapBaker: 1024 x 1024 texels baked from a 1-million-triangle
-// high-poly (a displaced sphere) onto a 32 x 16 low-poly sphere. Reports seconds, rays per
-// second and thread scaling for Embree, and the same figures for vtkStaticCellLocator (on
-// a smaller map, since it is far slower).
+// vtkNormalMapBaker on a 1-million-triangle high-poly (a displaced textured sphere) and a
+// 32 x 16 low-poly sphere, written to OBJ and read back, at 1 and 2 threads:
+// - Embree at 1024 x 1024 texels against vtkStaticCellLocator (at 256 x 256: it is far
+//   slower), in rays per second;
+// - Embree against Blender's Cycles bake (Debian's `blender`, 3.4, CPU) of the same two OBJ
+//   files at the same size, 1 sample a texel each (Cycles: 1 sample; ours: SamplesPerTexel
+//   1), the same ray reach (ours: MaxRayDistance d both ways from the low-poly; Cycles: a
+//   cage extruded by d and rays of 2d), no margin or padding, tangent space, MikkTSpace
+//   (goal: at least as fast). Blender is timed around its bake operator alone (scene sync,
+//   BVH build, bake), first and second bake in one Blender process per thread count (cold
+//   and warm), by Testing/Blender/bake_pair.py; ours includes vtkTangentFrames on the low-poly.
+// Every vtkNormalMapBaker case runs once cold in a fresh process and 3 times warm (see
+// BenchmarkUtilities.h).
+//
+//   BenchNormalMapBaker [--cold <case> <threads>]
+#include "BenchmarkUtilities.h"
+
 #include "vtkImageData.h"
 #include "vtkNew.h"
 #include "vtkNormalMapBaker.h"
+#include "vtkOBJReader.h"
+#include "vtkOBJWriter.h"
 #include "vtkPointData.h"
+#include "vtkPolyData.h"
 #include "vtkSMPTools.h"
 #include "vtkTangentFrames.h"
 #include "vtkTexturedSphereSource.h"
-#include "vtkTimerLog.h"
 #include "vtkTriangleFilter.h"
 #include "vtkWarpByHeightMap.h"
 
 #include <cmath>
 #include <cstdio>
+#include <cstdlib>
+#include <string>
+#include <vector>
 
 namespace
 {
+constexpr int EmbreeSize = 1024;
+constexpr int LocatorSize = 256;
+constexpr double Reach = 0.05;
+const std::string Base = std::string(DETAILMAPPING_BENCH_TEMP) + "/BenchNormalMapBaker";
+
 vtkSmartPointer<vtkImageData> Bumps(int size)
 {
   auto image = vtkSmartPointer<vtkImageData>::New();
@@ -39,31 +62,8 @@ vtkSmartPointer<vtkImageData> Bumps(int size)
   return image;
 }
 
-struct Result
-{
-  double Seconds;
-  double RaysPerSecond;
-};
-
-Result Bake(vtkPolyData* low, vtkPolyData* high, int size, int engine, int threads)
-{
-  vtkSMPTools::Initialize(threads);
-  vtkNew<vtkNormalMapBaker> baker;
-  baker->SetLowPolyData(low);
-  baker->SetHighPolyData(high);
-  baker->SetResolution(size, size);
-  baker->SetMaxRayDistance(0.05);
-  baker->SetRayEngine(engine);
-  vtkNew<vtkTimerLog> timer;
-  timer->StartTimer();
-  baker->Update();
-  timer->StopTimer();
-  const double seconds = timer->GetElapsedTime();
-  return { seconds, baker->GetNumberOfRays() / seconds };
-}
-}
-
-int main()
+// The pair, written as Base-low.obj and Base-high.obj.
+void WritePair()
 {
   vtkNew<vtkTexturedSphereSource> fine;
   fine->SetThetaResolution(1000);
@@ -74,34 +74,136 @@ int main()
   warp->SetInputConnection(triangles->GetOutputPort());
   warp->SetHeightMapData(Bumps(2048));
   warp->SetHeightScale(0.02);
-  warp->Update();
-  vtkPolyData* high = warp->GetOutput();
-
+  vtkNew<vtkOBJWriter> high;
+  high->SetInputConnection(warp->GetOutputPort());
+  high->SetFileName((Base + "-high.obj").c_str());
+  high->Write();
   vtkNew<vtkTexturedSphereSource> coarse;
   coarse->SetThetaResolution(32);
   coarse->SetPhiResolution(16);
-  vtkNew<vtkTangentFrames> frames;
-  frames->SetInputConnection(coarse->GetOutputPort());
-  frames->Update();
-  vtkPolyData* low = frames->GetOutput();
-  std::printf("high-poly: %lld triangles; low-poly: %lld triangles\n",
-    static_cast<long long>(high->GetNumberOfPolys()),
-    static_cast<long long>(low->GetNumberOfPolys()));
+  vtkNew<vtkTriangleFilter> coarseTriangles;
+  coarseTriangles->SetInputConnection(coarse->GetOutputPort());
+  vtkNew<vtkOBJWriter> low;
+  low->SetInputConnection(coarseTriangles->GetOutputPort());
+  low->SetFileName((Base + "-low.obj").c_str());
+  low->Write();
+}
 
-  const Result e2 = Bake(low, high, 1024, vtkNormalMapBaker::EMBREE, 2);
-  const Result e1 = Bake(low, high, 1024, vtkNormalMapBaker::EMBREE, 1);
-  std::printf("Embree, 1024^2 texels (2 rays each): 2 threads %.2f s (%.2f M rays/s), "
-              "1 thread %.2f s (%.2f M rays/s), scaling %.2fx\n",
-    e2.Seconds, e2.RaysPerSecond / 1e6, e1.Seconds, e1.RaysPerSecond / 1e6,
-    e1.Seconds / e2.Seconds);
-  const Result l2 = Bake(low, high, 256, vtkNormalMapBaker::CELL_LOCATOR, 2);
-  const Result l1 = Bake(low, high, 256, vtkNormalMapBaker::CELL_LOCATOR, 1);
-  std::printf("vtkStaticCellLocator, 256^2 texels: 2 threads %.2f s (%.3f M rays/s), "
-              "1 thread %.2f s (%.3f M rays/s), scaling %.2fx\n",
-    l2.Seconds, l2.RaysPerSecond / 1e6, l1.Seconds, l1.RaysPerSecond / 1e6,
-    l1.Seconds / l2.Seconds);
-  std::printf("Embree casts %.1fx the rays per second of vtkStaticCellLocator (2 threads); "
-              "goal for 1024^2 from 1M triangles: under 10 s\n",
-    e2.RaysPerSecond / l2.RaysPerSecond);
-  return 0;
+vtkSmartPointer<vtkPolyData> Low, High;
+
+vtkSmartPointer<vtkPolyData> Read(const std::string& path)
+{
+  vtkNew<vtkOBJReader> reader;
+  reader->SetFileName(path.c_str());
+  reader->Update();
+  return reader->GetOutput();
+}
+
+void Setup()
+{
+  Low = Read(Base + "-low.obj");
+  High = Read(Base + "-high.obj");
+}
+
+// Frames on the low-poly, then the bake; the rays cast.
+vtkIdType Bake(int size, int engine)
+{
+  vtkNew<vtkTangentFrames> frames;
+  frames->SetInputData(Low);
+  vtkNew<vtkNormalMapBaker> baker;
+  baker->SetLowPolyConnection(frames->GetOutputPort());
+  baker->SetHighPolyData(High);
+  baker->SetResolution(size, size);
+  baker->SetMaxRayDistance(Reach);
+  baker->SetPadding(0);
+  baker->SetRayEngine(engine);
+  baker->Update();
+  return baker->GetNumberOfRays();
+}
+
+std::vector<dmbench::Case> Cases()
+{
+  return {
+    { "embree", [] { Bake(EmbreeSize, vtkNormalMapBaker::EMBREE); } },
+    { "locator", [] { Bake(LocatorSize, vtkNormalMapBaker::CELL_LOCATOR); } },
+  };
+}
+
+// Blender's bake of the pair on `threads`, twice in one process: the seconds of the first
+// and of the second bake (0 where it failed).
+std::pair<double, double> BlenderBake(int threads)
+{
+  const std::string command = std::string("'") + DETAILMAPPING_BLENDER +
+    "' -b --factory-startup --python '" + DETAILMAPPING_BLENDER_SCRIPT + "' -- '" +
+    DETAILMAPPING_BENCH_TEMP + "' " + std::to_string(EmbreeSize) + " --pair '" + Base +
+    "-low.obj' '" + Base + "-high.obj' --distance " + std::to_string(Reach) + " --threads " +
+    std::to_string(threads) + " " + std::to_string(threads) + " 2>&1";
+  FILE* blender = popen(command.c_str(), "r");
+  std::vector<double> seconds;
+  char line[4096];
+  while (blender && std::fgets(line, sizeof line, blender))
+  {
+    int t;
+    double s;
+    if (std::sscanf(line, "bake_seconds %d %lf", &t, &s) == 2)
+    {
+      seconds.push_back(s);
+    }
+  }
+  if (blender)
+  {
+    pclose(blender);
+  }
+  return seconds.size() == 2 ? std::make_pair(seconds[0], seconds[1]) : std::make_pair(0.0, 0.0);
+}
+}
+
+int main(int argc, char* argv[])
+{
+  int status;
+  dmbench::Parent parent;
+  if (dmbench::Begin(argc, argv, Setup, Cases, status, parent))
+  {
+    return status;
+  }
+  WritePair();
+  Setup();
+  std::printf("vtkNormalMapBaker benchmark: high-poly %lld triangles, low-poly %lld triangles "
+              "(%s-{low,high}.obj); SMP backend %s; load average %s\n",
+    static_cast<long long>(High->GetNumberOfPolys()),
+    static_cast<long long>(Low->GetNumberOfPolys()), Base.c_str(), vtkSMPTools::GetBackend(),
+    parent.LoadBefore.c_str());
+  std::printf("cold: one run in a fresh process; warm: best (median) of 3 runs in turns\n");
+  vtkSMPTools::Initialize(1);
+  const double embreeRays = static_cast<double>(Bake(EmbreeSize, vtkNormalMapBaker::EMBREE));
+  const double locatorRays =
+    static_cast<double>(Bake(LocatorSize, vtkNormalMapBaker::CELL_LOCATOR));
+  const std::vector<dmbench::Case> cases = Cases();
+  for (const int threads : { 1, 2 })
+  {
+    const std::vector<dmbench::Timing> t = dmbench::TimeCases(parent.Program, cases, threads, 3);
+    const auto blender = BlenderBake(threads);
+    std::printf("\n%d thread(s); load average %s\n", threads, dmbench::LoadAverage().c_str());
+    std::printf("  %-44s %9s %18s %14s\n", "", "cold", "warm (median)", "M rays/s warm");
+    std::printf("  %-44s %6.2f s  %7.2f (%7.2f) s  %10.2f\n", "Embree, 1024^2 texels", t[0].Cold,
+      t[0].Best(), t[0].Median(), embreeRays / t[0].Best() * 1e-6);
+    std::printf("  %-44s %6.2f s  %7.2f (%7.2f) s  %10.3f\n", "vtkStaticCellLocator, 256^2 texels",
+      t[1].Cold, t[1].Best(), t[1].Median(), locatorRays / t[1].Best() * 1e-6);
+    std::printf("  %-44s %6.2f s  %7.2f s (second bake)\n", "Blender 3.4 Cycles bake, 1024^2 texels",
+      blender.first, blender.second);
+    std::printf("  Embree casts %.1fx the rays per second of vtkStaticCellLocator (warm)\n",
+      (embreeRays / t[0].Best()) / (locatorRays / t[1].Best()));
+    if (blender.first > 0)
+    {
+      std::printf("  Embree vs Blender's Cycles bake of the same job (Blender time / ours): cold "
+                  "%.2fx, warm %.2fx (goal >= 1)\n",
+        blender.first / t[0].Cold, blender.second / t[0].Best());
+    }
+    else
+    {
+      std::printf("  Blender's bake failed or blender is not installed\n");
+    }
+  }
+  parent.PrintLoad();
+  return EXIT_SUCCESS;
 }

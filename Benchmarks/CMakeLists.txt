@@ -15,8 +15,15 @@ function (detailmapping_add_benchmark name)
   add_dependencies(bench run-${name})
 endfunction ()
 
+# vtkNormalMapBaker against vtkStaticCellLocator and Blender's Cycles bake (Debian's
+# `blender`; the benchmark says so when it is missing).
+find_program(DETAILMAPPING_BLENDER blender)
 detailmapping_add_benchmark(BenchNormalMapBaker
-  LIBRARIES DetailMapping::Filters VTK::FiltersSources VTK::FiltersCore VTK::CommonSystem)
+  LIBRARIES DetailMapping::Filters VTK::FiltersSources VTK::FiltersCore VTK::IOGeometry)
+target_compile_definitions(BenchNormalMapBaker PRIVATE
+  "DETAILMAPPING_BLENDER=\"${DETAILMAPPING_BLENDER}\""
+  "DETAILMAPPING_BLENDER_SCRIPT=\"${PROJECT_SOURCE_DIR}/Testing/Blender/bake_pair.py\""
+  "DETAILMAPPING_BENCH_TEMP=\"${CMAKE_BINARY_DIR}\"")
 
 detailmapping_add_benchmark(BenchmarkDetailMapping LIBRARIES
   DetailMapping::Rendering VTK::FiltersSources VTK::RenderingOpenGL2)
@@ -33,5 +40,5 @@ target_compile_definitions(BenchTangentFrames PRIVATE
   "DETAILMAPPING_BENCH_TEMP=\"${CMAKE_BINARY_DIR}\"")
 
 detailmapping_add_benchmark(BenchWarpByHeightMap
-  LIBRARIES DetailMapping::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersGeneral
-    VTK::FiltersSources)
+  LIBRARIES DetailMapping::Filters VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore
+    VTK::FiltersGeneral VTK::FiltersSources)

@@ -1,16 +1,31 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
-"""Run by Blender (blender -b --factory-startup --python bake_pair.py -- <outdir> <size>):
-makes a low/high pair, exports both as OBJ (positions, smooth normals, UVs) and bakes the
-high-poly's normals into a tangent-space map of the low-poly with Cycles (MikkTSpace, OpenGL
-green, selected to active), saved as linear float OpenEXR. Texels no ray hit stay (0, 0, 0)."""
+"""Run by Blender (blender -b --factory-startup --python bake_pair.py -- <outdir> <size>
+[--pair <low.obj> <high.obj>] [--distance <d>] [--threads <n>...]): makes a low/high pair,
+exports both as OBJ (positions, smooth normals, UVs) and bakes the high-poly's normals into
+a tangent-space map of the low-poly with Cycles (MikkTSpace, OpenGL green, selected to
+active, 1 sample a texel), saved as linear float OpenEXR. Texels no ray hit stay (0, 0, 0).
+
+--pair imports the two meshes from OBJ files instead (smooth-shaded with the files'
+normals), and exports nothing. --distance gives the rays' reach: a cage extruded by d, rays
+of 2d (default 0.1; vtkNormalMapBaker's MaxRayDistance d, both ways). --threads (for
+Benchmarks/BenchNormalMapBaker) bakes once on each thread count given, in turn, and prints
+"bake_seconds <threads> <seconds>" for each: the time of the bake operator alone (scene
+sync, BVH build and the bake), not Blender's start-up or the meshes' making."""
 import math
 import sys
+import time
 
 import bmesh
 import bpy
 
-out, size = sys.argv[sys.argv.index("--") + 1], int(sys.argv[sys.argv.index("--") + 2])
+args = sys.argv[sys.argv.index("--") + 1:]
+out, size = args[0], int(args[1])
+pair = args[args.index("--pair") + 1:args.index("--pair") + 3] if "--pair" in args else None
+distance = float(args[args.index("--distance") + 1]) if "--distance" in args else 0.1
+thread_counts = []
+if "--threads" in args:
+    thread_counts = [int(t) for t in args[args.index("--threads") + 1:] if t.isdigit()]
 bpy.ops.wm.read_factory_settings(use_empty=True)
 scene = bpy.context.scene
 scene.render.engine = "CYCLES"
@@ -43,8 +58,21 @@ def triangulated_sphere(name, segments, rings, subdivisions=0, bumps=0.0):
     return obj
 
 
-low = triangulated_sphere("low", 12, 8)
-high = triangulated_sphere("high", 192, 128, bumps=0.04)
+def imported(name, path):
+    bpy.ops.wm.obj_import(filepath=path, forward_axis="Y", up_axis="Z")
+    obj = bpy.context.selected_objects[0]
+    obj.name = name
+    mesh = obj.data
+    mesh.polygons.foreach_set("use_smooth", [True] * len(mesh.polygons))
+    mesh.update()
+    return obj
+
+
+if pair:
+    low, high = imported("low", pair[0]), imported("high", pair[1])
+else:
+    low = triangulated_sphere("low", 12, 8)
+    high = triangulated_sphere("high", 192, 128, bumps=0.04)
 
 image = bpy.data.images.new("bake", size, size, float_buffer=True, alpha=False)
 image.colorspace_settings.name = "Non-Color"
@@ -59,7 +87,7 @@ surface = bpy.data.materials.new("surface")
 surface.use_nodes = True  # a Principled BSDF: Cycles bakes the shading normal of a closure
 high.data.materials.append(surface)
 
-for obj in (low, high):
+for obj in (low, high) if not pair else ():
     bpy.ops.object.select_all(action="DESELECT")
     obj.select_set(True)
     bpy.context.view_layer.objects.active = obj
@@ -73,12 +101,19 @@ low.select_set(True)
 bpy.context.view_layer.objects.active = low
 bake = scene.render.bake
 bake.use_selected_to_active = True
-bake.cage_extrusion = 0.1
-bake.max_ray_distance = 0.2
+bake.cage_extrusion = distance
+bake.max_ray_distance = 2 * distance
 bake.margin = 0
 bake.normal_space = "TANGENT"
 bake.normal_r, bake.normal_g, bake.normal_b = "POS_X", "POS_Y", "POS_Z"
-bpy.ops.object.bake(type="NORMAL")
+for threads in thread_counts:
+    scene.render.threads_mode = "FIXED"
+    scene.render.threads = threads
+    start = time.perf_counter()
+    bpy.ops.object.bake(type="NORMAL")
+    print("bake_seconds", threads, time.perf_counter() - start, flush=True)
+if not thread_counts:
+    bpy.ops.object.bake(type="NORMAL")
 image.filepath_raw = f"{out}/blender-normals.exr"
 image.file_format = "OPEN_EXR"
 image.save()

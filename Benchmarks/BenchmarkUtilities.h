@@ -1,0 +1,237 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
+// What the filter benchmarks share: figures that hold on another machine.
+//
+// - Every measured case runs once cold, in a fresh process (the benchmark runs itself again
+//   with `--cold <case> <threads>`; the child builds its input untimed, then times the
+//   case's first run), beside the best of several warm runs in the benchmark's own process.
+//   Cold runs pay for faulting in fresh memory, whose cost differs several times between
+//   virtual machines of the same kind; warm runs in turn show the work itself.
+// - Every figure is also a ratio against anchors measured in the same run, and memory-bound
+//   kernels a fraction of a STREAM triad measured in the same run.
+// - The load average is printed before and after, so that a reader sees whether the
+//   machine was quiet.
+#ifndef BenchmarkUtilities_h
+#define BenchmarkUtilities_h
+
+#include "vtkSMPTools.h"
+
+#include <sys/resource.h>
+#include <time.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstdlib>
+#include <cstring>
+#include <fstream>
+#include <functional>
+#include <string>
+#include <vector>
+
+namespace dmbench
+{
+// The 1, 5 and 15 minute load averages, as /proc/loadavg has them.
+inline std::string LoadAverage()
+{
+  std::ifstream file("/proc/loadavg");
+  std::string one, five, fifteen;
+  if (!(file >> one >> five >> fifteen))
+  {
+    return "unknown";
+  }
+  return one + " " + five + " " + fifteen;
+}
+
+inline double WallSeconds()
+{
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
+    .count();
+}
+
+// Processor time of all the process's threads.
+inline double CpuSeconds()
+{
+  timespec ts;
+  clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &ts);
+  return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+// A case's figures: the cold run (a fresh process) and the warm ones.
+struct Timing
+{
+  double Cold = 0.0;
+  std::vector<double> Warm;
+  double Cpu = 1e30; // the best processor seconds of a warm run
+
+  double Best() const
+  {
+    return this->Warm.empty() ? 0.0 : *std::min_element(this->Warm.begin(), this->Warm.end());
+  }
+  double Median() const
+  {
+    std::vector<double> sorted = this->Warm;
+    std::sort(sorted.begin(), sorted.end());
+    return sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
+  }
+  void Run(const std::function<void()>& f)
+  {
+    const double cpu = CpuSeconds();
+    const double start = WallSeconds();
+    f();
+    this->Warm.push_back(WallSeconds() - start);
+    this->Cpu = std::min(this->Cpu, CpuSeconds() - cpu);
+  }
+};
+
+// A measured case: its name (one word, for --cold) and its run, which does the whole job
+// once (new filters, a fresh output). Setup, if any, builds what the run reads; it is not
+// timed.
+struct Case
+{
+  std::string Name;
+  std::function<void()> Run;
+};
+
+// STREAM triad a = b + s c over doubles, on the threads vtkSMPTools now uses, on arrays
+// faulted in beforehand: the bytes moved per second (24 an element, as STREAM counts them),
+// the best of 10.
+inline double TriadBytesPerSecond()
+{
+  const vtkIdType n = 20 * 1000 * 1000; // 160 MB an array, well beyond the caches
+  std::vector<double> a(n, 0.0), b(n, 1.0), c(n, 2.0);
+  double best = 1e30;
+  for (int r = 0; r < 10; ++r)
+  {
+    const double start = WallSeconds();
+    vtkSMPTools::For(0, n,
+      [&](vtkIdType begin, vtkIdType end)
+      {
+        for (vtkIdType i = begin; i < end; ++i)
+        {
+          a[i] = b[i] + 3.0 * c[i];
+        }
+      });
+    best = std::min(best, WallSeconds() - start);
+  }
+  return 24.0 * n / best;
+}
+
+// In a child run (`<program> --cold <case> <threads> [runs]`): runs the case named so once
+// (or `runs` times, for a profiler) on that many threads, after `setup`, and prints the
+// wall-clock and processor seconds of each run. True if this is a child run (the
+// program then exits); false for the parent.
+inline bool RunColdChild(int argc, char* argv[], const std::function<void()>& setup,
+  const std::function<std::vector<Case>()>& cases, int& status)
+{
+  if ((argc != 4 && argc != 5) || std::strcmp(argv[1], "--cold") != 0)
+  {
+    return false;
+  }
+  const int runs = argc == 5 ? std::max(1, std::atoi(argv[4])) : 1;
+  vtkSMPTools::Initialize(std::atoi(argv[3]));
+  setup();
+  status = EXIT_FAILURE;
+  for (const Case& c : cases())
+  {
+    if (c.Name == argv[2])
+    {
+      for (int r = 0; r < runs; ++r)
+      {
+        const double start = WallSeconds(), cpu = CpuSeconds();
+        c.Run();
+        std::printf("%.6f %.6f\n", WallSeconds() - start, CpuSeconds() - cpu);
+      }
+      status = EXIT_SUCCESS;
+    }
+  }
+  return true;
+}
+
+// This program's file.
+inline std::string SelfPath(const char* argv0)
+{
+  char path[4096];
+  const ssize_t length = readlink("/proc/self/exe", path, sizeof path - 1);
+  return length > 0 ? std::string(path, length) : std::string(argv0);
+}
+
+// The seconds of the case's first run in a fresh process, or 0 if it failed.
+inline double ColdSeconds(const std::string& program, const std::string& name, int threads)
+{
+  const std::string command =
+    "'" + program + "' --cold " + name + " " + std::to_string(threads) + " 2>/dev/null";
+  FILE* child = popen(command.c_str(), "r");
+  if (!child)
+  {
+    return 0.0;
+  }
+  char line[256] = { 0 };
+  double seconds = 0.0;
+  while (std::fgets(line, sizeof line, child))
+  {
+    seconds = std::atof(line); // the last line (the case may print warnings before)
+  }
+  return pclose(child) == 0 ? seconds : 0.0;
+}
+
+// What the parent run (the benchmark itself) keeps: its program, to run again for the cold
+// runs, and the load average when it began.
+struct Parent
+{
+  std::string Program;
+  std::string LoadBefore;
+
+  void PrintLoad() const
+  {
+    std::printf("\nload average before %s, after %s\n", this->LoadBefore.c_str(),
+      LoadAverage().c_str());
+  }
+};
+
+// The start of every benchmark's main: a child run runs its case and gives true (return
+// `status` then); the parent gets false and `parent` filled in.
+inline bool Begin(int argc, char* argv[], const std::function<void()>& setup,
+  const std::function<std::vector<Case>()>& cases, int& status, Parent& parent)
+{
+  status = EXIT_SUCCESS;
+  if (RunColdChild(argc, argv, setup, cases, status))
+  {
+    return true;
+  }
+  parent.Program = SelfPath(argv[0]);
+  parent.LoadBefore = LoadAverage();
+  return false;
+}
+
+// Times every case: first cold (each in its own process), then `rounds` warm runs in turns,
+// so that a varying load affects them alike.
+inline std::vector<Timing> TimeCases(
+  const std::string& program, const std::vector<Case>& cases, int threads, int rounds)
+{
+  std::vector<Timing> timings(cases.size());
+  for (size_t c = 0; c < cases.size(); ++c)
+  {
+    timings[c].Cold = ColdSeconds(program, cases[c].Name, threads);
+  }
+  vtkSMPTools::Initialize(threads);
+  for (int r = 0; r < rounds; ++r)
+  {
+    for (size_t c = 0; c < cases.size(); ++c)
+    {
+      timings[c].Run(cases[c].Run);
+    }
+  }
+  return timings;
+}
+
+inline double PeakMiB()
+{
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  return usage.ru_maxrss / 1024.0;
+}
+}
+
+#endif
