@@ -1132,7 +1132,15 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   vtkImageData* image = vtkImageData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   const vtkIdType numPts = input->GetNumberOfPoints();
-  std::string why = detailmapping::CheckPolyData(input);
+  // The cells are read only to compute base normals or the triangles' dP/du, dP/dv;
+  // otherwise they pass through unread, as vtkWarpScalar passes them, and are not checked.
+  vtkPointData* pd = input->GetPointData();
+  const bool given = ValidPointArray(pd->GetArray(this->DPduArrayName ? this->DPduArrayName : ""),
+                       3, numPts) &&
+    ValidPointArray(pd->GetArray(this->DPdvArrayName ? this->DPdvArrayName : ""), 3, numPts);
+  const bool readsCells = !ValidPointArray(pd->GetNormals(), 3, numPts) ||
+    (this->RecomputeNormals && (this->HeightSource != TEXTURE || !given));
+  std::string why = detailmapping::CheckPolyData(input, readsCells);
   for (const std::string& more : { detailmapping::CheckImage(image),
          detailmapping::CheckSetting("HeightScale", this->HeightScale, -1e15, 1e15),
          detailmapping::CheckSetting("MidLevel", this->MidLevel, -1e15, 1e15) })

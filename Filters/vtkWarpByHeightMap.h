@@ -41,6 +41,9 @@
  * keep the input's precision.
  *
  * Without input normals they are computed with vtkPolyDataNormals (with a warning).
+ * The cells' point ids are checked only where the filter reads the cells (to compute
+ * normals, or dP/du and dP/dv from the triangles); otherwise the cells pass through unread,
+ * as in vtkWarpScalar.
  * NaN heights (in a float map or in the scalars) and points whose texture coordinates are
  * not finite get h = MidLevel, with a warning. Missing texture coordinates or height map
  * in texture mode, a bad map or HeightComponent, or missing scalars are errors, with an

@@ -147,7 +147,9 @@ inline std::string CheckCellIds(vtkCellArray* cells, vtkIdType numberOfPoints)
 
 // A mesh's point arrays cover its points, and its verts, lines, polys and strips name
 // only its points.
-inline std::string CheckPolyData(vtkPolyData* mesh)
+// Without `checkCells`, for a filter that passes the cells through without reading them,
+// only the point arrays are checked.
+inline std::string CheckPolyData(vtkPolyData* mesh, bool checkCells = true)
 {
   if (!mesh)
   {
@@ -158,7 +160,7 @@ inline std::string CheckPolyData(vtkPolyData* mesh)
   for (vtkCellArray* cells :
     { mesh->GetVerts(), mesh->GetLines(), mesh->GetPolys(), mesh->GetStrips() })
   {
-    if (why.empty())
+    if (why.empty() && checkCells)
     {
       why = CheckCellIds(cells, n);
     }
