@@ -37,7 +37,10 @@ export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_odr_violation=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitize-leaks.supp:print_suppressions=0"
 status=0
-ctest --test-dir "$build" --output-on-failure -j2 -L unit "$@" || status=1
+# The full malloc stacks let the suppressions name the library a leak comes from (with the
+# fast unwinder, OpenImageIO's leak shows only operator new and std::string).
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
+  ctest --test-dir "$build" --output-on-failure -j2 -L unit "$@" || status=1
 
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
