@@ -777,10 +777,11 @@ void vtkDetailMappingMapper::BuildShaders(
   // superclass), so that where they fail the actor is drawn with VTK's plain shaders and
   // these sources are not tried again. VTK has logged the source, which begins with the
   // technique's name.
-#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 2, 0)
+#if VTK_VERSION_NUMBER < VTK_VERSION_CHECK(9, 3, 0)
   // Also a workaround: VTK 9.1's UpdateShaders dereferences the null program that a compile
-  // error leaves. VTK 9.7's checks it ("if (newShader)", then "Could not set shader
-  // program"); which release between 9.1 and 9.7 added that check was not verified.
+  // error leaves, and so does 9.2's (ParaView 5.11's VTK 9.2.20230111 library has no
+  // "Could not set shader program" message). VTK 9.7's checks it ("if (newShader)", then
+  // that message); which release between 9.2 and 9.7 added the check was not verified.
 #endif
   auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
   if (window->GetShaderCache()->ReadyShaderProgram(shaders))
@@ -1111,9 +1112,10 @@ void vtkDetailMappingMapper::ReplaceShaderLight(
   {
     // The headlight's diffuse term, the one line of VTK's Phong code whose text changed.
 #if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 2, 0)
-    // Written for VTK 9.7 (read in its source), and expected from 9.2 on: which release
-    // between 9.1 and 9.7 changed the line was not verified; where this is wrong the
-    // substitution reports the error.
+    // Written for VTK 9.7 (read in its source); VTK 9.2 has it too (ParaView 5.11's
+    // VTK 9.2.20230111 library holds "float df = max(0.000001, normalVCVSOutput.z);"), so
+    // the line changed between 9.1 and 9.2. Where this is wrong the substitution reports
+    // the error.
     const std::string headlight = "df = max(0.000001, normalVCVSOutput.z);";
     const std::string shadowed =
       "df = dmSelfShadow(vec3(0.0, 0.0, 1.0)) * max(0.000001, normalVCVSOutput.z);";
