@@ -21,17 +21,29 @@ packages=(
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 
+# ParaView 5.11 (its own VTK 9.2, MPI) for the plugin lane, scripts/test-paraview.sh. Without
+# their recommendations: paraview-dev recommends python3-paraview, which conflicts with
+# python3-vtk9 (both ship vtkmodules), and apt would remove Debian's VTK to install it.
+paraview_packages=(paraview paraview-dev mpi-default-bin)
+
+installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()
 for package in "${packages[@]}"; do
-  dpkg-query -W -f='${Status}' "$package" 2>/dev/null | grep -q "install ok installed" ||
-    missing+=("$package")
+  installed "$package" || missing+=("$package")
 done
-if ((${#missing[@]})); then
-  sudo=""
-  [ "$(id -u)" -eq 0 ] || sudo="sudo"
-  echo "setup: installing ${missing[*]}"
+missing_paraview=()
+for package in "${paraview_packages[@]}"; do
+  installed "$package" || missing_paraview+=("$package")
+done
+sudo=""
+[ "$(id -u)" -eq 0 ] || sudo="sudo"
+if ((${#missing[@]} + ${#missing_paraview[@]})); then
+  echo "setup: installing ${missing[*]} ${missing_paraview[*]}"
   $sudo apt-get update -qq
-  DEBIAN_FRONTEND=noninteractive $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+  export DEBIAN_FRONTEND=noninteractive
+  ((${#missing[@]} == 0)) || $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
+  ((${#missing_paraview[@]} == 0)) ||
+    $sudo apt-get install -y -qq --no-install-recommends "${missing_paraview[@]}" >/dev/null
 fi
 
 # Node packages the tests use (reference implementations, test meshes).
@@ -39,5 +51,34 @@ if [ -f "$root/Testing/node/package.json" ] &&
   ! (cd "$root/Testing/node" && npm ls --depth=0 >/dev/null 2>&1); then
   echo "setup: installing node packages in Testing/node"
   (cd "$root/Testing/node" && npm install --no-audit --no-fund --loglevel=error >/dev/null)
+fi
+
+# python3-paraview (pvpython, ParaView's Python modules and its wrapping hierarchy files) is
+# unpacked, never installed, into a private root outside the clone (scripts/paraview-env.sh
+# names it), next to links to every file of the installed paraview and paraview-dev:
+# ParaView's CMake package, found in that root, checks that each file it imports exists
+# relative to it, its Python modules included; pvpython and pvbatch, started through that
+# root, find ParaView's Python modules there rather than Debian's VTK 9.1 ones in
+# /usr/lib/python3/dist-packages.
+# shellcheck source=paraview-env.sh
+source "$root/scripts/paraview-env.sh"
+paraview_version="$(dpkg-query -W -f='${Version}' paraview)"
+if [ "$(cat "$DETAILMAPPING_PARAVIEW_ROOT/.version" 2>/dev/null)" != "$paraview_version" ]; then
+  echo "setup: unpacking python3-paraview $paraview_version into $DETAILMAPPING_PARAVIEW_ROOT"
+  download="$(mktemp -d)"
+  chmod a+rwx "$download" # apt's _apt user downloads into it
+  (cd "$download" && apt-get download -qq "python3-paraview=$paraview_version" 2>/dev/null) || {
+    $sudo apt-get update -qq
+    (cd "$download" && apt-get download -qq "python3-paraview=$paraview_version")
+  }
+  rm -rf "$DETAILMAPPING_PARAVIEW_ROOT"
+  mkdir -p "$DETAILMAPPING_PARAVIEW_ROOT"
+  dpkg-deb -x "$download"/python3-paraview_*.deb "$DETAILMAPPING_PARAVIEW_ROOT"
+  rm -rf "$download"
+  dpkg-query -L paraview paraview-dev | while read -r path; do
+    # Files and links only: the listing also has folders and a blank line between packages.
+    if [ -f "$path" ] || [ -L "$path" ]; then printf '%s\0' "$path"; fi
+  done | xargs -0 cp -s --parents -t "$DETAILMAPPING_PARAVIEW_ROOT"
+  echo "$paraview_version" >"$DETAILMAPPING_PARAVIEW_ROOT/.version"
 fi
 exit 0
