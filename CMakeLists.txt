@@ -4,12 +4,7 @@ cmake_minimum_required(VERSION 3.18) # find_program(... REQUIRED) needs 3.18
 # C is enabled because Debian's VTK exports VTK::mpi, whose link interface names MPI::MPI_C.
 project(DetailMapping VERSION 0.1.0 LANGUAGES C CXX)
 
-set(CMAKE_CXX_STANDARD 17)
-set(CMAKE_CXX_STANDARD_REQUIRED ON)
-set(CMAKE_CXX_EXTENSIONS OFF)
-if (NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
-  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
-endif ()
+include("${CMAKE_CURRENT_SOURCE_DIR}/CMake/DetailMappingCompilerSettings.cmake")
 
 include(GNUInstallDirs)
 # Keep libraries in plain lib/ so the Python package layout is the same in every prefix.
@@ -36,14 +31,18 @@ find_package(VTK 9.1 REQUIRED COMPONENTS ${detailmapping_vtk_components}
   OPTIONAL_COMPONENTS mpi Python WrappingPythonCore)
 message(STATUS "DetailMapping: VTK ${VTK_VERSION} from ${VTK_DIR}")
 
-if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
-  add_compile_options(-Wall -Wextra)
-endif ()
-
 set(detailmapping_cmake_destination "${CMAKE_INSTALL_LIBDIR}/cmake/DetailMapping")
 set(detailmapping_python_destination "${CMAKE_INSTALL_LIBDIR}/python3/dist-packages")
 
 vtk_module_find_modules(detailmapping_module_files "${CMAKE_CURRENT_SOURCE_DIR}")
+# ParaView/ holds the ParaView plugin's own modules, built only against ParaView's VTK by
+# ParaView/CMakeLists.txt (scripts/test-paraview.sh).
+foreach (file IN LISTS detailmapping_module_files)
+  file(RELATIVE_PATH relative_file "${CMAKE_CURRENT_SOURCE_DIR}" "${file}")
+  if (relative_file MATCHES "^ParaView/")
+    list(REMOVE_ITEM detailmapping_module_files "${file}")
+  endif ()
+endforeach ()
 vtk_module_scan(
   MODULE_FILES      ${detailmapping_module_files}
   WANT_BY_DEFAULT   ON

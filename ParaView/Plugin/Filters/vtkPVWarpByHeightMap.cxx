@@ -1,0 +1,83 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
+#include "vtkPVWarpByHeightMap.h"
+
+#include "vtkImageData.h"
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkOIIOImageReader.h"
+#include "vtkObjectFactory.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+vtkStandardNewMacro(vtkPVWarpByHeightMap);
+
+//------------------------------------------------------------------------------
+vtkPVWarpByHeightMap::vtkPVWarpByHeightMap() = default;
+
+//------------------------------------------------------------------------------
+vtkPVWarpByHeightMap::~vtkPVWarpByHeightMap()
+{
+  this->SetHeightMapFileName(nullptr);
+}
+
+//------------------------------------------------------------------------------
+int vtkPVWarpByHeightMap::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // Port 0 keeps the piece the executive copied to it from the output. The map is sampled
+  // anywhere the piece's texture coordinates point: all of it, on every rank.
+  vtkInformation* mapInfo = inputVector[1]->GetInformationObject(0);
+  if (mapInfo)
+  {
+    using SDDP = vtkStreamingDemandDrivenPipeline;
+    mapInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+    mapInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+    mapInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+    if (mapInfo->Has(SDDP::WHOLE_EXTENT()))
+    {
+      mapInfo->Set(SDDP::UPDATE_EXTENT(), mapInfo->Get(SDDP::WHOLE_EXTENT()), 6);
+    }
+  }
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkPVWarpByHeightMap::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  const bool fromFile = inputVector[1]->GetNumberOfInformationObjects() == 0 &&
+    this->GetHeightSource() == TEXTURE && this->HeightMapFileName && *this->HeightMapFileName;
+  if (!fromFile)
+  {
+    return this->Superclass::RequestData(request, inputVector, outputVector);
+  }
+  this->Reader->SetFileName(this->HeightMapFileName);
+  this->Reader->Update();
+  if (this->Reader->GetErrorCode() != 0)
+  {
+    vtkErrorMacro(<< "Cannot read the height map \"" << this->HeightMapFileName
+                  << "\" (see the reader's message above). The output is empty.");
+    vtkDataObject::GetData(outputVector)->Initialize();
+    return 0;
+  }
+  // The superclass reads the map from port 1's information: give it one that holds the
+  // file's image.
+  vtkNew<vtkInformation> mapInfo;
+  mapInfo->Set(vtkDataObject::DATA_OBJECT(), this->Reader->GetOutput());
+  vtkNew<vtkInformationVector> mapVector;
+  mapVector->Append(mapInfo);
+  vtkInformationVector* inputs[2] = { inputVector[0], mapVector };
+  return this->Superclass::RequestData(request, inputs, outputVector);
+}
+
+//------------------------------------------------------------------------------
+void vtkPVWarpByHeightMap::PrintSelf(ostream& os, vtkIndent indent)
+{
+  this->Superclass::PrintSelf(os, indent);
+  os << indent << "HeightMapFileName: "
+     << (this->HeightMapFileName ? this->HeightMapFileName : "(none)") << "\n";
+}

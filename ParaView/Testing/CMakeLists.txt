@@ -1,0 +1,16 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
+# The plugin's tests, run by pvpython (from the private root scripts/paraview-env.sh names,
+# where it finds ParaView's Python modules by itself), in one virtual X server
+# (scripts/test-paraview.sh).
+find_program(DETAILMAPPING_PVPYTHON NAMES pvpython pvpython3.11 REQUIRED)
+
+set(data "${detailmapping_source_dir}/Testing/Data")
+set(temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
+file(MAKE_DIRECTORY "${temp}")
+set(plugin "$<TARGET_FILE:DetailMappingParaView>")
+
+add_test(NAME ParaView.PluginProxies
+  COMMAND "${DETAILMAPPING_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginProxies.py"
+    "${plugin}" "${data}" "${temp}")
+set_tests_properties(ParaView.PluginProxies PROPERTIES LABELS "paraview;unit")
