@@ -6,6 +6,8 @@
 find_program(DETAILMAPPING_PVPYTHON NAMES pvpython pvpython3.11 REQUIRED)
 
 set(data "${detailmapping_source_dir}/Testing/Data")
+set(baselines "${data}/Baseline")
+set(examples "${detailmapping_source_dir}/Examples/ParaView")
 set(temp "${CMAKE_BINARY_DIR}/Testing/Temporary")
 file(MAKE_DIRECTORY "${temp}")
 set(plugin "$<TARGET_FILE:DetailMappingParaView>")
@@ -14,3 +16,14 @@ add_test(NAME ParaView.PluginProxies
   COMMAND "${DETAILMAPPING_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestPluginProxies.py"
     "${plugin}" "${data}" "${temp}")
 set_tests_properties(ParaView.PluginProxies PROPERTIES LABELS "paraview;unit")
+
+# Examples/ParaView/<name>.py as a regression image test, against the baseline
+# ParaView<name>.png.
+foreach (example IN ITEMS WarpSphere TangentFramesGlyphs BakeNormalMap)
+  add_test(NAME ParaView.Example.${example}
+    COMMAND "${DETAILMAPPING_PVPYTHON}" "${examples}/Testing/TestParaViewExample.py" ${example}
+      -D "${data}" -B "${baselines}" -T "${temp}")
+  set_tests_properties(ParaView.Example.${example} PROPERTIES
+    LABELS "paraview;image;example"
+    ENVIRONMENT "DETAILMAPPING_PARAVIEW_PLUGIN=${plugin}")
+endforeach ()
