@@ -17,7 +17,11 @@
 #     committed fuzz corpus. The timed fuzz runs are left to scripts/test-fuzz.sh by hand
 #     (DETAILMAPPING_FUZZ_SECONDS), so that CI's result does not depend on luck.
 #     --no-fuzz-lane skips it.
-#   scripts/test.sh [--no-setup] [--no-egl-lane] [--no-fuzz-lane] [ctest arguments...]
+#  4. the ParaView lane (scripts/test-paraview.sh): the DetailMappingParaView plugin built
+#     against Debian's ParaView 5.11 (VTK 9.2 inside), its proxies test and the pvpython
+#     examples of Examples/ParaView as regression image tests. --no-paraview-lane skips it.
+#   scripts/test.sh [--no-setup] [--no-egl-lane] [--no-fuzz-lane] [--no-paraview-lane]
+#                   [ctest arguments...]
 # First it installs what the machine lacks (scripts/setup.sh: apt-get and npm, as root or
 # with sudo); --no-setup skips that on a machine that is already set up. Other arguments go
 # to ctest (-L unit, say).
@@ -28,11 +32,13 @@ build="${DETAILMAPPING_BUILD_DIR:-$root/build}"
 setup=1
 egl=1
 fuzz=1
+paraview=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-setup) setup=0 ;;
     --no-egl-lane) egl=0 ;;
     --no-fuzz-lane) fuzz=0 ;;
+    --no-paraview-lane) paraview=0 ;;
     --with-egl-lane) egl=1 ;; # the default since lane 2 joined; kept for older commands
     *) break ;;
   esac
@@ -79,9 +85,19 @@ if [ "$fuzz" = 1 ]; then
     status=1
   }
 fi
+lane4="not run (--no-paraview-lane)"
+if [ "$paraview" = 1 ]; then
+  echo "Lane 4: the ParaView 5.11 plugin and pvpython examples"
+  lane4="passed"
+  "$root/scripts/test-paraview.sh" --no-setup "$@" || {
+    lane4="FAILED"
+    status=1
+  }
+fi
 lane1="passed"
 [ "$lane1_status" = 0 ] || lane1="FAILED"
 echo "Lane 1 (VTK 9.1, Xvfb): $lane1"
 echo "Lane 2 (VTK 9.7, EGL): $lane2"
 echo "Lane 3 (sanitizers, fuzz corpus): $lane3"
+echo "Lane 4 (ParaView 5.11 plugin): $lane4"
 exit "$status"
