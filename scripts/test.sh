@@ -8,9 +8,9 @@
 #     (scripts/with-xvfb.sh);
 #  2. VTK 9.7 headless through EGL, with no X server at all (scripts/test-egl.sh). Its VTK
 #     is built once by scripts/build-vtk.sh and cached outside the clone; that build is
-#     longer than CI allows on 2 cores, so here it stops after
-#     DETAILMAPPING_VTK_BUILD_MINUTES (default 40) and the next run goes on where it
-#     stopped. Until it has finished, lane 2 is reported NOT RUN (loudly, and as a failure
+#     longer than CI allows on 2 cores, so lane 2 runs last and its VTK build stops after
+#     what is left of DETAILMAPPING_TEST_MINUTES (default 75) since the start, at most
+#     DETAILMAPPING_VTK_BUILD_MINUTES (default 40); the next run goes on where it stopped. Until it has finished, lane 2 is reported NOT RUN (loudly, and as a failure
 #     with DETAILMAPPING_REQUIRE_EGL_LANE=1); --no-egl-lane skips it.
 #  3. the sanitizer lane (scripts/test-fuzz.sh): Core, Filters and IO built with clang, ASan,
 #     UBSan (fatal) and LeakSanitizer; every test that needs no OpenGL and the replay of the
@@ -58,24 +58,6 @@ status=0
    exit $((a || b))' _ "$build" "$build/examples" "$@" || status=1
 lane1_status="$status"
 
-lane2="not run (--no-egl-lane)"
-if [ "$egl" = 1 ]; then
-  echo "Lane 2: VTK 9.7 through EGL, no X server"
-  egl_status=0
-  DETAILMAPPING_VTK_BUILD_MINUTES="${DETAILMAPPING_VTK_BUILD_MINUTES:-40}" \
-    "$root/scripts/test-egl.sh" --no-setup "$@" || egl_status=$?
-  case "$egl_status" in
-    0) lane2="passed" ;;
-    75)
-      lane2="NOT RUN: its VTK 9.7 is not built yet: no source, or the build is unfinished (see above); run scripts/test.sh again to go on with it"
-      [ "${DETAILMAPPING_REQUIRE_EGL_LANE:-0}" = 1 ] && status=1
-      ;;
-    *)
-      lane2="FAILED"
-      status=1
-      ;;
-  esac
-fi
 lane3="not run (--no-fuzz-lane)"
 if [ "$fuzz" = 1 ]; then
   echo "Lane 3: ASan, UBSan and the fuzz corpus (clang, no Rendering)"
@@ -93,6 +75,29 @@ if [ "$paraview" = 1 ]; then
     lane4="FAILED"
     status=1
   }
+fi
+lane2="not run (--no-egl-lane)"
+if [ "$egl" = 1 ]; then
+  echo "Lane 2: VTK 9.7 through EGL, no X server"
+  egl_status=0
+  # Its VTK build gets what is left of DETAILMAPPING_TEST_MINUTES (default 75) after the
+  # other lanes, at most DETAILMAPPING_VTK_BUILD_MINUTES (default 40), at least 1 minute.
+  left=$(((${DETAILMAPPING_TEST_MINUTES:-75} * 60 - SECONDS) / 60))
+  minutes="${DETAILMAPPING_VTK_BUILD_MINUTES:-40}"
+  [ "$minutes" = 0 ] || [ "$left" -ge "$minutes" ] || minutes=$((left > 1 ? left : 1))
+  DETAILMAPPING_VTK_BUILD_MINUTES="$minutes" \
+    "$root/scripts/test-egl.sh" --no-setup "$@" || egl_status=$?
+  case "$egl_status" in
+    0) lane2="passed" ;;
+    75)
+      lane2="NOT RUN: its VTK 9.7 is not built yet: no source, or the build is unfinished (see above); run scripts/test.sh again to go on with it"
+      [ "${DETAILMAPPING_REQUIRE_EGL_LANE:-0}" = 1 ] && status=1
+      ;;
+    *)
+      lane2="FAILED"
+      status=1
+      ;;
+  esac
 fi
 lane1="passed"
 [ "$lane1_status" = 0 ] || lane1="FAILED"
