@@ -44,6 +44,14 @@ namespace
 {
 using detailmapping::TupleReader;
 
+// v normalized, or `fallback` where v has no direction (zero length, or not finite): sums of
+// opposite normals and degenerate high-poly normals must not put NaN into the maps.
+glm::dvec3 NormalizeOr(const glm::dvec3& v, const glm::dvec3& fallback)
+{
+  const double length = glm::length(v);
+  return length > 0.0 && std::isfinite(length) ? v / length : fallback;
+}
+
 // The largest map side, in texels: the limit of common GPU textures.
 constexpr int MaxResolution = 16384;
 
@@ -700,9 +708,10 @@ struct RowBaker
         const bool useOut = outward && (!inward || out.Distance <= in.Distance);
         const Hit& hit = useOut ? out : in;
         const vtkIdType* corner = this->HighCorners.data() + 3 * hit.Triangle;
-        const glm::dvec3 highNormal = glm::normalize(
+        const glm::dvec3 highNormal = NormalizeOr(
           (1.0 - hit.W1 - hit.W2) * this->HighNormals.Vec3(corner[0]) +
-          hit.W1 * this->HighNormals.Vec3(corner[1]) + hit.W2 * this->HighNormals.Vec3(corner[2]));
+            hit.W1 * this->HighNormals.Vec3(corner[1]) + hit.W2 * this->HighNormals.Vec3(corner[2]),
+          rayDirection);
         texel.Normal += this->TangentSpace ? frame.Encode(highNormal) : highNormal;
         texel.Height += useOut ? hit.Distance : -hit.Distance;
         ++texel.Hits;
@@ -789,7 +798,7 @@ Maps ResolveTexels(const std::vector<Texel>& texels, int k, bool tangentSpace)
     maps.Contested += texel.Contested ? 1 : 0;
     if (texel.Hits > 0)
     {
-      maps.Normals[t] = glm::normalize(texel.Normal);
+      maps.Normals[t] = NormalizeOr(texel.Normal, maps.Normals[t]);
       maps.Heights[t] = texel.Height / texel.Hits;
       maps.Coverage[t] = static_cast<float>(texel.Hits) / (k * k);
       maps.Filled[t] = 1;
@@ -797,7 +806,7 @@ Maps ResolveTexels(const std::vector<Texel>& texels, int k, bool tangentSpace)
     }
     else if (!tangentSpace && texel.Covered > 0)
     {
-      maps.Normals[t] = glm::normalize(texel.LowNormal);
+      maps.Normals[t] = NormalizeOr(texel.LowNormal, maps.Normals[t]);
     }
   }
   return maps;
@@ -842,7 +851,7 @@ void PadMaps(Maps& maps, int w, int h, int rings)
             }
             if (n > 0)
             {
-              maps.Normals[t] = glm::normalize(sum);
+              maps.Normals[t] = NormalizeOr(sum, maps.Normals[t]);
               maps.Heights[t] = heightSum / n;
               next[t] = 1;
             }
