@@ -26,7 +26,7 @@ target_compile_definitions(BenchNormalMapBaker PRIVATE
   "DETAILMAPPING_BENCH_TEMP=\"${CMAKE_BINARY_DIR}\"")
 
 detailmapping_add_benchmark(BenchmarkDetailMapping LIBRARIES
-  DetailMapping::Rendering VTK::FiltersSources VTK::RenderingOpenGL2)
+  DetailMapping::Rendering DetailMapping::Filters VTK::FiltersSources VTK::RenderingOpenGL2)
 target_include_directories(BenchmarkDetailMapping PRIVATE "${PROJECT_SOURCE_DIR}/Testing/Cxx")
 
 # vtkTangentFrames against vtkPolyDataTangents and the MikkTSpace reference on node.

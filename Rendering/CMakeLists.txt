@@ -11,6 +11,9 @@ set(shader_files
   glsl/vtkDetailMappingDisplaceVS.glsl
   glsl/vtkDetailMappingDecGS.glsl
   glsl/vtkDetailMappingImplGS.glsl
+  glsl/vtkDetailMappingTessellationVS.glsl
+  glsl/vtkDetailMappingTessellationTCS.glsl
+  glsl/vtkDetailMappingTessellationTES.glsl
   glsl/vtkDetailMappingDecFS.glsl
   glsl/vtkDetailMappingUniformFlowFS.glsl
   glsl/vtkDetailMappingFrameFS.glsl

@@ -4,7 +4,9 @@
 
 #include "vtkActor.h"
 #include "vtkCamera.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkHardwareSelector.h"
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkLightingMapPass.h"
@@ -15,9 +17,12 @@
 #include "vtkObjectFactory.h"
 #include "vtkOpenGLCamera.h"
 #include "vtkOpenGLError.h" // For the OpenGL loader this VTK has (GLEW in 9.1, glad from 9.4)
+#include "vtkOpenGLCellToVTKCellMap.h"
 #include "vtkOpenGLHelper.h"
+#include "vtkOpenGLIndexBufferObject.h"
 #include "vtkOpenGLRenderWindow.h"
 #include "vtkOpenGLShaderCache.h"
+#include "vtkOpenGLVertexArrayObject.h"
 #include "vtkOpenGLVertexBufferObject.h"
 #include "vtkOpenGLVertexBufferObjectGroup.h"
 #include "vtkPointData.h"
@@ -45,13 +50,18 @@
 #include "vtkDetailMappingParallaxFS.h"
 #include "vtkDetailMappingRayMarchFS.h"
 #include "vtkDetailMappingSelfShadowFS.h"
+#include "vtkDetailMappingTessellationTCS.h"
+#include "vtkDetailMappingTessellationTES.h"
+#include "vtkDetailMappingTessellationVS.h"
 #include "vtkDetailMappingUniformFlowFS.h"
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <functional>
 #include <limits>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <string>
@@ -63,7 +73,7 @@ vtkStandardNewMacro(vtkDetailMappingMapper);
 namespace
 {
 const char* const TechniqueNames[] = { "None", "Bump", "NormalMap", "Parallax",
-  "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion" };
+  "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion", "Tessellation" };
 const char* const SpaceNames[] = { "Tangent", "Object", "World" };
 const char* const ConventionNames[] = { "OpenGL", "DirectX" };
 
@@ -80,10 +90,20 @@ bool UsesHeight(int technique)
   return technique == vtkDetailMappingMapper::BUMP || technique >= vtkDetailMappingMapper::PARALLAX;
 }
 
+// The parallax techniques: they move the texture coordinates along the view ray.
+bool Offsets(int technique)
+{
+  return technique >= vtkDetailMappingMapper::PARALLAX &&
+    technique <= vtkDetailMappingMapper::PARALLAX_OCCLUSION;
+}
+
 bool Marches(int technique)
 {
-  return technique >= vtkDetailMappingMapper::STEEP_PARALLAX;
+  return Offsets(technique) && technique >= vtkDetailMappingMapper::STEEP_PARALLAX;
 }
+
+// TESSELLATION's default segment length, in pixels.
+constexpr double DefaultTessellationEdgeLength = 8.0;
 
 // A 3x3 matrix for glUniformMatrix3fv, which reads columns.
 void ToColumnMajor(const double m[3][3], float out[9])
@@ -103,6 +123,106 @@ const char* const DecTag = "//VTK::DetailMapping::Dec";
 const char* const ImplTag = "//VTK::DetailMapping::Impl";
 const char* const UniformFlowTag = "//VTK::DetailMapping::UniformFlow";
 const char* const TCoordDecTag = "//VTK::DetailMapping::TCoord::Dec";
+const char* const PassThroughDecTag = "//VTK::DetailMapping::PassThrough::Dec";
+const char* const PassThroughImplTag = "//VTK::DetailMapping::PassThrough::Impl";
+
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+// TESSELLATION's stages, made from the vertex shader VTK (and the ReplaceShader* overrides)
+// wrote: its attributes pass through the vertex and control stages, and the evaluation
+// stage is that vertex shader, run on the attributes interpolated across the patch. A
+// geometry shader after it reads VTK's VSOutput names; else the fragment stage reads
+// TESOutput ones (vtkOpenGLShaderCache renames its inputs so). VTK's cell ids
+// (gl_PrimitiveID, for picking and cell colours) become the patch's, dmPatchID. Returns what
+// is missing ("" on success).
+std::string MakeTessellationStages(
+  std::string& vs, std::string& tcs, std::string& tes, std::string& gs, std::string& fs)
+{
+  const bool geometry = !gs.empty();
+  std::vector<std::pair<std::string, std::string>> attributes; // type, name
+  static const std::regex declaration(R"(\s*in\s+(float|vec[234])\s+(\w+)\s*;\s*)");
+  static const std::regex other(R"(\s*in\s+\w+\s+\w+.*)");
+  std::istringstream lines(vs);
+  std::ostringstream evaluation;
+  std::string line;
+  while (std::getline(lines, line))
+  {
+    std::smatch match;
+    if (std::regex_match(line, match, declaration))
+    {
+      attributes.emplace_back(match[1], match[2]);
+      evaluation << "in " << match[1] << " dmTC_" << match[2] << "[];\nDM_PRECISE " << match[1]
+                 << " " << match[2] << ";\n";
+    }
+    else if (std::regex_match(line, other))
+    {
+      return "an attribute of VTK's vertex shader that cannot be interpolated: " + line;
+    }
+    else
+    {
+      evaluation << line << "\n";
+    }
+  }
+  auto has = [&attributes](const char* name)
+  {
+    return std::any_of(attributes.begin(), attributes.end(),
+      [name](const std::pair<std::string, std::string>& a) { return a.second == name; });
+  };
+  if (!has("vertexMC") || !has("normalMC"))
+  {
+    return "VTK's vertex shader has no vertexMC or normalMC attribute";
+  }
+  if (vs.find("gl_VertexID") != std::string::npos)
+  {
+    return "VTK's vertex shader reads gl_VertexID";
+  }
+  std::string passDec[2];
+  std::string passImpl[2];
+  std::string interpolate;
+  for (const auto& a : attributes)
+  {
+    const std::string& t = a.first;
+    const std::string& n = a.second;
+    passDec[0] += "in " + t + " " + n + ";\nout " + t + " dmVS_" + n + ";\n";
+    passImpl[0] += "dmVS_" + n + " = " + n + ";\n  ";
+    passDec[1] += "in " + t + " dmVS_" + n + "[];\nout " + t + " dmTC_" + n + "[];\n";
+    passImpl[1] += "dmTC_" + n + "[gl_InvocationID] = dmVS_" + n + "[gl_InvocationID];\n  ";
+    interpolate += "\n  " + n + " = gl_TessCoord.x * dmTC_" + n + "[0] + gl_TessCoord.y * dmTC_" +
+      n + "[1] + gl_TessCoord.z * dmTC_" + n + "[2];";
+  }
+  std::string source = evaluation.str();
+  const std::string system = "//VTK::System::Dec";
+  const std::size_t main = source.find("void main()");
+  const std::size_t body = main == std::string::npos ? main : source.find('{', main);
+  if (source.compare(0, system.size(), system) != 0 || body == std::string::npos)
+  {
+    return "VTK's vertex shader does not begin with " + system + " or has no main()";
+  }
+  source.insert(body + 1, "\n  dmPatchID = dmPatchOffset + gl_PrimitiveID;" + interpolate);
+  source.insert(system.size(), std::string("\n") + vtkDetailMappingTessellationTES);
+  // The stage after the evaluation reads the patch's id for VTK's primitive id.
+  std::string& next = geometry ? gs : fs;
+  if (next.compare(0, system.size(), system) != 0)
+  {
+    return "VTK's " + std::string(geometry ? "geometry" : "fragment") +
+      " shader does not begin with " + system;
+  }
+  next.insert(system.size(), geometry ? "\nflat in int dmPatchID[];" : "\nflat in int dmPatchID;");
+  vtkShaderProgram::Substitute(
+    next, geometry ? "gl_PrimitiveIDIn" : "gl_PrimitiveID", geometry ? "dmPatchID[0]" : "dmPatchID");
+  if (!geometry)
+  {
+    vtkShaderProgram::Substitute(source, "VSOut", "TESOut");
+  }
+  tes = source;
+  vs = vtkDetailMappingTessellationVS;
+  vtkShaderProgram::Substitute(vs, PassThroughDecTag, passDec[0]);
+  vtkShaderProgram::Substitute(vs, PassThroughImplTag, passImpl[0]);
+  tcs = vtkDetailMappingTessellationTCS;
+  vtkShaderProgram::Substitute(tcs, PassThroughDecTag, passDec[1]);
+  vtkShaderProgram::Substitute(tcs, PassThroughImplTag, passImpl[1]);
+  return std::string();
+}
+#endif
 }
 
 //------------------------------------------------------------------------------
@@ -122,6 +242,9 @@ public:
     bool SelfShadowing = false;
     bool DepthCorrection = false;
     bool VertexDisplacement = false;
+    bool Tessellation = false; // the surfaces are drawn as patches (VertexDisplacement too)
+    bool ClipToTextureBounds = false;
+    double TessellationEdgeLength = DefaultTessellationEdgeLength;
     int MinSteps = 1;
     int MaxSteps = 1;
     int RefinementSteps = 0;
@@ -145,7 +268,10 @@ public:
   {
   }
 
-  void ResolveRenderState(vtkRenderer* ren);
+  void ResolveRenderState(vtkRenderer* ren, vtkActor* act);
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  void UpdateTessellatedShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act);
+#endif
   // Each returns what is wrong with the map ("" when it is usable).
   std::string CheckMap(vtkImageData* image, bool heightMap) const;
   std::string UploadMap(vtkRenderer* ren, vtkImageData* image, bool heightMap, MapTexture& map);
@@ -186,6 +312,7 @@ public:
   std::map<const vtkOpenGLHelper*, bool> Injected;
   const vtkOpenGLHelper* CurrentHelper = nullptr;
   std::size_t InjectedHash = 0;
+  int PatchesPerDraw = 0; // 0: all in one draw
 
   // The shader build in progress: whether the ReplaceShader* overrides add the detail,
   // whether VTK's template has a geometry shader, whether VTK's own textures read the
@@ -325,6 +452,12 @@ bool vtkDetailMappingMapper::IsContextFeatureSupported(vtkOpenGLRenderWindow* wi
       glGetIntegerv(GL_MAX_VERTEX_TEXTURE_IMAGE_UNITS, &units);
       return units > 0;
     }
+    case TESSELLATION_SHADERS:
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+      return vtkShader::IsTessellationShaderSupported();
+#else
+      return false; // vtkShader has no tessellation stages before VTK 9.4
+#endif
     default:
       return false;
   }
@@ -464,7 +597,7 @@ std::string vtkDetailMappingMapper::vtkInternals::UploadMap(
 }
 
 //------------------------------------------------------------------------------
-void vtkDetailMappingMapper::vtkInternals::ResolveRenderState(vtkRenderer* ren)
+void vtkDetailMappingMapper::vtkInternals::ResolveRenderState(vtkRenderer* ren, vtkActor* act)
 {
   RenderState state;
   vtkPointData* pd = this->Self->CurrentInput->GetPointData();
@@ -526,6 +659,54 @@ void vtkDetailMappingMapper::vtkInternals::ResolveRenderState(vtkRenderer* ren)
   vtkDataArray* dPdv = pd->GetArray(this->Self->DPdvArrayName ? this->Self->DPdvArrayName : "");
   state.Derivatives = (technique != NONE || displace) && dPdu && dPdv &&
     dPdu->GetNumberOfComponents() == 3 && dPdv->GetNumberOfComponents() == 3;
+  bool depthFallback = false;
+  if (technique == TESSELLATION)
+  {
+    std::string problem;
+    auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+    if (!this->Self->IsContextFeatureSupported(window, TESSELLATION_SHADERS))
+    {
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+      problem = "this OpenGL context has no tessellation shaders";
+#else
+      problem = "VTK " VTK_VERSION " has no tessellation shaders (VTK 9.4 added them)";
+#endif
+    }
+    else if (!pd->GetNormals())
+    {
+      problem = "the mesh has no normals";
+    }
+    else if (!state.Derivatives)
+    {
+      problem = "the mesh has no 3-component dP/du and dP/dv point arrays";
+    }
+    if (!problem.empty())
+    {
+      this->WarnOnce("Tessellation: " + problem +
+        ": rendering with ParallaxOcclusion and DepthCorrection");
+      technique = PARALLAX_OCCLUSION;
+      depthFallback = true;
+    }
+    else
+    {
+      // Patches are drawn for surfaces; lines and points (a wireframe or points
+      // representation, point picking) are displaced vertex by vertex.
+      vtkHardwareSelector* selector = ren->GetSelector();
+      state.Tessellation = act->GetProperty()->GetRepresentation() == VTK_SURFACE &&
+        !(selector && selector->GetFieldAssociation() == vtkDataObject::FIELD_ASSOCIATION_POINTS);
+      state.VertexDisplacement = true;
+      double edge = this->Self->TessellationEdgeLength;
+      if (!(edge > 0.0))
+      {
+        edge = std::isnan(edge) ? DefaultTessellationEdgeLength : 1.0;
+        std::ostringstream text;
+        text << "TessellationEdgeLength " << this->Self->TessellationEdgeLength
+             << " is not a positive number of pixels: using " << edge;
+        this->WarnOnce(text.str());
+      }
+      state.TessellationEdgeLength = edge;
+    }
+  }
   if (displace)
   {
     std::string problem;
@@ -560,6 +741,7 @@ void vtkDetailMappingMapper::vtkInternals::ResolveRenderState(vtkRenderer* ren)
     }
   }
   state.HeightMap = UsesHeight(technique) || state.VertexDisplacement;
+  state.ClipToTextureBounds = this->Self->ClipToTextureBounds && Offsets(technique);
 
   if (technique != NONE)
   {
@@ -589,10 +771,17 @@ void vtkDetailMappingMapper::vtkInternals::ResolveRenderState(vtkRenderer* ren)
     }
   }
 
-  if (technique != NONE && (this->Self->SelfShadowing || this->Self->DepthCorrection))
+  if (technique != NONE &&
+    (this->Self->SelfShadowing || this->Self->DepthCorrection || depthFallback))
   {
     state.SelfShadowing = this->Self->SelfShadowing && state.HeightMap;
-    state.DepthCorrection = this->Self->DepthCorrection && state.HeightMap;
+    state.DepthCorrection = (this->Self->DepthCorrection || depthFallback) && state.HeightMap &&
+      !state.VertexDisplacement;
+    if (this->Self->DepthCorrection && state.VertexDisplacement)
+    {
+      this->WarnOnce("DepthCorrection: the surface is displaced (VertexDisplacement or "
+                     "Tessellation), so its depth is the relief's already: it is off");
+    }
     if (!state.HeightMap)
     {
       this->WarnOnce(std::string(this->Self->SelfShadowing ? "SelfShadowing" : "DepthCorrection") +
@@ -655,7 +844,8 @@ std::string vtkDetailMappingMapper::vtkInternals::ShaderKey() const
   key << this->State.Technique << this->State.Tangents << this->State.Derivatives
       << this->State.HeightMap << this->State.NormalChannels << this->Self->NormalSpace
       << this->Self->GreenConvention << this->State.SelfShadowing << this->State.DepthCorrection
-      << this->State.VertexDisplacement;
+      << this->State.VertexDisplacement << this->State.Tessellation
+      << this->State.ClipToTextureBounds;
   return key.str();
 }
 
@@ -691,6 +881,7 @@ std::string vtkDetailMappingMapper::vtkInternals::ShaderDefines() const
   define(s.Technique == PARALLAX_OCCLUSION, "DM_REFINE_LINEAR");
   define(s.DepthCorrection, "DM_DEPTH_CORRECTION");
   define(s.VertexDisplacement, "DM_VERTEX_DISPLACEMENT");
+  define(s.ClipToTextureBounds, "DM_CLIP_TO_TEXTURE_BOUNDS");
   return defines.str();
 }
 
@@ -698,7 +889,7 @@ std::string vtkDetailMappingMapper::vtkInternals::ShaderDefines() const
 void vtkDetailMappingMapper::RenderPieceStart(vtkRenderer* ren, vtkActor* act)
 {
   vtkInternals& internals = *this->Internals;
-  internals.ResolveRenderState(ren);
+  internals.ResolveRenderState(ren, act);
   this->Superclass::RenderPieceStart(ren, act);
   if (internals.State.HeightMap)
   {
@@ -758,9 +949,131 @@ void vtkDetailMappingMapper::BuildBufferObjects(vtkRenderer* ren, vtkActor* act)
 //------------------------------------------------------------------------------
 void vtkDetailMappingMapper::UpdateShaders(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
 {
-  this->Internals->CurrentHelper = &cellBO;
+  vtkInternals& internals = *this->Internals;
+  internals.CurrentHelper = &cellBO;
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  if (internals.State.Tessellation && internals.IsSurface(&cellBO))
+  {
+    internals.UpdateTessellatedShaders(cellBO, ren, act);
+    internals.CurrentHelper = nullptr;
+    return;
+  }
+#endif
   this->Superclass::UpdateShaders(cellBO, ren, act);
-  this->Internals->CurrentHelper = nullptr;
+  internals.CurrentHelper = nullptr;
+}
+
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+//------------------------------------------------------------------------------
+// vtkOpenGLPolyDataMapper::UpdateShaders (VTK 9.7) with the two tessellation stages in the
+// shader map: VTK's own gives BuildShaders a vertex, a geometry and a fragment shader only.
+// The rest is VTK's sequence: rebuild when needed, ready the program, set the uniforms.
+void vtkDetailMappingMapper::vtkInternals::UpdateTessellatedShaders(
+  vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act)
+{
+  vtkDetailMappingMapper* self = this->Self;
+  auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+  cellBO.VAO->Bind();
+  self->LastBoundBO = &cellBO;
+  if (self->GetNeedToRebuildShaders(cellBO, ren, act))
+  {
+    vtkNew<vtkShader> stages[5];
+    const vtkShader::Type types[5] = { vtkShader::Vertex, vtkShader::TessControl,
+      vtkShader::TessEvaluation, vtkShader::Geometry, vtkShader::Fragment };
+    std::map<vtkShader::Type, vtkShader*> shaders;
+    for (int i = 0; i < 5; ++i)
+    {
+      stages[i]->SetType(types[i]);
+      shaders[types[i]] = stages[i];
+    }
+    self->BuildShaders(shaders, ren, act);
+    vtkShaderProgram* program = window->GetShaderCache()->ReadyShaderProgram(shaders);
+    if (!program)
+    {
+      vtkErrorWithObjectMacro(self, << "Could not set shader program");
+      return;
+    }
+    if (program != cellBO.Program || program->GetMTime() > cellBO.AttributeUpdateTime)
+    {
+      cellBO.Program = program;
+      cellBO.VAO->ReleaseGraphicsResources();
+    }
+    cellBO.ShaderSourceTime.Modified();
+  }
+  else
+  {
+    window->GetShaderCache()->ReadyShaderProgram(cellBO.Program);
+    if (cellBO.Program->GetMTime() > cellBO.AttributeUpdateTime)
+    {
+      cellBO.VAO->ReleaseGraphicsResources();
+    }
+  }
+  self->SetCustomUniforms(cellBO, act);
+  self->SetMapperShaderParameters(cellBO, ren, act);
+  self->SetPropertyShaderParameters(cellBO, ren, act);
+  self->SetCameraShaderParameters(cellBO, ren, act);
+  self->SetLightingShaderParameters(cellBO, ren, act);
+  self->InvokeEvent(vtkCommand::UpdateShaderEvent, cellBO.Program);
+}
+#endif
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingMapper::RenderPieceDraw(vtkRenderer* ren, vtkActor* act)
+{
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  // VTK's RenderPieceDraw (9.7) draws triangles only as GL_TRIANGLES. With TESSELLATION the
+  // superclass draws the rest (points, lines, vertices, selections) and the triangles go
+  // here as patches of 3 vertices, with the cell-id offsets VTK gives them.
+  if (this->Internals->State.Tessellation)
+  {
+    const int surfaces[2] = { PrimitiveTris, PrimitiveTriStrips };
+    size_t counts[2];
+    for (int i = 0; i < 2; ++i)
+    {
+      counts[i] = this->Primitives[surfaces[i]].IBO->IndexCount;
+      this->Primitives[surfaces[i]].IBO->IndexCount = 0;
+    }
+    this->Superclass::RenderPieceDraw(ren, act);
+    const int vertices = this->VBOs->GetNumberOfTuples("vertexMC");
+    for (int i = 0; i < 2; ++i)
+    {
+      vtkOpenGLHelper& helper = this->Primitives[surfaces[i]];
+      helper.IBO->IndexCount = counts[i];
+      if (counts[i] == 0)
+      {
+        continue;
+      }
+      this->DrawingVertices = false;
+      this->DrawingSelection = false;
+      this->PrimitiveIDOffset = this->CellCellMap->GetPrimitiveOffsets()[surfaces[i]];
+      this->UpdateShaders(helper, ren, act);
+      // The program has no tessellation stages where their build failed (and said so).
+      vtkShader* evaluation = helper.Program ? helper.Program->GetTessEvaluationShader() : nullptr;
+      const bool patches = evaluation && !evaluation->GetSource().empty();
+      if (patches)
+      {
+        glPatchParameteri(GL_PATCH_VERTICES, 3);
+      }
+      helper.IBO->Bind();
+      const size_t chunk = patches && this->Internals->PatchesPerDraw > 0
+        ? 3 * static_cast<size_t>(this->Internals->PatchesPerDraw)
+        : counts[i];
+      for (size_t first = 0; first < counts[i]; first += chunk)
+      {
+        if (patches)
+        {
+          helper.Program->SetUniformi("dmPatchOffset", static_cast<int>(first / 3));
+        }
+        glDrawRangeElements(patches ? GL_PATCHES : GL_TRIANGLES, 0,
+          static_cast<GLuint>(vertices - 1), static_cast<GLsizei>(std::min(chunk, counts[i] - first)),
+          GL_UNSIGNED_INT, reinterpret_cast<const void*>(first * sizeof(GLuint)));
+      }
+      helper.IBO->Release();
+    }
+    return;
+  }
+#endif
+  this->Superclass::RenderPieceDraw(ren, act);
 }
 
 //------------------------------------------------------------------------------
@@ -773,6 +1086,34 @@ void vtkDetailMappingMapper::BuildShaders(
   {
     return;
   }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  // Only UpdateTessellatedShaders gives the tessellation stages (find: the map must not gain
+  // null entries, which the shader cache would read).
+  auto control = shaders.find(vtkShader::TessControl);
+  auto evaluation = shaders.find(vtkShader::TessEvaluation);
+  if (control != shaders.end() && evaluation != shaders.end())
+  {
+    std::string vs = shaders[vtkShader::Vertex]->GetSource();
+    std::string gs = shaders[vtkShader::Geometry]->GetSource();
+    std::string fs = shaders[vtkShader::Fragment]->GetSource();
+    std::string tcs;
+    std::string tes;
+    const std::string problem = MakeTessellationStages(vs, tcs, tes, gs, fs);
+    if (problem.empty())
+    {
+      shaders[vtkShader::Vertex]->SetSource(vs);
+      control->second->SetSource(tcs);
+      evaluation->second->SetSource(tes);
+      shaders[vtkShader::Geometry]->SetSource(gs);
+      shaders[vtkShader::Fragment]->SetSource(fs);
+    }
+    else
+    {
+      internals.WarnOnce("Tessellation: " + problem + ": the vertices are displaced, not the "
+                         "tessellated surface");
+    }
+  }
+#endif
   // The detail shaders are compiled here first (the shader cache keeps the program for the
   // superclass), so that where they fail the actor is drawn with VTK's plain shaders and
   // these sources are not tried again. VTK has logged the source, which begins with the
@@ -790,6 +1131,10 @@ void vtkDetailMappingMapper::BuildShaders(
   }
   internals.FailedShaders.insert(internals.InjectedHash);
   internals.Injected[internals.CurrentHelper] = false;
+  for (auto& stage : shaders)
+  {
+    stage.second->SetSource(""); // the superclass writes the stages it uses again
+  }
   const std::string text = std::string("the shaders for technique ") +
     GetTechniqueAsString(internals.State.Technique) +
     " did not compile (VTK's shader log above shows their source, which begins with "
@@ -1240,6 +1585,32 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
     }
     program->SetUniform3f("dmVBOScale", scale);
   }
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  if (s.Tessellation)
+  {
+    int size[2];
+    int origin[2];
+    ren->GetTiledSizeAndOrigin(&size[0], &size[1], &origin[0], &origin[1]);
+    const float viewport[2] = { static_cast<float>(size[0]), static_cast<float>(size[1]) };
+    program->SetUniform2f("dmViewportSize", viewport);
+    program->SetUniformf("dmTessellationEdgeLength", static_cast<float>(s.TessellationEdgeLength));
+    GLint level = 64; // the least OpenGL allows
+    glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &level);
+    // A workaround for Mesa's software rasterizers (seen with llvmpipe, Mesa 22.3.6): a draw
+    // whose patches generate more than about 80,000 triangles loses some of them (20 patches
+    // at level 64 drew whole, 24 did not). There the patches go in draws of at most 40,000
+    // triangles' worth at the largest level, half what was seen to work.
+    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+    const bool software =
+      renderer && (std::strstr(renderer, "llvmpipe") || std::strstr(renderer, "softpipe"));
+    internals.PatchesPerDraw = software ? std::max(1, 40000 / ((level + 1) * (level + 1))) : 0;
+    program->SetUniformf("dmMaxTessellationLevel", static_cast<float>(level));
+    const double* range = internals.HeightTexture.Range;
+    const double bound = std::abs(this->HeightScale) *
+      std::max(std::abs(range[0] - this->MidLevel), std::abs(range[1] - this->MidLevel));
+    program->SetUniformf("dmDisplacementBound", static_cast<float>(bound));
+  }
+#endif
   if (s.NormalChannels)
   {
     program->SetUniformi("dmNormalTex", internals.NormalTexture.Texture->GetTextureUnit());
@@ -1299,6 +1670,8 @@ void vtkDetailMappingMapper::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "SelfShadowing: " << this->SelfShadowing << "\n";
   os << indent << "DepthCorrection: " << this->DepthCorrection << "\n";
   os << indent << "VertexDisplacement: " << this->VertexDisplacement << "\n";
+  os << indent << "TessellationEdgeLength: " << this->TessellationEdgeLength << "\n";
+  os << indent << "ClipToTextureBounds: " << this->ClipToTextureBounds << "\n";
   os << indent
      << "TangentsArrayName: " << (this->TangentsArrayName ? this->TangentsArrayName : "(none)")
      << "\n";

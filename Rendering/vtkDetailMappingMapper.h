@@ -23,6 +23,13 @@
  * - PARALLAX_OCCLUSION: a linear march of MinSteps (head-on) to MaxSteps (grazing) steps,
  *   then the intersection of the ray with the segment between the bracketing samples
  *   (Tatarchuk 2006).
+ * - TESSELLATION (VTK 9.4 and later, an OpenGL context with tessellation shaders): the
+ *   triangles are drawn as patches and subdivided on the GPU, each edge into segments of
+ *   about TessellationEdgeLength pixels, and every generated vertex is displaced as
+ *   vtkWarpByHeightMap would displace it, so the outline moves too. The fragment stage shades
+ *   with the normal map where one is set, else with the height map's finite differences (as
+ *   BUMP), both decoded in the undisplaced surface's frame. Needs normals, dP/du and dP/dv.
+ *   Elsewhere it falls back, with a warning, to PARALLAX_OCCLUSION with DepthCorrection.
  *
  * The parallax techniques shade with the normal map where one is set, else with the height
  * map's finite differences. The surface they imitate is the one vtkWarpByHeightMap builds:
@@ -78,6 +85,7 @@ public:
     STEEP_PARALLAX,
     RELIEF,
     PARALLAX_OCCLUSION,
+    TESSELLATION,
     NUMBER_OF_TECHNIQUES
   };
 
@@ -102,14 +110,15 @@ public:
   {
     FLOAT_TEXTURES = 0,         // 32-bit float textures (R32F, RG32F, RGB32F)
     NORMALIZED_16_BIT_TEXTURES, // 16-bit normalized integer textures (R16, RG16, RGB16)
-    VERTEX_TEXTURE_FETCH        // texture lookups in the vertex shader
+    VERTEX_TEXTURE_FETCH,       // texture lookups in the vertex shader
+    TESSELLATION_SHADERS        // tessellation control and evaluation stages (VTK >= 9.4)
   };
 
   ///@{
   /**
    * The technique. Default NONE.
    */
-  vtkSetClampMacro(Technique, int, NONE, PARALLAX_OCCLUSION);
+  vtkSetClampMacro(Technique, int, NONE, TESSELLATION);
   vtkGetMacro(Technique, int);
   void SetTechniqueToNone() { this->SetTechnique(NONE); }
   void SetTechniqueToBump() { this->SetTechnique(BUMP); }
@@ -119,11 +128,13 @@ public:
   void SetTechniqueToSteepParallax() { this->SetTechnique(STEEP_PARALLAX); }
   void SetTechniqueToRelief() { this->SetTechnique(RELIEF); }
   void SetTechniqueToParallaxOcclusion() { this->SetTechnique(PARALLAX_OCCLUSION); }
+  void SetTechniqueToTessellation() { this->SetTechnique(TESSELLATION); }
   ///@}
 
   /**
    * The name of a technique ("None", "Bump", "NormalMap", "Parallax",
-   * "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion").
+   * "ParallaxOffsetLimited", "SteepParallax", "Relief", "ParallaxOcclusion",
+   * "Tessellation").
    */
   static const char* GetTechniqueAsString(int technique);
 
@@ -231,12 +242,43 @@ public:
 
   ///@{
   /**
+   * TESSELLATION's target length, in pixels, of the segments each triangle edge is divided
+   * into on screen (default 8). An edge's level is its on-screen length over this, from 1 up
+   * to the context's largest tessellation level; it depends on the edge's two end points
+   * only, so the two triangles that share an edge divide it alike and the displaced surface
+   * has no cracks. Triangles whose displaced extent lies wholly outside the view are not
+   * subdivided. A value that is not a positive number is replaced at render time, with a
+   * warning: 0 or less by 1, NaN by 8.
+   */
+  vtkSetMacro(TessellationEdgeLength, double);
+  vtkGetMacro(TessellationEdgeLength, double);
+  ///@}
+
+  ///@{
+  /**
+   * For a texture that does not repeat (a terrain tile, a decal, a single quad): PARALLAX,
+   * PARALLAX_OFFSET_LIMITED, STEEP_PARALLAX, RELIEF and PARALLAX_OCCLUSION discard a
+   * fragment whose view ray leaves the [0, 1] x [0, 1] texture domain before it meets the
+   * relief, so that the far edges of a displaced tile recede as real geometry would. It cannot
+   * move the near edges outwards, nor the outline of a closed curved mesh: only TESSELLATION
+   * (or vtkWarpByHeightMap) moves those. Default off.
+   */
+  vtkSetMacro(ClipToTextureBounds, bool);
+  vtkGetMacro(ClipToTextureBounds, bool);
+  vtkBooleanMacro(ClipToTextureBounds, bool);
+  ///@}
+
+  ///@{
+  /**
    * Displacement in the vertex shader: each vertex moves by
    * HeightScale * (h - MidLevel) along its normal (a vertex texture fetch of the height
    * map), and its normal becomes the displaced surface's, from finite differences of the
    * height and the dP/du, dP/dv point arrays. Works alone (Technique NONE) or under BUMP or
-   * NORMAL_MAP for the detail finer than the mesh; the parallax techniques would displace
-   * twice and turn it off. Needs normals, dP/du, dP/dv and a height map. Default off.
+   * NORMAL_MAP for the detail finer than the mesh: their normal is the whole relief's, so it
+   * is decoded in the undisplaced surface's frame, not on top of the displaced normal. The
+   * parallax techniques and TESSELLATION would displace twice and turn it off, and
+   * DepthCorrection is off under it (the depth is the displaced surface's already). Needs
+   * normals, dP/du, dP/dv and a height map. Default off.
    */
   vtkSetMacro(VertexDisplacement, bool);
   vtkGetMacro(VertexDisplacement, bool);
@@ -315,6 +357,7 @@ protected:
   void ReplaceShaderLight(
     std::map<vtkShader::Type, vtkShader*> shaders, vtkRenderer* ren, vtkActor* act) override;
   void SetMapperShaderParameters(vtkOpenGLHelper& cellBO, vtkRenderer* ren, vtkActor* act) override;
+  void RenderPieceDraw(vtkRenderer* ren, vtkActor* act) override;
 
   /**
    * Whether the OpenGL context of `window` (current) supports `feature`, a
@@ -323,7 +366,8 @@ protected:
    * FLOAT_TEXTURES the maps go up as 16-bit integers (the heights spread over their range);
    * without NORMALIZED_16_BIT_TEXTURES as well, the height map cannot keep its precision, so
    * the techniques that need it fall back (to NORMAL_MAP where a normal map is set, which
-   * then goes up in 8 bits); without VERTEX_TEXTURE_FETCH, VertexDisplacement is off.
+   * then goes up in 8 bits); without VERTEX_TEXTURE_FETCH, VertexDisplacement is off;
+   * without TESSELLATION_SHADERS (always so before VTK 9.4), TESSELLATION falls back.
    */
   virtual bool IsContextFeatureSupported(vtkOpenGLRenderWindow* window, int feature);
 
@@ -343,6 +387,8 @@ protected:
   bool SelfShadowing = false;
   bool DepthCorrection = false;
   bool VertexDisplacement = false;
+  double TessellationEdgeLength = 8.0;
+  bool ClipToTextureBounds = false;
   char* TangentsArrayName = nullptr;
   char* DPduArrayName = nullptr;
   char* DPdvArrayName = nullptr;

@@ -9,6 +9,14 @@ in vec4 dmTangentVCVSOutput;
 in vec3 dmDPduVCVSOutput;
 in vec3 dmDPdvVCVSOutput;
 #endif
+#ifdef DM_VERTEX_DISPLACEMENT
+// The surface is displaced (in the vertex or tessellation stage): the detail is decoded in
+// the frame of the undisplaced surface, whose normal this is, on the side being seen.
+in vec3 dmBaseNormalVCVSOutput;
+#define DM_FRAME_NORMAL ((gl_FrontFacing ? 1.0 : -1.0) * normalize(dmBaseNormalVCVSOutput))
+#else
+#define DM_FRAME_NORMAL normalVCVSOutput // VTK's, normalized, on the side being seen
+#endif
 uniform int dmCameraParallel;
 uniform mat3 dmMCVCNormalMatrix; // model to view for normals
 uniform mat3 dmWCVCMatrix;       // world to view

@@ -8,6 +8,10 @@ out vec2 dmTCoordGSOutput;
 in vec4 dmTangentVCVSOutput[];
 out vec4 dmTangentVCGSOutput;
 #endif
+#ifdef DM_VERTEX_DISPLACEMENT
+in vec3 dmBaseNormalVCVSOutput[];
+out vec3 dmBaseNormalVCGSOutput;
+#endif
 #ifdef DM_DERIVATIVES
 in vec3 dmDPduVCVSOutput[];
 out vec3 dmDPduVCGSOutput;

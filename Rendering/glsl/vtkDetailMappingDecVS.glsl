@@ -19,6 +19,7 @@ uniform float dmMidLevel;
 uniform vec3 dmVBOScale; // VTK's VBO coordinate scale
 vec4 dmVertexMC;
 uniform vec2 dmHeightDecode; // h = dmHeightDecode.x + dmHeightDecode.y * texel
+out vec3 dmBaseNormalVCVSOutput; // the undisplaced normal, view coordinates
 // The height h at uv, from the finest level.
 float dmHeight(vec2 uv)
 {

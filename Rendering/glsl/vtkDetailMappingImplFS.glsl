@@ -2,8 +2,15 @@
 // SPDX-License-Identifier: BSD-3-Clause
   // vtkDetailMappingMapper: move the texture coordinates to where the view ray meets the
   // relief and perturb the normal there; VTK's lighting and textures below use both.
-  dmSurface = dmBuildFrame(normalVCVSOutput, vertexVC.xyz);
+  dmSurface = dmBuildFrame(DM_FRAME_NORMAL, vertexVC.xyz);
   dmSurfaceUV = dmDetailTCoord(dmTCoordVSOutput, dmSurface);
+#ifdef DM_CLIP_TO_TEXTURE_BOUNDS
+  // The view ray left the texture's domain before it met the relief: nothing is there.
+  if (any(lessThan(dmSurfaceUV, vec2(0.0))) || any(greaterThan(dmSurfaceUV, vec2(1.0))))
+  {
+    discard;
+  }
+#endif
   normalVCVSOutput = dmShadingNormal(dmSurfaceUV, dmSurface);
 #ifdef DM_OVERRIDE_TCOORD
   tcoordVCVSOutput = dmSurfaceUV;

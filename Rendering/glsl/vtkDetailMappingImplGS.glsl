@@ -4,6 +4,9 @@
 #ifdef DM_TANGENTS
     dmTangentVCGSOutput = dmTangentVCVSOutput[DM_GS_VERTEX];
 #endif
+#ifdef DM_VERTEX_DISPLACEMENT
+    dmBaseNormalVCGSOutput = dmBaseNormalVCVSOutput[DM_GS_VERTEX];
+#endif
 #ifdef DM_DERIVATIVES
     dmDPduVCGSOutput = dmDPduVCVSOutput[DM_GS_VERTEX];
     dmDPdvVCGSOutput = dmDPdvVCVSOutput[DM_GS_VERTEX];

@@ -8,6 +8,8 @@
 #ifdef DM_OVERRIDE_TCOORD
   tcoordVCVSOutput = dmTCoordVSOutput;
 #endif
-#ifdef DM_INTERPOLATED_NORMAL
+#if defined(DM_VERTEX_DISPLACEMENT)
+  dmInterpolatedNormalVC = dmBaseNormalVCVSOutput; // the undisplaced surface's
+#elif defined(DM_INTERPOLATED_NORMAL)
   dmInterpolatedNormalVC = normalVCVSOutput; // before VTK's normalize (//VTK::Normal::Impl)
 #endif

@@ -40,7 +40,8 @@ set(detailmapping_image_tests
   TestWarpByHeightMapImage
   TestDetailMappingTechniques
   TestDetailMappingScenes
-  TestDetailMappingDepthPeeling)
+  TestDetailMappingDepthPeeling
+  TestDetailMappingTessellation)
 # Tests against reference implementations run on node (Testing/node, see scripts/setup.sh):
 #   <driver> <Name> -D <data> -T <temp> -NODE <node> -JS <Testing/node>
 set(detailmapping_node_tests

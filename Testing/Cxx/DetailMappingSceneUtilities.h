@@ -7,9 +7,11 @@
 #define DetailMappingSceneUtilities_h
 
 #include "vtkActor.h"
+#include "vtkCamera.h"
 #include "vtkCubeSource.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkLight.h"
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
@@ -18,6 +20,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataMapper.h"
 #include "vtkRenderWindow.h"
+#include "vtkRenderer.h"
 #include "vtkSmartPointer.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkUnsignedCharArray.h"
@@ -135,14 +138,17 @@ inline Pixels Grab(vtkRenderWindow* window)
 }
 
 // PSNR (dB) of `image` against `truth` over the pixels where both show the object (are not
-// black): silhouettes, which only true displacement moves, are left out.
-inline double PSNR(const Pixels& truth, const Pixels& image)
+// black), or with `silhouettes` where either does: an outline that only one of them has then
+// counts as the difference it is (only true displacement moves outlines).
+inline double PSNR(const Pixels& truth, const Pixels& image, bool silhouettes = false)
 {
   double sum = 0.0;
   long count = 0;
   for (size_t p = 0; p < truth.size(); p += 3)
   {
-    if (truth[p] + truth[p + 1] + truth[p + 2] > 0 && image[p] + image[p + 1] + image[p + 2] > 0)
+    const bool inTruth = truth[p] + truth[p + 1] + truth[p + 2] > 0;
+    const bool inImage = image[p] + image[p + 1] + image[p + 2] > 0;
+    if (silhouettes ? inTruth || inImage : inTruth && inImage)
     {
       for (int c = 0; c < 3; ++c)
       {
@@ -154,6 +160,39 @@ inline double PSNR(const Pixels& truth, const Pixels& image)
   }
   const double mse = sum / (3.0 * std::max(count, 1L));
   return 10.0 * std::log10(255.0 * 255.0 / std::max(mse, 1e-10));
+}
+inline double PSNRWithSilhouettes(const Pixels& truth, const Pixels& image)
+{
+  return PSNR(truth, image, true);
+}
+
+// The camera `distance` from the origin, `degrees` from the z axis towards -y, looking at the
+// origin with a 30-degree view angle (y up when head-on, else z up).
+inline void View(vtkRenderer* renderer, double degrees, double distance = 1.5)
+{
+  vtkCamera* camera = renderer->GetActiveCamera();
+  const double angle = vtkMath::RadiansFromDegrees(degrees);
+  camera->SetFocalPoint(0.0, 0.0, 0.0);
+  camera->SetPosition(0.0, -distance * std::sin(angle), distance * std::cos(angle));
+  camera->SetViewUp(0.0, degrees == 0.0 ? 1.0 : 0.0, degrees == 0.0 ? 0.0 : 1.0);
+  camera->SetViewAngle(30.0);
+  renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
+}
+
+// The lights of the fidelity scenes: a directional scene light from (-0.8, -0.4, 0.45) and a
+// headlight of intensity 0.4.
+inline void AddLights(vtkRenderer* renderer)
+{
+  vtkNew<vtkLight> light;
+  light->SetLightTypeToSceneLight();
+  light->SetPositional(false);
+  light->SetPosition(-0.8, -0.4, 0.45);
+  light->SetFocalPoint(0.0, 0.0, 0.0);
+  renderer->AddLight(light);
+  vtkNew<vtkLight> headlight;
+  headlight->SetLightTypeToHeadlight();
+  headlight->SetIntensity(0.4);
+  renderer->AddLight(headlight);
 }
 
 // One window for all the scenes of a test: each window is an X connection, and Xvfb has few.

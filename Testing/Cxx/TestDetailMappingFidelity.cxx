@@ -8,8 +8,10 @@
 // et al. 2001), which is closer than NormalMap; Relief and POM
 // stay above a floor at 45 degrees; Bump and a normal map made from the same heights give
 // nearly the same image. Also: DepthCorrection puts the depth buffer on the relief, vertex
-// displacement of a dense mesh gives the truth, and POM follows the truth whatever the
-// MidLevel and the UV density. Each image is written to the -T folder for inspection.
+// displacement of a dense mesh gives the truth, the normal map or Bump on top of it does not
+// make it worse (silhouettes counted), ClipToTextureBounds makes a carved tile's far edge
+// recede to the truth's, and POM follows the truth whatever the MidLevel and the UV
+// density. Each image is written to the -T folder for inspection.
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -53,16 +55,7 @@ int TestDetailMappingFidelity(int argc, char* argv[])
   vtkNew<vtkRenderer> renderer;
   renderer->SetBackground(Background, Background, Background);
   window->AddRenderer(renderer);
-  vtkNew<vtkLight> light;
-  light->SetLightTypeToSceneLight();
-  light->SetPositional(false);
-  light->SetPosition(-0.8, -0.4, 0.45);
-  light->SetFocalPoint(0.0, 0.0, 0.0);
-  renderer->AddLight(light);
-  vtkNew<vtkLight> headlight;
-  headlight->SetLightTypeToHeadlight();
-  headlight->SetIntensity(0.4);
-  renderer->AddLight(headlight);
+  dmscene::AddLights(renderer);
   vtkNew<vtkDetailMappingMapper> mapper;
   mapper->SetHeightMap(height);
   mapper->SetHeightScale(HeightScale);
@@ -95,17 +88,8 @@ int TestDetailMappingFidelity(int argc, char* argv[])
     return dmscene::Grab(window);
   };
 
-  // The camera 1.5 from the plane's centre, `degrees` from its normal.
-  auto view = [&](double degrees)
-  {
-    vtkCamera* camera = renderer->GetActiveCamera();
-    const double angle = vtkMath::RadiansFromDegrees(degrees);
-    camera->SetFocalPoint(0.0, 0.0, 0.0);
-    camera->SetPosition(0.0, -1.5 * std::sin(angle), 1.5 * std::cos(angle));
-    camera->SetViewUp(0.0, degrees == 0.0 ? 1.0 : 0.0, degrees == 0.0 ? 0.0 : 1.0);
-    camera->SetViewAngle(30.0);
-    renderer->ResetCameraClippingRange(-1, 1, -1, 1, -1, 1);
-  };
+  auto view = [&](double degrees, double distance = 1.5)
+  { dmscene::View(renderer, degrees, distance); };
 
   const int techniques[] = { vtkDetailMappingMapper::NONE, vtkDetailMappingMapper::BUMP,
     vtkDetailMappingMapper::NORMAL_MAP, vtkDetailMappingMapper::PARALLAX,
@@ -220,6 +204,82 @@ int TestDetailMappingFidelity(int argc, char* argv[])
       check(displaced > 28.0, "VertexDisplacement matches the displaced mesh");
     }
     mapper->VertexDisplacementOff();
+  }
+  // Vertex displacement with the detail on top, silhouettes counted (a 200 x 200 plane at
+  // 45 degrees): the normal map and Bump hold the whole relief's normal, decoded in the
+  // undisplaced frame, so they must score at least as well as the displacement alone (decoded
+  // on top of the displaced normal they counted the slope twice: 17 dB against 29).
+  {
+    auto dense = dmscene::Plane(200);
+    view(45.0);
+    const Pixels reference = render(truth, vtkDetailMappingMapper::NONE, nullptr);
+    mapper->VertexDisplacementOn();
+    const double alone =
+      dmscene::PSNRWithSilhouettes(reference, render(dense, vtkDetailMappingMapper::NONE, nullptr));
+    const double normalMapped = dmscene::PSNRWithSilhouettes(reference,
+      render(dense, vtkDetailMappingMapper::NORMAL_MAP, normal, "45-VertexDisplacementNormalMap"));
+    const double bumped =
+      dmscene::PSNRWithSilhouettes(reference, render(dense, vtkDetailMappingMapper::BUMP, nullptr));
+    mapper->VertexDisplacementOff();
+    std::printf("VertexDisplacement on 200 x 200 quads at 45 degrees, silhouettes counted: "
+                "alone %.2f dB, with NormalMap %.2f dB, with Bump %.2f dB\n",
+      alone, normalMapped, bumped);
+    check(normalMapped >= alone && bumped >= alone,
+      "the detail on top of vertex displacement does not make it worse");
+  }
+  // ClipToTextureBounds: a tile carved below its polygon (MidLevel 1) seen at 60 degrees
+  // from 2.5 away, POM with and without clipping against the truth. Only with clipping does
+  // the far edge recede towards the truth's (the topmost covered row of the picture).
+  {
+    auto tile = dmscene::Plane(1);
+    auto carved = dmscene::Plane(256, &bricks, HeightScale, 1.0);
+    mapper->SetMidLevel(1.0);
+    mapper->SetWrap(vtkHeightFieldSampler::CLAMP);
+    auto topRow = [](const Pixels& pixels)
+    {
+      for (int y = Size - 1; y >= 0; --y)
+      {
+        for (int x = 0; x < Size; ++x)
+        {
+          const size_t p = 3 * (static_cast<size_t>(y) * Size + x);
+          if (pixels[p] + pixels[p + 1] + pixels[p + 2] > 0)
+          {
+            return y;
+          }
+        }
+      }
+      return -1;
+    };
+    double psnr[2][2];
+    int top[2][3];
+    const double clipAngles[2] = { 45.0, 60.0 };
+    for (int a = 0; a < 2; ++a)
+    {
+      view(clipAngles[a], 2.5);
+      const Pixels reference = render(carved, vtkDetailMappingMapper::NONE, nullptr,
+        std::to_string(static_cast<int>(clipAngles[a])) + "-CarvedDisplacement");
+      top[a][2] = topRow(reference);
+      for (int clip = 0; clip < 2; ++clip)
+      {
+        mapper->SetClipToTextureBounds(clip == 1);
+        const Pixels image = render(tile, vtkDetailMappingMapper::PARALLAX_OCCLUSION, nullptr,
+          std::to_string(static_cast<int>(clipAngles[a])) + (clip ? "-Clipped" : "-Unclipped"));
+        psnr[a][clip] = dmscene::PSNRWithSilhouettes(reference, image);
+        top[a][clip] = topRow(image);
+      }
+      std::printf("POM on a carved tile at %d degrees, silhouettes counted: %.2f dB, clipped "
+                  "%.2f dB; far edge at row %d, clipped %d, truth %d\n",
+        static_cast<int>(clipAngles[a]), psnr[a][0], psnr[a][1], top[a][0], top[a][1],
+        top[a][2]);
+    }
+    mapper->ClipToTextureBoundsOff();
+    mapper->SetWrap(vtkHeightFieldSampler::REPEAT);
+    mapper->SetMidLevel(0.0);
+    check(top[1][1] < top[1][0], "the far edge recedes with clipping");
+    check(std::abs(top[1][1] - top[1][2]) < std::abs(top[1][0] - top[1][2]),
+      "the clipped far edge is nearer the truth's");
+    check(psnr[0][1] > psnr[0][0] && psnr[1][1] > psnr[1][0],
+      "clipping brings the carved tile closer to the truth");
   }
   // The same inputs describe the same surface whatever the MidLevel and the UV density:
   // POM at 45 degrees against the truth with MidLevel 0.5 and with the texture twice as
