@@ -1540,6 +1540,8 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
   program->SetUniformMatrix3x3("dmMCVCVectorMatrix", uniform);
   ToColumnMajor(normals, uniform);
   program->SetUniformMatrix3x3("dmMCVCNormalMatrix", uniform);
+  program->SetUniformf(
+    "dmNormalScale", static_cast<float>(std::cbrt(std::abs(vtkMath::Determinant3x3(normals)))));
   ToColumnMajor(wcvc, uniform);
   program->SetUniformMatrix3x3("dmWCVCMatrix", uniform);
   program->SetUniformi("dmCameraParallel", camera->GetParallelProjection());

@@ -55,7 +55,11 @@
  * textures read in ReplaceShaderTCoord, vertex displacement in ReplaceShaderPositionVC and
  * self-shadowing in ReplaceShaderLight, by substitution at VTK's //VTK:: tags.
  * GetAppliedSubstitutions() lists what the last build substituted; one that matches nothing
- * is an error, and the actor is then drawn with VTK's plain shaders.
+ * is an error, and the actor is then drawn with VTK's plain shaders. For TESSELLATION the
+ * mapper also overrides UpdateShaders, to give the shader build the two tessellation stages
+ * (made from the vertex shader VTK wrote, which runs in the evaluation stage), and
+ * RenderPieceDraw, to draw the triangles as GL_PATCHES: VTK 9.7's poly-data mapper does
+ * neither.
  */
 #ifndef vtkDetailMappingMapper_h
 #define vtkDetailMappingMapper_h

@@ -4,7 +4,7 @@
 //
 //   DetailViewer <data folder>
 //
-// Keys: n / b   next / previous technique      1 .. 8  a technique by number
+// Keys: n / b   next / previous technique      1 .. 9  a technique by number
 //       + / -   HeightScale up / down (x 1.25) s       self-shadowing on / off
 //       the usual VTK trackball keys and mouse (r resets the camera, q quits).
 // For tests and scripts: --keys "<characters>" types them before the first frame,
@@ -42,10 +42,11 @@
 
 namespace
 {
-constexpr int Techniques[8] = { vtkDetailMappingMapper::NONE, vtkDetailMappingMapper::BUMP,
+constexpr int Techniques[9] = { vtkDetailMappingMapper::NONE, vtkDetailMappingMapper::BUMP,
   vtkDetailMappingMapper::NORMAL_MAP, vtkDetailMappingMapper::PARALLAX,
   vtkDetailMappingMapper::PARALLAX_OFFSET_LIMITED, vtkDetailMappingMapper::STEEP_PARALLAX,
-  vtkDetailMappingMapper::RELIEF, vtkDetailMappingMapper::PARALLAX_OCCLUSION };
+  vtkDetailMappingMapper::RELIEF, vtkDetailMappingMapper::PARALLAX_OCCLUSION,
+  vtkDetailMappingMapper::TESSELLATION };
 }
 
 // The trackball camera, plus the viewer's keys.
@@ -64,9 +65,10 @@ public:
   {
     if (key == 'n' || key == 'b')
     {
-      this->Current = (this->Current + (key == 'n' ? 1 : 7)) % 8;
+      const int count = static_cast<int>(sizeof(Techniques) / sizeof(Techniques[0]));
+      this->Current = (this->Current + (key == 'n' ? 1 : count - 1)) % count;
     }
-    else if (key >= '1' && key <= '8')
+    else if (key >= '1' && key <= '9')
     {
       this->Current = key - '1';
     }
@@ -91,7 +93,7 @@ public:
   void UpdateLabel()
   {
     char text[160];
-    std::snprintf(text, sizeof(text), "%d %s   HeightScale %.4f%s\nkeys: n b 1-8 + - s",
+    std::snprintf(text, sizeof(text), "%d %s   HeightScale %.4f%s\nkeys: n b 1-9 + - s",
       this->Current + 1, vtkDetailMappingMapper::GetTechniqueAsString(Techniques[this->Current]),
       this->Mapper->GetHeightScale(), this->Mapper->GetSelfShadowing() ? "   shadows" : "");
     this->Label->SetInput(text);

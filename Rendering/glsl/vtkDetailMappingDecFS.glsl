@@ -19,6 +19,7 @@ in vec3 dmBaseNormalVCVSOutput;
 #endif
 uniform int dmCameraParallel;
 uniform mat3 dmMCVCNormalMatrix; // model to view for normals
+uniform float dmNormalScale;      // cbrt(|det(dmMCVCNormalMatrix)|): 1 / the actor's scale
 uniform mat3 dmWCVCMatrix;       // world to view
 
 #ifdef DM_HEIGHT_MAP

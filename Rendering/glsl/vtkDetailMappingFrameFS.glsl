@@ -63,13 +63,12 @@ dmFrame dmBuildFrame(vec3 seenNormal, vec3 positionVC)
   // by 1 / s. Both are divided out, so that the decoding is the model-space one, rotated, as
   // the baker encoded it (exactly when the scale is uniform; |det| of the normal matrix is
   // 1 / s^3).
-  float normalScale = pow(abs(determinant(dmMCVCNormalMatrix)), 1.0 / 3.0);
-  vec3 vN = dmInterpolatedNormalVC / normalScale;
+  vec3 vN = dmInterpolatedNormalVC / dmNormalScale;
   if (!(dot(vN, vN) > 0.0))
   {
     vN = front; // no interpolated normal (VTK computes one per fragment)
   }
-  vec3 vT = dmTangentVCVSOutput.xyz * normalScale;
+  vec3 vT = dmTangentVCVSOutput.xyz * dmNormalScale;
   vec3 c = cross(vN, vT);
   if (!(dot(c, c) > dmMikkTSpaceParallelSine2 * dot(vN, vN) * dot(vT, vT)))
   {

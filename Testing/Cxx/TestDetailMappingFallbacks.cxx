@@ -19,6 +19,7 @@
 #include "vtkShaderProperty.h"
 #include "vtkStringOutputWindow.h"
 #include "vtkUnsignedCharArray.h"
+#include "vtkVersionMacros.h"
 
 #include <functional>
 #include <set>
@@ -285,6 +286,40 @@ int TestDetailMappingFallbacks(int, char*[])
       m->SelfShadowingOn();
     },
     Technique::NORMAL_MAP, { "SelfShadowing needs a height map", "NormalMap" });
+
+  run("DepthCorrection under VertexDisplacement", plane,
+    [](vtkDetailMappingMapper* m)
+    {
+      m->SetTechniqueToNormalMap();
+      m->VertexDisplacementOn();
+      m->DepthCorrectionOn();
+    },
+    Technique::NORMAL_MAP, { "DepthCorrection", "displaced", "off" });
+  // Tessellation: VTK >= 9.4 draws it; before, it falls back as a context without it does.
+#if VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0)
+  run("Tessellation", plane, [](vtkDetailMappingMapper* m) { m->SetTechniqueToTessellation(); },
+    Technique::TESSELLATION, {});
+#endif
+  run("Tessellation without tessellation shaders", plane,
+    [](vtkDetailMappingMapper* m) { m->SetTechniqueToTessellation(); },
+    Technique::PARALLAX_OCCLUSION,
+    { "Tessellation", "no tessellation shaders", "ParallaxOcclusion and DepthCorrection" },
+    { Feature::TESSELLATION_SHADERS });
+  run("Tessellation without dP/du", without("dPdu", false),
+    [](vtkDetailMappingMapper* m) { m->SetTechniqueToTessellation(); },
+    Technique::PARALLAX_OCCLUSION,
+    { "Tessellation", VTK_VERSION_NUMBER >= VTK_VERSION_CHECK(9, 4, 0) ? "dP/du" : "no tessellation",
+      "ParallaxOcclusion" });
+  run("Tessellation without texture coordinates", without(nullptr, true),
+    [](vtkDetailMappingMapper* m) { m->SetTechniqueToTessellation(); }, Technique::NONE,
+    { "Tessellation needs texture coordinates" });
+  run("Tessellation without a height map", plane,
+    [](vtkDetailMappingMapper* m)
+    {
+      m->SetTechniqueToTessellation();
+      m->SetHeightMap(nullptr);
+    },
+    Technique::NORMAL_MAP, { "Tessellation", "no height map", "NormalMap" });
 
   // An OpenGL context without float textures, then without 16-bit ones too, then without
   // vertex texture fetch.

@@ -11,7 +11,8 @@
 //    culled: no background pixel inside the surface's footprint;
 //  - CPU and GPU agree: the depth of the tessellated plane against vtkWarpByHeightMap's
 //    dense mesh drawn plainly, in mesh units;
-//  - hardware picking reports the patch's cell; depth peeling draws the patches;
+//  - hardware picking reports the patch's cell; depth peeling draws the patches; PBR and
+//    self-shadowing shade them;
 //  - bad input: TessellationEdgeLength 0, negative and NaN are replaced with a warning; a
 //    mesh without normals falls back; a HeightScale so large that triangles fold renders.
 // Before VTK 9.4 (no tessellation shaders) the technique must fall back, once and with a
@@ -395,7 +396,37 @@ int TestDetailMappingTessellation(int argc, char* argv[])
     renderer->SetUseDepthPeeling(0);
   }
 
-  // 7. Bad input.
+  // 7. PBR and self-shadowing shade the tessellated surface: the shadows darken it.
+  {
+    window->SetSize(160, 160);
+    dmscene::View(renderer, 60.0);
+    actor->GetProperty()->SetInterpolationToPBR();
+    actor->GetProperty()->SetRoughness(0.6);
+    auto brightness = [&]()
+    {
+      window->Render();
+      const dmscene::Pixels pixels = dmscene::Grab(window);
+      double sum = 0.0;
+      for (unsigned char value : pixels)
+      {
+        sum += value;
+      }
+      return sum / pixels.size();
+    };
+    messages->Clear();
+    const double lit = brightness();
+    planeMapper->SelfShadowingOn();
+    const double shadowed = brightness();
+    planeMapper->SelfShadowingOff();
+    actor->GetProperty()->SetInterpolationToPhong();
+    std::printf("PBR mean brightness %.2f, with SelfShadowing %.2f\n", lit, shadowed);
+    check(planeMapper->GetRenderedTechnique() == vtkDetailMappingMapper::TESSELLATION &&
+        messages->Errors.empty() && messages->Warnings.empty() && lit > 20.0 &&
+        shadowed < lit - 1.0,
+      "PBR and self-shadowing on the tessellated surface");
+  }
+
+  // 8. Bad input.
   {
     window->SetSize(100, 100);
     dmscene::View(renderer, 45.0);

@@ -6,7 +6,7 @@ warning when the height map is unusable."""
 import math
 
 from vtkmodules.test import Testing
-from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkCommand, vtkFloatArray
+from vtkmodules.vtkCommonCore import VTK_FLOAT, vtkCommand, vtkFloatArray, vtkVersion
 from vtkmodules.vtkCommonDataModel import vtkImageData
 from vtkmodules.vtkFiltersSources import vtkPlaneSource
 from vtkmodules.vtkRenderingCore import vtkActor, vtkRenderWindow, vtkRenderer
@@ -84,6 +84,35 @@ class TestDetailMappingMapper(Testing.vtkTest):
         self.assertIn("Normal: FS //VTK::DetailMapping::Impl", applied)
         self.assertEqual(mapper.GetFailedSubstitutions().GetNumberOfValues(), 0)
         self.assertGreaterEqual(vtkDetailMappingMapper.GetMaximumStepsLimit(), mapper.GetMaxSteps())
+
+    def testTessellation(self):
+        mesh = plane()
+        for name, direction in (("dPdu", (1.0, 0.0, 0.0)), ("dPdv", (0.0, 1.0, 0.0))):
+            derivative = vtkFloatArray()
+            derivative.SetName(name)
+            derivative.SetNumberOfComponents(3)
+            for _ in range(mesh.GetNumberOfPoints()):
+                derivative.InsertNextTuple3(*direction)
+            mesh.GetPointData().AddArray(derivative)
+        mapper = vtkDetailMappingMapper()
+        mapper.SetInputData(mesh)
+        mapper.SetHeightMap(height_map(32))
+        mapper.SetHeightScale(0.05)
+        mapper.SetTechniqueToTessellation()
+        mapper.SetTessellationEdgeLength(4.0)
+        mapper.ClipToTextureBoundsOn()  # the parallax techniques only: no effect here
+        self.assertEqual(vtkDetailMappingMapper.GetTechniqueAsString(mapper.GetTechnique()),
+                         "Tessellation")
+        warnings = self.render(mapper)
+        version = (vtkVersion.GetVTKMajorVersion(), vtkVersion.GetVTKMinorVersion())
+        if version >= (9, 4):
+            self.assertEqual(warnings, [])
+            self.assertEqual(mapper.GetRenderedTechnique(), vtkDetailMappingMapper.TESSELLATION)
+        else:
+            # No tessellation shaders before VTK 9.4: POM with depth correction, said once.
+            self.assertEqual(len(warnings), 1)
+            self.assertEqual(mapper.GetRenderedTechnique(),
+                             vtkDetailMappingMapper.PARALLAX_OCCLUSION)
 
     def testFallback(self):
         mapper = vtkDetailMappingMapper()
