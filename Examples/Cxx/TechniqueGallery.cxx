@@ -1,13 +1,14 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
 // TechniqueGallery: every technique of vtkDetailMappingMapper side by side, a labelled
-// viewport each, on the brick maps: a flat plane of two triangles, lit by a grazing
+// viewport each, on the brick maps: a flat plane of 32 triangles, lit by a grazing
 // directional light and the headlight, the brick colour texture on top.
 //
 //   TechniqueGallery <data folder>                       interactive window
 //   TechniqueGallery <data folder> --output <file.png>   render offscreen to a file
 //   TechniqueGallery <data folder> -V <baseline.png> -T <dir>   regression test
-// --tile N sets the size of each viewport (default 256; 4 x 2 viewports).
+// --tile N sets the size of each viewport (default 256; 3 x 3 viewports). Tessellation needs
+// VTK 9.4 or newer; before, its viewport shows its fallback, ParallaxOcclusion.
 //
 // The data folder holds bricks-height.png (16-bit) and bricks-albedo.png (Testing/Data).
 #include "ExampleOutput.h"
@@ -110,24 +111,26 @@ int main(int argc, char* argv[])
   colour->MipmapOn();
   colour->RepeatOn();
 
-  // A unit plane of two triangles, with MikkTSpace frames and dP/du, dP/dv.
+  // A unit plane of 4 x 4 quads, with MikkTSpace frames and dP/du, dP/dv.
   vtkNew<vtkPlaneSource> plane;
   plane->SetOrigin(-0.5, -0.5, 0.0);
   plane->SetPoint1(0.5, -0.5, 0.0);
   plane->SetPoint2(-0.5, 0.5, 0.0);
+  plane->SetResolution(4, 4); // 32 triangles: Tessellation divides each edge 64 times at most
   vtkNew<vtkTangentFrames> frames;
   frames->SetInputConnection(plane->GetOutputPort());
   frames->OutputDerivativesOn();
   frames->Update();
 
   vtkNew<vtkRenderWindow> window;
-  window->SetSize(4 * tile, 2 * tile);
+  window->SetSize(3 * tile, 3 * tile);
   window->SetMultiSamples(0);
-  const int techniques[8] = { vtkDetailMappingMapper::NONE, vtkDetailMappingMapper::BUMP,
+  const int techniques[9] = { vtkDetailMappingMapper::NONE, vtkDetailMappingMapper::BUMP,
     vtkDetailMappingMapper::NORMAL_MAP, vtkDetailMappingMapper::PARALLAX,
     vtkDetailMappingMapper::PARALLAX_OFFSET_LIMITED, vtkDetailMappingMapper::STEEP_PARALLAX,
-    vtkDetailMappingMapper::RELIEF, vtkDetailMappingMapper::PARALLAX_OCCLUSION };
-  for (int i = 0; i < 8; ++i)
+    vtkDetailMappingMapper::RELIEF, vtkDetailMappingMapper::PARALLAX_OCCLUSION,
+    vtkDetailMappingMapper::TESSELLATION };
+  for (int i = 0; i < 9; ++i)
   {
     vtkNew<vtkDetailMappingMapper> mapper;
     mapper->SetInputData(frames->GetOutput());
@@ -137,6 +140,7 @@ int main(int argc, char* argv[])
     mapper->SetHeightScale(HeightScale);
     mapper->SetMidLevel(MidLevel);
     mapper->SetMaxSteps(48);
+    mapper->SetTessellationEdgeLength(2.0); // segments of 2 pixels resolve the bevels
     vtkNew<vtkActor> actor;
     actor->SetMapper(mapper);
     actor->SetTexture(colour);
@@ -154,8 +158,8 @@ int main(int argc, char* argv[])
     label->SetPosition2(0.92, 0.09);
 
     vtkNew<vtkRenderer> renderer;
-    const int column = i % 4, row = 1 - i / 4;
-    renderer->SetViewport(column / 4.0, row / 2.0, (column + 1) / 4.0, (row + 1) / 2.0);
+    const int column = i % 3, row = 2 - i / 3;
+    renderer->SetViewport(column / 3.0, row / 3.0, (column + 1) / 3.0, (row + 1) / 3.0);
     renderer->AddActor(actor);
     renderer->AddViewProp(label);
     SetUpView(renderer);

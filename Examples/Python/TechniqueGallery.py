@@ -1,7 +1,7 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
 """TechniqueGallery: every technique of vtkDetailMappingMapper side by side, a labelled
-viewport each, on the brick maps: a flat plane of two triangles, lit by a grazing
+viewport each, on the brick maps: a flat plane of 32 triangles, lit by a grazing
 directional light and the headlight, the brick colour texture on top.
 
     /usr/bin/python3 TechniqueGallery.py DATA                 interactive window
@@ -32,7 +32,8 @@ TECHNIQUES = (vtkDetailMappingMapper.NONE, vtkDetailMappingMapper.BUMP,
               vtkDetailMappingMapper.NORMAL_MAP, vtkDetailMappingMapper.PARALLAX,
               vtkDetailMappingMapper.PARALLAX_OFFSET_LIMITED,
               vtkDetailMappingMapper.STEEP_PARALLAX, vtkDetailMappingMapper.RELIEF,
-              vtkDetailMappingMapper.PARALLAX_OCCLUSION)
+              vtkDetailMappingMapper.PARALLAX_OCCLUSION,
+              vtkDetailMappingMapper.TESSELLATION)  # VTK >= 9.4, else its fallback
 
 
 def set_up_view(renderer):
@@ -83,18 +84,19 @@ def make_gallery(data, tile=256, offscreen=False):
     colour.MipmapOn()
     colour.RepeatOn()
 
-    # A unit plane of two triangles, with MikkTSpace frames and dP/du, dP/dv.
+    # A unit plane of 4 x 4 quads, with MikkTSpace frames and dP/du, dP/dv.
     plane = vtkPlaneSource()
     plane.SetOrigin(-0.5, -0.5, 0.0)
     plane.SetPoint1(0.5, -0.5, 0.0)
     plane.SetPoint2(-0.5, 0.5, 0.0)
+    plane.SetResolution(4, 4)  # 32 triangles: Tessellation divides each edge 64 times at most
     frames = vtkTangentFrames()
     frames.SetInputConnection(plane.GetOutputPort())
     frames.OutputDerivativesOn()
     frames.Update()
 
     window = vtkRenderWindow()
-    window.SetSize(4 * tile, 2 * tile)
+    window.SetSize(3 * tile, 3 * tile)
     window.SetMultiSamples(0)
     window.SetOffScreenRendering(1 if offscreen else 0)
     for i, technique in enumerate(TECHNIQUES):
@@ -106,6 +108,7 @@ def make_gallery(data, tile=256, offscreen=False):
         mapper.SetHeightScale(HEIGHT_SCALE)
         mapper.SetMidLevel(MID_LEVEL)
         mapper.SetMaxSteps(48)
+        mapper.SetTessellationEdgeLength(2.0)  # segments of 2 pixels resolve the bevels
         actor = vtkActor()
         actor.SetMapper(mapper)
         actor.SetTexture(colour)
@@ -123,8 +126,8 @@ def make_gallery(data, tile=256, offscreen=False):
         label.SetPosition2(0.92, 0.09)
 
         renderer = vtkRenderer()
-        column, row = i % 4, 1 - i // 4
-        renderer.SetViewport(column / 4.0, row / 2.0, (column + 1) / 4.0, (row + 1) / 2.0)
+        column, row = i % 3, 2 - i // 3
+        renderer.SetViewport(column / 3.0, row / 3.0, (column + 1) / 3.0, (row + 1) / 3.0)
         renderer.AddActor(actor)
         renderer.AddViewProp(label)
         set_up_view(renderer)
