@@ -82,8 +82,9 @@ int main(int argc, char* argv[])
     static_cast<long long>(Unindexed->GetNumberOfPoints()), vtkSMPTools::GetBackend(),
     parent.LoadBefore.c_str());
 
-  // Peak memory first, before any other filter has run.
-  const double before = dmbench::PeakMiB();
+  // Peak memory first, before any other filter has run (the peak of building the meshes
+  // reset first).
+  const double before = dmbench::ResetPeakMiB();
   Run<vtkTangentFrames>(Indexed);
   std::printf("vtkTangentFrames (indexed): peak memory %.1f MiB above the %.1f MiB before it "
               "ran (output included)\n",

@@ -16,7 +16,6 @@
 
 #include "vtkSMPTools.h"
 
-#include <sys/resource.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -226,11 +225,34 @@ inline std::vector<Timing> TimeCases(
   return timings;
 }
 
+// A field of /proc/self/status in MiB ("VmHWM": the peak resident size, "VmRSS": the current
+// one); 0 where the file has none.
+inline double StatusMiB(const std::string& field)
+{
+  std::ifstream status("/proc/self/status");
+  std::string line;
+  while (std::getline(status, line))
+  {
+    if (line.compare(0, field.size() + 1, field + ":") == 0)
+    {
+      return std::atof(line.c_str() + field.size() + 1) / 1024.0; // kB
+    }
+  }
+  return 0.0;
+}
+
+// The resident size now, after resetting the peak to it (Linux 4.0 and later: writing 5 to
+// /proc/self/clear_refs), so that PeakMiB() then measures what runs next, not what ran before.
+inline double ResetPeakMiB()
+{
+  std::ofstream("/proc/self/clear_refs") << "5";
+  return StatusMiB("VmRSS");
+}
+
+// The peak resident size since the process started or ResetPeakMiB() was called.
 inline double PeakMiB()
 {
-  rusage usage;
-  getrusage(RUSAGE_SELF, &usage);
-  return usage.ru_maxrss / 1024.0;
+  return StatusMiB("VmHWM");
 }
 }
 
