@@ -12,9 +12,10 @@ set(classes
 vtk_module_find_package(PACKAGE embree VERSION 3)
 vtk_module_find_package(PACKAGE meshoptimizer)
 
-# vtkTangentFrames' stages: private (not wrapped, not installed), for the filter and its
-# unit tests.
+# vtkTangentFrames' stages and the surface filters' ghost-level request: private (not
+# wrapped, not installed), for the filters and their unit tests.
 set(private_headers
+  DetailMappingGhostLevels.h
   vtkTangentFramesClassify.h
   vtkTangentFramesCommon.h
   vtkTangentFramesFans.h

@@ -4,6 +4,7 @@
 
 #include "vtkTangentFramesFans.h"
 
+#include "DetailMappingGhostLevels.h"
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingValidate.h"
 
@@ -420,6 +421,14 @@ vtkTangentFrames::~vtkTangentFrames()
 }
 
 //------------------------------------------------------------------------------
+int vtkTangentFrames::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return this->Superclass::RequestUpdateExtent(request, inputVector, outputVector) &&
+    detailmapping::RequestOneMoreGhostLevel(inputVector[0], outputVector);
+}
+
+//------------------------------------------------------------------------------
 int vtkTangentFrames::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
@@ -430,6 +439,10 @@ int vtkTangentFrames::RequestData(
   {
     vtkErrorMacro(<< why << " The output is empty.");
     return 0;
+  }
+  if (input->GetNumberOfPoints() == 0 && detailmapping::IsPieceOfSeveral(outputVector))
+  {
+    return 1; // a rank that holds no part of the surface
   }
   if (!CheckInput(this, input, output))
   {

@@ -48,6 +48,12 @@
  * the reference's default (1, 0, 0, -1); NaN or Inf in the input never reaches the output.
  * Points used by no triangle get (0, 0, 0, 1).
  *
+ * In a distributed pipeline (an output of one piece of several) the filter asks its input
+ * for one ghost level more than it was asked for, as vtkPPolyDataNormals does, so that the
+ * frames of the points on a piece's boundary are those of the whole surface; the ghost
+ * cells and points pass to the output, marked in the input's vtkGhostType arrays. An empty
+ * piece gives an empty output without a warning.
+ *
  * The filter is threaded with vtkSMPTools. Its large work and output arrays are blocks of
  * DetailMappingLargeArray.h (on huge pages where Linux offers them); they go back to the
  * system when freed unless vtkDetailMappingBlockCache::SetLimit() asks to keep some.
@@ -126,6 +132,7 @@ protected:
   vtkTangentFrames();
   ~vtkTangentFrames() override;
 
+  int RequestUpdateExtent(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
   int RequestData(vtkInformation*, vtkInformationVector**, vtkInformationVector*) override;
 
   char* TangentsArrayName = nullptr;

@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkWarpByHeightMap.h"
 
+#include "DetailMappingGhostLevels.h"
 #include "DetailMappingHeightField.h"
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
@@ -1122,6 +1123,14 @@ int vtkWarpByHeightMap::FillInputPortInformation(int port, vtkInformation* info)
     info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
   }
   return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkWarpByHeightMap::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  return this->Superclass::RequestUpdateExtent(request, inputVector, outputVector) &&
+    detailmapping::RequestOneMoreGhostLevel(inputVector[0], outputVector);
 }
 
 //------------------------------------------------------------------------------

@@ -46,6 +46,13 @@
  * in texture mode, a bad map or HeightComponent, or missing scalars are errors, with an
  * empty output.
  *
+ * In a distributed pipeline (an output of one piece of several) the filter asks its surface
+ * input for one ghost level more than it was asked for, as vtkPPolyDataNormals does, so that
+ * the recomputed (or computed) normals of the points on a piece's boundary are those of the
+ * whole surface; the ghost cells and points pass to the output, marked in the input's
+ * vtkGhostType arrays. The height map on port 1 gets the request the output got (see
+ * vtkPVWarpByHeightMap, which asks for all of it).
+ *
  * The work runs over points with vtkSMPTools, with progress and abort checks between
  * blocks of points.
  *
@@ -183,6 +190,8 @@ protected:
   ~vtkWarpByHeightMap() override;
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 

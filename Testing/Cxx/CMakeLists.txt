@@ -25,6 +25,7 @@ set(detailmapping_core_tests
   TestWarpByHeightMapSphere
   TestWarpByHeightMapParity
   TestWarpByHeightMapBadInput
+  TestGhostLevelRequests
   TestDetailMappingBadInput)
 set(detailmapping_rendering_unit_tests
   TestBakeRoundTrip
