@@ -17,6 +17,20 @@ add_test(NAME ParaView.PluginProxies
     "${plugin}" "${data}" "${temp}")
 set_tests_properties(ParaView.PluginProxies PROPERTIES LABELS "paraview;unit")
 
+# Tangent Frames and Warp By Height Map on 2 MPI ranks against the serial run, point for point,
+# and with a rank that holds nothing (pvbatch under mpiexec; Open MPI's root variables come
+# from scripts/paraview-env.sh).
+find_program(DETAILMAPPING_PVBATCH NAMES pvbatch REQUIRED)
+find_program(DETAILMAPPING_MPIEXEC NAMES mpiexec REQUIRED)
+add_test(NAME ParaView.Distributed
+  COMMAND "${DETAILMAPPING_PVPYTHON}" "${CMAKE_CURRENT_SOURCE_DIR}/TestDistributed.py"
+    "${plugin}" "${data}" "${temp}" "${DETAILMAPPING_PVBATCH}" "${DETAILMAPPING_MPIEXEC}")
+set_tests_properties(ParaView.Distributed PROPERTIES
+  LABELS "paraview;mpi"
+  TIMEOUT 900
+  # Two ranks: with ctest -j2 next to another test the machine's 2 cores are oversubscribed.
+  PROCESSORS 2)
+
 # Examples/ParaView/<name>.py as a regression image test, against the baseline
 # ParaView<name>.png.
 foreach (example IN ITEMS WarpSphere TangentFramesGlyphs BakeNormalMap)

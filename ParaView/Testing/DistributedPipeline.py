@@ -1,0 +1,61 @@
+# SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+# SPDX-License-Identifier: BSD-3-Clause
+"""The pipeline TestDistributed.py runs once serially and once on several ranks, in pvbatch:
+
+    [mpiexec -np N] pvbatch --symmetric DistributedPipeline.py <DetailMappingParaView.so>
+        <input.vtp> <height map> <output prefix> [--no-redistribute] [--paraview-ghost-levels G]
+
+    XML PolyData Reader (input.vtp: one piece, so rank 0 reads all of it)
+      -> Redistribute DataSet -> Extract Surface (the surface split across the ranks)
+      -> Ghost Cells Generator (BuildIfRequired: only the ghost levels asked downstream)
+      -> Tangent Frames -> Warp By Height Map (RecomputeNormals: the fan of every point)
+
+Each filter's output is written, a piece a rank (ghost cells included, marked in vtkGhostType),
+to <output prefix>-frames.pvtp and <output prefix>-warp.pvtp. (servermanager.Fetch would
+gather them through VTK's legacy format, which drops the 3-component Tangents.) With --no-redistribute
+the reader's pieces go on as they are: rank 0 holds everything, the other ranks nothing.
+
+ParaView itself asks every surface pipeline it updates in parallel for G ghost levels, 1 by
+default (vtkProcessModule's DefaultMinimumGhostLevelsToRequestForUnstructuredPipelines);
+--paraview-ghost-levels sets G on every rank (hence --symmetric), and with G = 0 the only
+ghost levels are those the filters ask for, as in a VTK pipeline of one's own.
+Run by pvbatch, which puts Debian's VTK 9.1 modules ahead of PYTHONPATH: the folders of
+PYTHONPATH (ParaView's Python modules, scripts/paraview-env.sh) go first again."""
+import os
+import sys
+
+for folder in reversed(os.environ.get("PYTHONPATH", "").split(os.pathsep)):
+    if folder:
+        sys.path.insert(0, folder)
+
+from paraview.simple import *  # noqa: E402,F401,F403
+
+
+def main(argv):
+    plugin, input_file, height_map, prefix = argv[:4]
+    options = argv[4:]
+    redistribute = "--no-redistribute" not in options
+    if "--paraview-ghost-levels" in options:
+        from paraview.modules.vtkRemotingCore import vtkProcessModule
+        levels = int(options[options.index("--paraview-ghost-levels") + 1])
+        vtkProcessModule.SetDefaultMinimumGhostLevelsToRequestForUnstructuredPipelines(levels)
+    LoadPlugin(plugin, remote=True, ns=globals())
+    surface = XMLPolyDataReader(FileName=[input_file])
+    if redistribute:
+        surface = ExtractSurface(Input=RedistributeDataSet(Input=surface))
+    ghosts = GhostCellsGenerator(Input=surface, BuildIfRequired=1, MinimumNumberOfGhosts=0)
+    frames = TangentFrames(Input=ghosts)
+    warp = WarpByHeightMap(Input=frames, HeightMapFileName=height_map, HeightScale=0.05,
+                           MidLevel=0.5, Interpolation="Cubic")
+    for name, proxy in (("frames", frames), ("warp", warp)):
+        # No ghost level from the writer (ParaView's asks for one by default): the ghost cells
+        # in the files are those the filters asked for.
+        SaveData("%s-%s.pvtp" % (prefix, name), proxy=proxy, GhostLevel=0)
+    return 0
+
+
+if __name__ == "__main__":
+    # sys.exit(0) would leave rank 0 before pvbatch finalizes MPI: the other ranks would wait
+    # in its barrier until mpiexec kills them.
+    if main(sys.argv[1:]) != 0:
+        sys.exit(1)
