@@ -4,10 +4,8 @@
 # The unit and image tests (C++ and the detailmap tool's) on Debian's VTK 9.1, built with
 # AddressSanitizer and UndefinedBehaviorSanitizer; any UBSan report is fatal
 # (-fno-sanitize-recover=undefined). Leaks are checked except those named, each with its
-# reason, in scripts/sanitize-leaks.supp. Not part of scripts/test.sh: its cold build (a full
-# rebuild of the module set, 22 minutes on 2 cores) does not fit CI's budget beside the other
-# lanes; scripts/test-fuzz.sh, the sanitizer lane scripts/test.sh runs, covers everything but
-# the tests that render.
+# reason, in scripts/sanitize-leaks.supp. Lane 5 of scripts/test.sh; its cold build is a
+# full rebuild of the module set (22 minutes on 2 cores; a few with a warm ccache).
 #   scripts/test-sanitize.sh [ctest arguments...]
 # The build goes to $DETAILMAPPING_SANITIZE_BUILD_DIR (default: build-sanitize/). The Python
 # tests are left out: /usr/bin/python3 would need libasan preloaded, and the unit tests
@@ -39,5 +37,15 @@ dri="$(ls /usr/lib/*/dri/swrast_dri.so 2>/dev/null | head -n 1)"
 export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_odr_violation=0:verify_asan_link_order=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitize-leaks.supp:print_suppressions=0"
+status=0
+# The tests that open no OpenGL context with full malloc stacks, which let the suppressions
+# name the library a leak comes from (with the fast unwinder, OpenImageIO's leak shows only
+# operator new and std::string), as in scripts/test-fuzz.sh; the tests that render (label
+# "rendering") with the fast unwinder: the slow one deadlocks in llvmpipe's JIT (LLVM
+# registers its code's unwind tables from under libgcc's unwinder lock, and its allocation
+# there unwinds again).
+ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" ctest --test-dir "$build" \
+  --output-on-failure -j2 -L "unit|image" -LE "python|node|rendering" "$@" || status=1
 "$root/scripts/with-xvfb.sh" ctest --test-dir "$build" --output-on-failure -j2 \
-  -L "unit|image" -LE "python|node" "$@"
+  -L rendering -LE "python|node" "$@" || status=1
+exit "$status"

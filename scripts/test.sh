@@ -20,8 +20,11 @@
 #  4. the ParaView lane (scripts/test-paraview.sh): the DetailMappingParaView plugin built
 #     against Debian's ParaView 5.11 (VTK 9.2 inside), its proxies test and the pvpython
 #     examples of Examples/ParaView as regression image tests. --no-paraview-lane skips it.
+#  5. the sanitized rendering lane (scripts/test-sanitize.sh): the whole module set on
+#     Debian's VTK 9.1 built with gcc's ASan and UBSan (fatal), LeakSanitizer on, and the
+#     unit and image tests, those that render included. --no-sanitize-lane skips it.
 #   scripts/test.sh [--no-setup] [--no-egl-lane] [--no-fuzz-lane] [--no-paraview-lane]
-#                   [ctest arguments...]
+#                   [--no-sanitize-lane] [ctest arguments...]
 # First it installs what the machine lacks (scripts/setup.sh: apt-get and npm, as root or
 # with sudo); --no-setup skips that on a machine that is already set up. Other arguments go
 # to ctest (-L unit, say).
@@ -33,12 +36,14 @@ setup=1
 egl=1
 fuzz=1
 paraview=1
+sanitize=1
 while [ $# -gt 0 ]; do
   case "$1" in
     --no-setup) setup=0 ;;
     --no-egl-lane) egl=0 ;;
     --no-fuzz-lane) fuzz=0 ;;
     --no-paraview-lane) paraview=0 ;;
+    --no-sanitize-lane) sanitize=0 ;;
     --with-egl-lane) egl=1 ;; # the default since lane 2 joined; kept for older commands
     *) break ;;
   esac
@@ -76,6 +81,15 @@ if [ "$paraview" = 1 ]; then
     status=1
   }
 fi
+lane5="not run (--no-sanitize-lane)"
+if [ "$sanitize" = 1 ]; then
+  echo "Lane 5: ASan and UBSan, unit and image tests (gcc, VTK 9.1, Xvfb)"
+  lane5="passed"
+  "$root/scripts/test-sanitize.sh" "$@" || {
+    lane5="FAILED"
+    status=1
+  }
+fi
 lane2="not run (--no-egl-lane)"
 if [ "$egl" = 1 ]; then
   echo "Lane 2: VTK 9.7 through EGL, no X server"
@@ -105,4 +119,5 @@ echo "Lane 1 (VTK 9.1, Xvfb): $lane1"
 echo "Lane 2 (VTK 9.7, EGL): $lane2"
 echo "Lane 3 (sanitizers, fuzz corpus): $lane3"
 echo "Lane 4 (ParaView 5.11 plugin): $lane4"
+echo "Lane 5 (ASan and UBSan, rendering): $lane5"
 exit "$status"

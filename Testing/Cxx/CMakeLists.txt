@@ -93,10 +93,10 @@ if (TARGET DetailMapping::Rendering)
   vtk_module_autoinit(TARGETS DetailMappingCxxTests
     MODULES VTK::RenderingOpenGL2 VTK::InteractionStyle)
   foreach (test IN LISTS detailmapping_rendering_unit_tests)
-    detailmapping_add_cxx_test(DetailMappingCxxTests ${test} "unit")
+    detailmapping_add_cxx_test(DetailMappingCxxTests ${test} "unit;rendering")
   endforeach ()
   foreach (test IN LISTS detailmapping_image_tests)
-    detailmapping_add_cxx_test(DetailMappingCxxTests ${test} "image"
+    detailmapping_add_cxx_test(DetailMappingCxxTests ${test} "image;rendering"
       -V "${DETAILMAPPING_BASELINE_DIR}/${test}.png")
   endforeach ()
 
@@ -110,7 +110,7 @@ if (TARGET DetailMapping::Rendering)
   endif ()
   add_test(NAME Cxx.TestRenderWindowSystem
     COMMAND DetailMappingCxxTests TestRenderWindowSystem ${window_check})
-  set_tests_properties(Cxx.TestRenderWindowSystem PROPERTIES LABELS "unit")
+  set_tests_properties(Cxx.TestRenderWindowSystem PROPERTIES LABELS "unit;rendering")
 endif ()
 
 # Files written by oiiotool, an independent writer, for the orientation test.
