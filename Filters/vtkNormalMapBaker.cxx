@@ -59,6 +59,18 @@ constexpr int MaxResolution = 16384;
 // overflows on the way (1e30 is finite as a double, infinite as a ray's float).
 constexpr double MaxRayDistanceLimit = 1e15;
 
+// The largest coordinate magnitude of a point of either mesh: Embree refuses (asserts on) a
+// ray whose origin is beyond about 1.8e18 in float, and rays start at low-poly points, a
+// fraction of the high-poly's size behind. Points beyond it are skipped as non-finite ones.
+constexpr double MaxCoordinate = 1e15;
+
+// Whether every coordinate of x is finite and at most MaxCoordinate in magnitude.
+bool InRange(const glm::dvec3& x)
+{
+  return std::abs(x.x) <= MaxCoordinate && std::abs(x.y) <= MaxCoordinate &&
+    std::abs(x.z) <= MaxCoordinate;
+}
+
 // A low-poly triangle whose texture-space edge determinant is not above this has no area
 // to rasterize: just above the smallest normal double, so that only zero or denormal UV
 // areas are skipped and the inverse edge matrix stays finite.
@@ -382,9 +394,10 @@ vtkSmartPointer<vtkPolyData> LowPolyWithFrames(
   return low;
 }
 
-// `high` (all triangles) with the triangles dropped that use a point whose coordinates or
-// normal are not finite, and those points moved onto a finite one so that the bounds stay
-// finite; `high` itself when there are none. `dropped` counts the triangles dropped.
+// `high` (all triangles) with the triangles dropped that use a point whose coordinates are
+// not finite or beyond MaxCoordinate or whose normal is not finite, and those points moved
+// onto a sound one so that the bounds stay in range; `high` itself when there are none.
+// `dropped` counts the triangles dropped.
 vtkSmartPointer<vtkPolyData> DropNonFiniteTriangles(vtkPolyData* high, vtkIdType& dropped)
 {
   const vtkIdType n = high->GetNumberOfPoints();
@@ -400,10 +413,10 @@ vtkSmartPointer<vtkPolyData> DropNonFiniteTriangles(vtkPolyData* high, vtkIdType
     {
       normals->GetTuple(p, m);
     }
-    bool finite = true;
+    bool finite = InRange(glm::dvec3(x[0], x[1], x[2]));
     for (int c = 0; c < 3; ++c)
     {
-      finite = finite && std::isfinite(x[c]) && std::isfinite(m[c]);
+      finite = finite && std::isfinite(m[c]);
     }
     bad[p] = !finite;
     numberOfBad += !finite;
@@ -535,7 +548,7 @@ struct BinnedTriangles
 {
   std::vector<LowTriangle> Triangles;
   std::vector<std::vector<int>> Rows;
-  vtkIdType NonFinite = 0; // triangles skipped for non-finite points, normals or tangents
+  vtkIdType NonFinite = 0; // skipped: non-finite points, normals or tangents, far points
 };
 
 BinnedTriangles BinLowTriangles(vtkPolyData* low, const std::string& tangentsName, int h)
@@ -562,7 +575,7 @@ BinnedTriangles BinLowTriangles(vtkPolyData* low, const std::string& tangentsNam
       t.T[c] = tangents.Vec4(ids[c]);
       uv[c] = uvs.Vec2(ids[c]);
       finite = finite && std::isfinite(uv[c].x) && std::isfinite(uv[c].y);
-      geometryFinite = geometryFinite &&
+      geometryFinite = geometryFinite && InRange(t.P[c]) &&
         std::isfinite(
           glm::dot(t.P[c], t.P[c]) + glm::dot(t.N[c], t.N[c]) + glm::dot(t.T[c], t.T[c]));
     }
@@ -1036,7 +1049,8 @@ int vtkNormalMapBaker::Bake(vtkPolyData* lowInput, vtkPolyData* highInput, vtkIm
   {
     vtkWarningMacro("Skipped " << binned.NonFinite << " low-poly and " << droppedHigh
                                << " high-poly triangle(s) with NaN or infinite points, normals "
-                                  "or tangents.");
+                                  "or tangents, or points beyond "
+                               << MaxCoordinate << ".");
   }
 
   std::vector<Texel> texels(static_cast<size_t>(w) * h);
