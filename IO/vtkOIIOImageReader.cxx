@@ -19,6 +19,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
+#include <fstream>
 #include <iomanip>
 #include <mutex>
 #include <set>
@@ -67,6 +69,85 @@ bool IsSRGB(const std::string& colorSpace)
   return OIIO::Strutil::iequals(colorSpace, "sRGB");
 }
 
+// OpenEXR 3.1 allocates a header attribute at the size the file states before reading it,
+// and a preview image or a string of a string vector at the size its value states: one
+// flipped byte asks for gigabytes. For an EXR file (by its magic number, whatever its
+// name), a reason when an attribute or such a part of one is larger than the bytes left
+// in the file; else an empty string (other damage is OpenEXR's to report).
+std::string CheckEXRHeader(const char* fileName)
+{
+  std::ifstream in(fileName, std::ios::binary);
+  unsigned char magic[8] = {};
+  if (!in.read(reinterpret_cast<char*>(magic), 8) || magic[0] != 0x76 || magic[1] != 0x2f ||
+    magic[2] != 0x31 || magic[3] != 0x01)
+  {
+    return {};
+  }
+  in.seekg(0, std::ios::end);
+  const long long fileSize = in.tellg();
+  in.seekg(8);
+  const bool multipart = (magic[5] & 0x10) != 0; // version flag bit 12
+  const auto readInt = [&in](long long& value)
+  {
+    unsigned char b[4];
+    if (!in.read(reinterpret_cast<char*>(b), 4))
+    {
+      return false;
+    }
+    value = static_cast<int32_t>(static_cast<uint32_t>(b[0]) | static_cast<uint32_t>(b[1]) << 8 |
+      static_cast<uint32_t>(b[2]) << 16 | static_cast<uint32_t>(b[3]) << 24);
+    return true;
+  };
+  bool emptyHeader = true;
+  for (std::string name, type; std::getline(in, name, '\0');)
+  {
+    if (name.empty())
+    {
+      // The end of a header; a multipart file ends its headers with an empty one.
+      if (!multipart || emptyHeader)
+      {
+        break;
+      }
+      emptyHeader = true;
+      continue;
+    }
+    emptyHeader = false;
+    long long size = 0;
+    if (!std::getline(in, type, '\0') || !readInt(size))
+    {
+      break;
+    }
+    const long long start = in.tellg();
+    if (size < 0 || size > fileSize - start)
+    {
+      return "its header attribute \"" + name + "\" states " + std::to_string(size) +
+        " bytes, more than the file holds";
+    }
+    if (type == "preview" || type == "stringvector")
+    {
+      // A preview: width, height, then 4 bytes a pixel. A string vector: sized strings.
+      long long width = 0, height = 0, length = 0;
+      if (type == "preview" && readInt(width) && readInt(height) &&
+        static_cast<unsigned long long>(static_cast<uint32_t>(width)) *
+            static_cast<uint32_t>(height) * 4 >
+          static_cast<unsigned long long>(size))
+      {
+        return "its preview image is larger than its header attribute";
+      }
+      for (long long read = 0; type == "stringvector" && read + 4 <= size; read += 4 + length)
+      {
+        if (!readInt(length) || length < 0 || length > size - read - 4)
+        {
+          return "a string of its header attribute \"" + name + "\" is larger than the attribute";
+        }
+        in.seekg(length, std::ios::cur);
+      }
+    }
+    in.seekg(start + size);
+  }
+  return {};
+}
+
 // Opens a file so that pixels come back as stored: OpenImageIO would otherwise
 // premultiply colour by an unassociated alpha (PNG, TGA, TIFF), which destroys data maps.
 std::unique_ptr<OIIO::ImageInput> OpenAsStored(const char* fileName)
@@ -87,6 +168,10 @@ vtkOIIOImageReader::~vtkOIIOImageReader() = default;
 int vtkOIIOImageReader::CanReadFile(const char* fileName)
 {
   if (!fileName || !*fileName)
+  {
+    return 0;
+  }
+  if (!CheckEXRHeader(fileName).empty())
   {
     return 0;
   }
@@ -171,6 +256,13 @@ int vtkOIIOImageReader::RequestInformation(
     return 1;
   }
 
+  const std::string exr = CheckEXRHeader(this->FileName);
+  if (!exr.empty())
+  {
+    vtkErrorMacro("Cannot read image file \"" << this->FileName << "\": " << exr << ".");
+    this->SetErrorCode(vtkErrorCode::FileFormatError);
+    return 1;
+  }
   auto input = OpenAsStored(this->FileName);
   if (!input)
   {
