@@ -526,7 +526,9 @@ private:
     }
   }
 
-  // A point class's final values: handedness applied, derivatives averaged.
+  // A point class's final values: handedness applied, derivatives averaged. Derivatives
+  // that overflow float on the way (finite coordinates near float's range) are zero, as an
+  // unused point's are.
   void Finish(PointClass& pc) const
   {
     pc.Frame.w *= this->Handedness;
@@ -534,6 +536,11 @@ private:
     {
       pc.Du /= pc.Weight;
       pc.Dv /= pc.Weight;
+    }
+    if (!Finite(pc.Du) || !Finite(pc.Dv))
+    {
+      pc.Du = glm::vec3(0.0f);
+      pc.Dv = glm::vec3(0.0f);
     }
   }
 

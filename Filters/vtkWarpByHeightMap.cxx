@@ -478,14 +478,19 @@ struct WarpWork
       const double fl = glm::length(flat);
       const glm::dvec3 t =
         fl > 0.0 && std::isfinite(fl) ? flat / fl : detailmapping::AnyPerpendicular(normal);
+      // Derivatives beyond float's range (finite coordinates near it) are written as zero,
+      // as a point's without UV area are; the tangent keeps their direction.
+      const double most = std::numeric_limits<float>::max();
+      const bool fit = glm::all(glm::lessThanEqual(glm::abs(a), glm::dvec3(most))) &&
+        glm::all(glm::lessThanEqual(glm::abs(b), glm::dvec3(most)));
       float* ot = this->OutTangents + 4 * id;
       float* ou = this->OutDPdu + 3 * id;
       float* ov = this->OutDPdv + 3 * id;
       for (int i = 0; i < 3; ++i)
       {
         ot[i] = static_cast<float>(t[i]);
-        ou[i] = static_cast<float>(a[i]);
-        ov[i] = static_cast<float>(b[i]);
+        ou[i] = fit ? static_cast<float>(a[i]) : 0.0f;
+        ov[i] = fit ? static_cast<float>(b[i]) : 0.0f;
       }
       ot[3] = static_cast<float>(f.Handedness[k]);
     }
