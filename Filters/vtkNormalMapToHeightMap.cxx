@@ -16,6 +16,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <vector>
 
 vtkStandardNewMacro(vtkNormalMapToHeightMap);
@@ -291,7 +292,16 @@ int vtkNormalMapToHeightMap::RequestData(
       << " of its start (Tolerance " << this->Tolerance << ").");
   }
 
+  // Heights beyond float's range (a HeightScale tiny for these slopes, or normals near
+  // float's range) are an error, not Inf in the map.
   const double lowest = *std::min_element(x.begin(), x.end());
+  const double most = std::numeric_limits<float>::max();
+  if (!std::all_of(x.begin(), x.end(), [&](double v) { return std::abs(v - lowest) <= most; }))
+  {
+    vtkErrorMacro("The heights exceed float's range (HeightScale "
+      << this->HeightScale << " is too small for these normals?). The output is empty.");
+    return 0;
+  }
   output->SetExtent(input->GetExtent());
   output->SetOrigin(input->GetOrigin());
   output->SetSpacing(input->GetSpacing());
