@@ -7,10 +7,10 @@
 # scripts/sanitize-leaks.supp (OpenImageIO's, each with its reason).
 #  1. every test that needs no OpenGL: the C++ unit tests of DetailMappingCoreTests and the
 #     replay of the committed fuzz corpus (Testing/Data/fuzz/<target>/);
-#  2. each fuzz target (Testing/Fuzz) for $DETAILMAPPING_FUZZ_SECONDS seconds (default 60;
-#     0 skips this step: scripts/test.sh passes 0, so that CI stays deterministic), starting
-#     from the corpus; any crash, hang (10 s an input), leak or sanitizer report
-#     fails the lane, and the input is left in <build>/fuzz-artifacts/.
+#  2. each fuzz target (Testing/Fuzz) for $DETAILMAPPING_FUZZ_SECONDS seconds (default 60,
+#     as scripts/test.sh runs it; 0 skips this step), starting from the corpus; any crash,
+#     hang (10 s an input), leak or sanitizer report fails the lane, and the input is left
+#     in <build>/fuzz-artifacts/.
 #   scripts/test-fuzz.sh [ctest arguments...]
 # New inputs the fuzzers find go to <build>/fuzz-corpus/<target>/, not into the committed
 # corpus. Run a target longer by hand: <build>/bin/<target> -max_total_time=600 <dir>...
@@ -33,14 +33,14 @@ configure_and_build "$root" "$build" -DCMAKE_BUILD_TYPE=RelWithDebInfo \
   -DDETAILMAPPING_BUILD_BENCHMARKS=OFF \
   -DVTK_MODULE_ENABLE_DetailMapping_Rendering=NO -DVTK_MODULE_ENABLE_DetailMapping_Scene=NO
 
-export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_odr_violation=0"
+# The full malloc stacks let the suppressions name the library a leak comes from, in the
+# tests and in the fuzz runs alike (with the fast unwinder, OpenImageIO's leak shows only
+# operator new and std::string, and the fuzz runs reported it as a finding).
+export ASAN_OPTIONS="detect_leaks=1:halt_on_error=1:detect_odr_violation=0:fast_unwind_on_malloc=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
 export LSAN_OPTIONS="suppressions=$root/scripts/sanitize-leaks.supp:print_suppressions=0"
 status=0
-# The full malloc stacks let the suppressions name the library a leak comes from (with the
-# fast unwinder, OpenImageIO's leak shows only operator new and std::string).
-ASAN_OPTIONS="$ASAN_OPTIONS:fast_unwind_on_malloc=0" \
-  ctest --test-dir "$build" --output-on-failure -j2 -L unit "$@" || status=1
+ctest --test-dir "$build" --output-on-failure -j2 -L unit "$@" || status=1
 
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
