@@ -312,7 +312,11 @@ public:
   std::map<const vtkOpenGLHelper*, bool> Injected;
   const vtkOpenGLHelper* CurrentHelper = nullptr;
   std::size_t InjectedHash = 0;
-  int PatchesPerDraw = 0; // 0: all in one draw
+  // TESSELLATION's limits of the context they were asked of: its largest level, and the
+  // patches a draw may hold (0: all in one draw).
+  const vtkOpenGLRenderWindow* TessellationLimitsContext = nullptr;
+  int MaxTessellationLevel = 64;
+  int PatchesPerDraw = 0;
 
   // The shader build in progress: whether the ReplaceShader* overrides add the detail,
   // whether VTK's template has a geometry shader, whether VTK's own textures read the
@@ -1596,17 +1600,25 @@ void vtkDetailMappingMapper::SetMapperShaderParameters(
     const float viewport[2] = { static_cast<float>(size[0]), static_cast<float>(size[1]) };
     program->SetUniform2f("dmViewportSize", viewport);
     program->SetUniformf("dmTessellationEdgeLength", static_cast<float>(s.TessellationEdgeLength));
-    GLint level = 64; // the least OpenGL allows
-    glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &level);
-    // A workaround for Mesa's software rasterizers (seen with llvmpipe, Mesa 22.3.6): a draw
-    // whose patches generate more than about 80,000 triangles loses some of them (20 patches
-    // at level 64 drew whole, 24 did not). There the patches go in draws of at most 40,000
-    // triangles' worth at the largest level, half what was seen to work.
-    const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
-    const bool software =
-      renderer && (std::strstr(renderer, "llvmpipe") || std::strstr(renderer, "softpipe"));
-    internals.PatchesPerDraw = software ? std::max(1, 40000 / ((level + 1) * (level + 1))) : 0;
-    program->SetUniformf("dmMaxTessellationLevel", static_cast<float>(level));
+    // The context's limits, asked once per context.
+    auto* window = static_cast<vtkOpenGLRenderWindow*>(ren->GetRenderWindow());
+    if (internals.TessellationLimitsContext != window)
+    {
+      internals.TessellationLimitsContext = window;
+      GLint level = 64; // the least OpenGL allows
+      glGetIntegerv(GL_MAX_TESS_GEN_LEVEL, &level);
+      internals.MaxTessellationLevel = level;
+      // A workaround for Mesa's software rasterizers (seen with llvmpipe, Mesa 22.3.6): a
+      // draw whose patches generate more than about 80,000 triangles loses some of them (20
+      // patches at level 64 drew whole, 24 did not). There the patches go in draws of at
+      // most 40,000 triangles' worth at the largest level, half what was seen to work.
+      const char* renderer = reinterpret_cast<const char*>(glGetString(GL_RENDERER));
+      const bool software =
+        renderer && (std::strstr(renderer, "llvmpipe") || std::strstr(renderer, "softpipe"));
+      internals.PatchesPerDraw = software ? std::max(1, 40000 / ((level + 1) * (level + 1))) : 0;
+    }
+    program->SetUniformf(
+      "dmMaxTessellationLevel", static_cast<float>(internals.MaxTessellationLevel));
     const double* range = internals.HeightTexture.Range;
     const double bound = std::abs(this->HeightScale) *
       std::max(std::abs(range[0] - this->MidLevel), std::abs(range[1] - this->MidLevel));
@@ -1648,6 +1660,7 @@ void vtkDetailMappingMapper::ReleaseGraphicsResources(vtkWindow* window)
   }
   internals.ShaderKeys.clear();
   internals.Injected.clear();
+  internals.TessellationLimitsContext = nullptr;
   this->Superclass::ReleaseGraphicsResources(window);
 }
 
