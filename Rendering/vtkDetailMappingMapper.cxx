@@ -1665,6 +1665,37 @@ void vtkDetailMappingMapper::ReleaseGraphicsResources(vtkWindow* window)
 }
 
 //------------------------------------------------------------------------------
+void vtkDetailMappingMapper::ShallowCopy(vtkAbstractMapper* mapper)
+{
+  this->Superclass::ShallowCopy(mapper);
+  auto* other = vtkDetailMappingMapper::SafeDownCast(mapper);
+  if (!other)
+  {
+    return;
+  }
+  this->SetTechnique(other->Technique);
+  this->SetHeightMap(other->HeightMap);
+  this->SetNormalMap(other->NormalMap);
+  this->SetHeightComponent(other->HeightComponent);
+  this->SetWrap(other->Wrap);
+  this->SetNormalSpace(other->NormalSpace);
+  this->SetGreenConvention(other->GreenConvention);
+  this->SetHeightScale(other->HeightScale);
+  this->SetMidLevel(other->MidLevel);
+  this->SetMinSteps(other->MinSteps);
+  this->SetMaxSteps(other->MaxSteps);
+  this->SetRefinementSteps(other->RefinementSteps);
+  this->SetSelfShadowing(other->SelfShadowing);
+  this->SetDepthCorrection(other->DepthCorrection);
+  this->SetVertexDisplacement(other->VertexDisplacement);
+  this->SetTessellationEdgeLength(other->TessellationEdgeLength);
+  this->SetClipToTextureBounds(other->ClipToTextureBounds);
+  this->SetTangentsArrayName(other->TangentsArrayName);
+  this->SetDPduArrayName(other->DPduArrayName);
+  this->SetDPdvArrayName(other->DPdvArrayName);
+}
+
+//------------------------------------------------------------------------------
 void vtkDetailMappingMapper::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);

@@ -336,6 +336,13 @@ public:
   vtkStringArray* GetFailedSubstitutions();
   ///@}
 
+  /**
+   * Copy the superclass's settings and, from another vtkDetailMappingMapper, every detail
+   * setting above (the maps by reference), so that one mapper can serve as the template of
+   * others, as a composite mapper's per-block mappers do.
+   */
+  void ShallowCopy(vtkAbstractMapper* mapper) override;
+
   void ReleaseGraphicsResources(vtkWindow* window) override;
 
 protected:

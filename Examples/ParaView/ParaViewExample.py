@@ -30,6 +30,15 @@ def argument_parser(description, resolution=None):
     return parser
 
 
+def add_height_map_arguments(parser):
+    """--height-map, --height-scale and --mid-level: the relief of the bricks' heights on
+    ParaView's sphere, as WarpSphere.py displaces it."""
+    parser.add_argument("--height-map", default=os.path.join(DATA, "bricks-height.png"),
+                        help="any image OpenImageIO reads (default: the bricks' heights)")
+    parser.add_argument("--height-scale", type=float, default=0.04, help="HeightScale")
+    parser.add_argument("--mid-level", type=float, default=0.5, help="MidLevel")
+
+
 def load_plugin(args, ns):
     """Loads the plugin named by --plugin, on the client and the server, and adds its
     filters to the namespace `ns` (the example's globals())."""

@@ -13,21 +13,17 @@ features that should show.
     pvpython WarpSphere.py [--plugin DetailMappingParaView.so] [--height-map FILE]
         [--height-scale 0.04] [--mid-level 0.5] [--resolution 256] [--screenshot out.png]
 """
-import os
 import sys
 
 from paraview.simple import *  # noqa: F401,F403  (paraview.simple style)
 
-from ParaViewExample import (DATA, argument_parser, finish, load_plugin, look_from,
-                             render_view, show_solid, textured_sphere)
+from ParaViewExample import (add_height_map_arguments, argument_parser, finish, load_plugin,
+                             look_from, render_view, show_solid, textured_sphere)
 
 
 def main(argv=None):
     parser = argument_parser(__doc__.split("\n")[0], resolution=256)
-    parser.add_argument("--height-map", default=os.path.join(DATA, "bricks-height.png"),
-                        help="any image OpenImageIO reads (default: the bricks' heights)")
-    parser.add_argument("--height-scale", type=float, default=0.04, help="HeightScale")
-    parser.add_argument("--mid-level", type=float, default=0.5, help="MidLevel")
+    add_height_map_arguments(parser)
     args = parser.parse_args(argv)
     load_plugin(args, globals())
 

@@ -17,6 +17,14 @@ add_test(NAME ParaView.PluginProxies
     "${plugin}" "${data}" "${temp}")
 set_tests_properties(ParaView.PluginProxies PROPERTIES LABELS "paraview;unit")
 
+# The "Detail Mapping Surface" representation: offered, its defaults, closer to the displaced
+# truth than Surface, block by block, and its fallbacks on bad input.
+add_test(NAME ParaView.Representation
+  COMMAND "${DETAILMAPPING_PVPYTHON}"
+    "${CMAKE_CURRENT_SOURCE_DIR}/TestDetailMappingRepresentation.py" "${plugin}" "${data}"
+    "${temp}")
+set_tests_properties(ParaView.Representation PROPERTIES LABELS "paraview;image")
+
 # Tangent Frames and Warp By Height Map on 2 MPI ranks against the serial run, point for point,
 # and with a rank that holds nothing (pvbatch under mpiexec; Open MPI's root variables come
 # from scripts/paraview-env.sh).
@@ -33,7 +41,7 @@ set_tests_properties(ParaView.Distributed PROPERTIES
 
 # Examples/ParaView/<name>.py as a regression image test, against the baseline
 # ParaView<name>.png.
-foreach (example IN ITEMS WarpSphere TangentFramesGlyphs BakeNormalMap)
+foreach (example IN ITEMS DetailMappingSurface WarpSphere TangentFramesGlyphs BakeNormalMap)
   add_test(NAME ParaView.Example.${example}
     COMMAND "${DETAILMAPPING_PVPYTHON}" "${examples}/Testing/TestParaViewExample.py" ${example}
       -D "${data}" -B "${baselines}" -T "${temp}")

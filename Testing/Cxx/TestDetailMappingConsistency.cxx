@@ -5,7 +5,7 @@
 // the actor or by its points; it honours the MikkTSpace handedness on mirrored UVs (the
 // two halves of a mirrored plane light identically, and wrong handedness would not); it
 // follows run-time changes without stale shaders; several actors share one mapper; back
-// faces are lit.
+// faces are lit; a mapper shallow-copied from another renders as that one does.
 #include "DetailMappingSceneUtilities.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -17,6 +17,7 @@
 #include "vtkDetailMappingMapper.h"
 #include "vtkLight.h"
 #include "vtkNew.h"
+#include "vtkPolyDataMapper.h"
 #include "vtkProperty.h"
 #include "vtkRenderWindow.h"
 #include "vtkRenderer.h"
@@ -531,6 +532,47 @@ int TestDetailMappingConsistency(int, char*[])
     check(Difference(before, scene.Render()) < 1e-9 && scene.Messages->Warnings.empty() &&
         scene.Messages->Errors.empty(),
       "picking: rendering is unchanged after picking");
+  }
+
+  // ShallowCopy: a mapper that copies a configured one (every setting away from its default)
+  // renders the same picture, and a copy from a plain VTK mapper keeps the detail settings.
+  {
+    Pixels images[2];
+    for (int i = 0; i < 2; ++i)
+    {
+      Scene scene;
+      auto configured = MakeMapper(plane, height, normal, vtkDetailMappingMapper::RELIEF, 0.08);
+      configured->SetMidLevel(0.25);
+      configured->SetMaxSteps(12);
+      configured->SetRefinementSteps(3);
+      configured->SelfShadowingOn();
+      configured->SetGreenConvention(vtkDetailMappingMapper::DIRECTX);
+      configured->SetWrapToMirror();
+      configured->ClipToTextureBoundsOn();
+      configured->DepthCorrectionOn();
+      if (i == 0)
+      {
+        scene.Add(configured);
+      }
+      else
+      {
+        vtkNew<vtkDetailMappingMapper> copy;
+        copy->ShallowCopy(configured);
+        vtkNew<vtkPolyDataMapper> plain;
+        copy->ShallowCopy(plain);
+        copy->SetInputData(plane);
+        check(copy->GetTechnique() == vtkDetailMappingMapper::RELIEF &&
+            copy->GetHeightMap() == height.Get() && copy->GetNormalMap() == normal.Get() &&
+            copy->GetSelfShadowing() && copy->GetClipToTextureBounds(),
+          "shallow copy: a plain mapper's settings leave the detail settings alone");
+        scene.Add(copy);
+      }
+      images[i] = scene.Render();
+      check(scene.Messages->Warnings.empty() && scene.Messages->Errors.empty(),
+        "shallow copy: no warning or error");
+    }
+    std::cout << "shallow copy: difference " << Difference(images[0], images[1]) << "\n";
+    check(Difference(images[0], images[1]) < 1e-9, "shallow copy: the same picture");
   }
 
   // Back faces: seen from below, the relief is lit and is not plain shading.
