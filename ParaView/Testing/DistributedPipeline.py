@@ -4,6 +4,7 @@
 
     [mpiexec -np N] pvbatch --symmetric DistributedPipeline.py <DetailMappingParaView.so>
         <input.vtp> <height map> <output prefix> [--no-redistribute] [--paraview-ghost-levels G]
+        [--render]
 
     XML PolyData Reader (input.vtp: one piece, so rank 0 reads all of it)
       -> Redistribute DataSet -> Extract Surface (the surface split across the ranks)
@@ -14,6 +15,9 @@ Each filter's output is written, a piece a rank (ghost cells included, marked in
 to <output prefix>-frames.pvtp and <output prefix>-warp.pvtp. (servermanager.Fetch would
 gather them through VTK's legacy format, which drops the 3-component Tangents.) With --no-redistribute
 the reader's pieces go on as they are: rank 0 holds everything, the other ranks nothing.
+With --render, Tangent Frames' output is also shown as "Detail Mapping Surface" (parallax
+occlusion with self-shadowing) and saved to <output prefix>-render.png: each rank renders
+its piece, and ParaView composites them (IceT).
 
 ParaView itself asks every surface pipeline it updates in parallel for G ghost levels, 1 by
 default (vtkProcessModule's DefaultMinimumGhostLevelsToRequestForUnstructuredPipelines);
@@ -29,6 +33,34 @@ for folder in reversed(os.environ.get("PYTHONPATH", "").split(os.pathsep)):
         sys.path.insert(0, folder)
 
 from paraview.simple import *  # noqa: E402,F401,F403
+
+
+def render(frames, height_map, file_name):
+    view = CreateRenderView()
+    view.ViewSize = [200, 200]
+    view.OrientationAxesVisibility = 0
+    view.UseColorPaletteForBackground = 0
+    view.Background = [0.0, 0.0, 0.0]
+    view.UseFXAA = 0
+    display = Show(frames, view)
+    display.ColorArrayName = ["POINTS", ""]
+    display.DiffuseColor = [0.72, 0.45, 0.35]
+    display.SetRepresentationType("Detail Mapping Surface")
+    display.Technique = "Parallax Occlusion"
+    display.HeightMapFileName = height_map
+    display.HeightScale = 0.04
+    display.MidLevel = 0.5
+    display.SelfShadowing = 1
+    view.CameraPosition = [1.2, -1.6, 1.0]
+    view.CameraFocalPoint = [0.0, 0.0, 0.0]
+    view.CameraViewUp = [0.0, 0.0, 1.0]
+    view.ResetCamera()
+    SaveScreenshot(file_name, view, ImageResolution=[200, 200])
+    from paraview.modules.vtkRemotingCore import vtkProcessModule
+    local = frames.GetClientSideObject().GetOutputDataObject(0)
+    print("rank %d rendered %d cells" % (vtkProcessModule.GetProcessModule().GetPartitionId(),
+                                         local.GetNumberOfCells()))
+    Delete(view)
 
 
 def main(argv):
@@ -47,6 +79,8 @@ def main(argv):
     frames = TangentFrames(Input=ghosts)
     warp = WarpByHeightMap(Input=frames, HeightMapFileName=height_map, HeightScale=0.05,
                            MidLevel=0.5, Interpolation="Cubic")
+    if "--render" in options:
+        render(frames, height_map, prefix + "-render.png")
     for name, proxy in (("frames", frames), ("warp", warp)):
         # No ghost level from the writer (ParaView's asks for one by default): the ghost cells
         # in the files are those the filters asked for.

@@ -18,7 +18,9 @@ included) must have the arrays and coordinates of a serial point with its Source
 serial ones, once each. Without ghost levels asked upstream the points on the partition
 boundaries have half their fans and fail. The second test puts the whole surface on rank 0
 (no redistribution): rank 1's piece is empty, and the run must give the serial arrays with
-no error or warning, and end."""
+no error or warning, and end. The third renders the surface as "Detail Mapping Surface" on
+2 ranks, composited by IceT, and the picture must match the serial one as VTK's regression
+tests compare pictures."""
 import os
 import subprocess
 import sys
@@ -28,7 +30,9 @@ from vtkmodules.vtkCommonCore import vtkIdTypeArray
 from vtkmodules.vtkCommonDataModel import vtkDataSetAttributes
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkFiltersTexture import vtkTextureMapToSphere
+from vtkmodules.vtkIOImage import vtkPNGReader
 from vtkmodules.vtkIOXML import vtkXMLPPolyDataReader, vtkXMLPolyDataWriter
+from vtkmodules.vtkImagingCore import vtkImageDifference
 
 PLUGIN, DATA, TEMP, PVBATCH, MPIEXEC = sys.argv[1:6]
 del sys.argv[1:6]
@@ -76,9 +80,9 @@ def run_pipeline(prefix, input_file, ranks, *options):
         list(options)
     if ranks > 1:
         command = [MPIEXEC, "-np", str(ranks)] + command
-    for name in ("frames", "warp"):
-        if os.path.exists("%s-%s.pvtp" % (prefix, name)):
-            os.remove("%s-%s.pvtp" % (prefix, name))
+    for name in ("frames.pvtp", "warp.pvtp", "render.png"):
+        if os.path.exists("%s-%s" % (prefix, name)):
+            os.remove("%s-%s" % (prefix, name))
     run = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
                          timeout=TIMEOUT, universal_newlines=True, env=launch_environment())
     if run.returncode != 0:
@@ -203,6 +207,33 @@ class TestDistributed(unittest.TestCase):
         for word in ("ERR|", "WARN|", "ERROR", "Warning"):
             self.assertNotIn(word, output)
         self.assertSameArrays(prefix)
+
+    def testRepresentationTwoRanks(self):
+        """The representation on 2 ranks, composited, against the serial picture."""
+        pictures = []
+        for ranks in (1, 2):
+            prefix = os.path.join(TEMP, "TestDistributed-render-%d" % ranks)
+            output = run_pipeline(prefix, self.input_file, ranks, "--render")
+            # Each rank rendered a piece of its own.
+            cells = [int(line.split()[3]) for line in output.splitlines()
+                     if line.startswith("rank ") and " rendered " in line]
+            self.assertEqual(len(cells), ranks, output[-2000:])
+            self.assertGreater(min(cells), 1000 if ranks > 1 else 8000, output[-2000:])
+            print("%d rank(s): cells rendered per rank %s" % (ranks, cells))
+            reader = vtkPNGReader()
+            reader.SetFileName(prefix + "-render.png")
+            reader.Update()
+            pictures.append(reader)
+        scalars = pictures[1].GetOutput().GetPointData().GetScalars()
+        lit = sum(1 for i in range(scalars.GetNumberOfTuples()) if max(scalars.GetTuple3(i)) > 24)
+        self.assertGreater(lit, 0.2 * scalars.GetNumberOfTuples(), "the picture is black")
+        difference = vtkImageDifference()
+        difference.SetInputConnection(pictures[1].GetOutputPort())
+        difference.SetImageConnection(pictures[0].GetOutputPort())
+        difference.Update()
+        print("2 ranks against 1: thresholded error %g, error %g"
+              % (difference.GetThresholdedError(), difference.GetError()))
+        self.assertLess(difference.GetThresholdedError(), 0.15)
 
 
 if __name__ == "__main__":
