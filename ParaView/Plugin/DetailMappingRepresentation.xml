@@ -20,6 +20,34 @@
         normal map, in the MikkTSpace frames Tangent Frames computes. The surface needs
         texture coordinates; tangent-space work needs the MikkTSpaceTangents array.
       </Documentation>
+      <InputProperty name="HeightMap" command="SetInputConnection" port_index="1"
+        null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The height map from the pipeline (a 2D image), which wins over HeightMapFileName.
+        </Documentation>
+      </InputProperty>
+      <InputProperty name="NormalMap" command="SetInputConnection" port_index="2"
+        null_on_empty="1">
+        <ProxyGroupDomain name="groups">
+          <Group name="sources"/>
+          <Group name="filters"/>
+        </ProxyGroupDomain>
+        <DataTypeDomain name="input_type">
+          <DataType value="vtkImageData"/>
+        </DataTypeDomain>
+        <Documentation>
+          The normal map from the pipeline (a 2D image, encoded c = 0.5 n + 0.5: Height
+          Map To Normal Map's 8- or 16-bit OutputEncoding), which wins over
+          NormalMapFileName.
+        </Documentation>
+      </InputProperty>
       <IntVectorProperty name="Technique" command="SetTechnique"
         number_of_elements="1" default_values="0">
         <EnumerationDomain name="enum">
@@ -55,9 +83,10 @@
         number_of_elements="1" default_values="">
         <FileListDomain name="files"/>
         <Documentation>
-          The normal map (linear, c = 0.5 n + 0.5; 2, 3 or 4 channels), read on the processes
-          that render. Empty: no normal map; the parallax techniques then shade with the height
-          map's finite differences.
+          The normal map (linear, encoded c = 0.5 n + 0.5, in float files too, as Blender
+          and glTF write them; 2, 3 or 4 channels), read on the processes that render.
+          Empty: no normal map; the parallax techniques then shade with the height map's
+          finite differences.
         </Documentation>
         <Hints>
           <FileChooser extensions="png tif tiff exr hdr jpg jpeg tga pgm" file_description="Maps"/>
@@ -198,7 +227,9 @@
         <ExposedProperties>
           <PropertyGroup label="Detail Mapping">
             <Property name="Technique"/>
+            <Property name="HeightMap"/>
             <Property name="HeightMapFileName"/>
+            <Property name="NormalMap"/>
             <Property name="NormalMapFileName"/>
             <Property name="HeightScale"/>
             <Property name="MidLevel"/>
@@ -237,7 +268,9 @@
         <ExposedProperties>
           <PropertyGroup label="Detail Mapping">
             <Property name="Technique"/>
+            <Property name="HeightMap"/>
             <Property name="HeightMapFileName"/>
+            <Property name="NormalMap"/>
             <Property name="NormalMapFileName"/>
             <Property name="HeightScale"/>
             <Property name="MidLevel"/>

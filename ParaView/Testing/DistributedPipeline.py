@@ -16,7 +16,7 @@ to <output prefix>-frames.pvtp and <output prefix>-warp.pvtp. (servermanager.Fet
 gather them through VTK's legacy format, which drops the 3-component Tangents.) With --no-redistribute
 the reader's pieces go on as they are: rank 0 holds everything, the other ranks nothing.
 With --render, Tangent Frames' output is also shown as "Detail Mapping Surface" (parallax
-occlusion with self-shadowing) and saved to <output prefix>-render.png: each rank renders
+occlusion with self-shadowing, the height map from a PNG reader in the pipeline) and saved to <output prefix>-render.png: each rank renders
 its piece, and ParaView composites them (IceT).
 
 ParaView itself asks every surface pipeline it updates in parallel for G ghost levels, 1 by
@@ -47,7 +47,9 @@ def render(frames, height_map, file_name):
     display.DiffuseColor = [0.72, 0.45, 0.35]
     display.SetRepresentationType("Detail Mapping Surface")
     display.Technique = "Parallax Occlusion"
-    display.HeightMapFileName = height_map
+    # From the pipeline: the reader would give each rank a piece of the image, were the
+    # whole not asked for.
+    display.HeightMap = PNGSeriesReader(FileNames=[height_map])
     display.HeightScale = 0.04
     display.MidLevel = 0.5
     display.SelfShadowing = 1

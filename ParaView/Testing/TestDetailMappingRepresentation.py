@@ -214,6 +214,30 @@ class TestDetailMappingRepresentation(unittest.TestCase):
         self.assertGreater(numpy.mean(numpy.abs(flipped - bump)), shown,
                            "GreenConvention does not reach the mapper")
 
+    def testMapsFromThePipeline(self):
+        """Maps connected from the pipeline render as their files do, and win over them."""
+        view = new_view()
+        frames = TangentFrames(Input=textured_sphere(48), OutputDerivatives=1)
+        detail = {"Technique": "Relief", "HeightScale": HEIGHT_SCALE, "MidLevel": 0.5}
+        display = show(frames, view, dict(detail, HeightMapFileName=HEIGHT_MAP))
+        from_file = grab(view, "height-from-file")
+        Delete(display)
+        heights = PNGSeriesReader(FileNames=[HEIGHT_MAP])
+        missing = os.path.join(TEMP, "no-such-height-map.png")
+        with Messages() as messages:
+            display = show(frames, view, dict(detail, HeightMap=heights,
+                                              HeightMapFileName=missing))
+            from_pipeline = grab(view, "height-from-pipeline")
+        self.assertEqual(messages.text, "", "the file was read although a map is connected")
+        self.assertEqual(rendered_technique(display), 6)
+        self.assertLess(numpy.max(numpy.abs(from_pipeline - from_file)), 1.0)
+        # Disconnected, the file (missing here) is used again: no height map.
+        display.HeightMap = None
+        with Messages() as messages:
+            grab(view, "height-disconnected")
+        self.assertIn("no-such-height-map.png", messages.text)
+        self.assertEqual(rendered_technique(display), NONE)
+
     def testBlocks(self):
         """Two spheres in one multiblock: each block is detail-mapped; hiding one and
         colouring the other go through ParaView's block properties."""
@@ -270,6 +294,14 @@ class TestDetailMappingRepresentation(unittest.TestCase):
         self.assertFallsBack(TangentFrames(Input=textured_sphere(24)),
                              {"Technique": "Normal Map", "NormalMapFileName": HEIGHT_MAP},
                              NONE, ["normal map has 1 components"])
+
+    def testMeshAsMap(self):
+        # A mesh connected where an image belongs: it is reported and left out, and the
+        # surface renders without it.
+        self.assertFallsBack(TangentFrames(Input=textured_sphere(24)),
+                             {"Technique": "Bump", "HeightMap": Sphere()},
+                             NONE, ["HeightMap is a vtkPolyData, not an image", "Bump",
+                                    "height map"])
 
     def testNoTangents(self):
         # Texture coordinates but no MikkTSpace tangents: frames from screen-space

@@ -2,12 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVWarpByHeightMap.h"
 
+#include "DetailMappingWholeImageRequest.h"
+
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkOIIOImageReader.h"
 #include "vtkObjectFactory.h"
-#include "vtkStreamingDemandDrivenPipeline.h"
 
 vtkStandardNewMacro(vtkPVWarpByHeightMap);
 
@@ -28,20 +29,9 @@ int vtkPVWarpByHeightMap::RequestUpdateExtent(
   {
     return 0;
   }
-  // Port 0 keeps the piece the executive copied to it from the output. The map is sampled
-  // anywhere the piece's texture coordinates point: all of it, on every rank.
-  vtkInformation* mapInfo = inputVector[1]->GetInformationObject(0);
-  if (mapInfo)
-  {
-    using SDDP = vtkStreamingDemandDrivenPipeline;
-    mapInfo->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
-    mapInfo->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
-    mapInfo->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
-    if (mapInfo->Has(SDDP::WHOLE_EXTENT()))
-    {
-      mapInfo->Set(SDDP::UPDATE_EXTENT(), mapInfo->Get(SDDP::WHOLE_EXTENT()), 6);
-    }
-  }
+  // Port 0 keeps the piece the executive copied to it from the output; the map is asked
+  // for whole.
+  detailmapping::RequestWholeImage(inputVector[1]);
   return 1;
 }
 

@@ -2,12 +2,14 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDetailMappingRepresentation.h"
 
+#include "DetailMappingWholeImageRequest.h"
 #include "vtkDetailMappingCompositeMapper.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkImageData.h"
 #include "vtkOIIOImageReader.h"
+#include "vtkInformation.h"
 #include "vtkObjectFactory.h"
-#include "vtkPVView.h"
+#include "vtkPVRenderView.h"
 
 vtkStandardNewMacro(vtkDetailMappingRepresentation);
 
@@ -27,6 +29,9 @@ void SetOnMappers(vtkMapper* mapper, vtkMapper* lodMapper, Setter setter, Value 
 //------------------------------------------------------------------------------
 vtkDetailMappingRepresentation::vtkDetailMappingRepresentation()
 {
+  this->SetNumberOfInputPorts(3);
+  this->HeightMap.Port = HEIGHT_MAP_PORT;
+  this->NormalMap.Port = NORMAL_MAP_PORT;
   // The superclass made vtkCompositePolyDataMapper2s; these render with detail mapping, and
   // SetupDefaults connects them as it connected those.
   this->Mapper->Delete();
@@ -76,38 +81,92 @@ vtkDetailMappingRepresentationSetter(TangentsArrayName, const char*);
 #undef vtkDetailMappingRepresentationSetter
 
 //------------------------------------------------------------------------------
-void vtkDetailMappingRepresentation::SetHeightMapFileName(const char* name)
+void vtkDetailMappingRepresentation::SetMapFileName(Map& map, const char* name)
 {
   const std::string value = name ? name : "";
-  if (value != this->HeightMapFileName)
+  if (value != map.FileName)
   {
-    this->HeightMapFileName = value;
+    map.FileName = value;
     this->Modified();
   }
+}
+
+//------------------------------------------------------------------------------
+void vtkDetailMappingRepresentation::SetHeightMapFileName(const char* name)
+{
+  this->SetMapFileName(this->HeightMap, name);
 }
 
 //------------------------------------------------------------------------------
 void vtkDetailMappingRepresentation::SetNormalMapFileName(const char* name)
 {
-  const std::string value = name ? name : "";
-  if (value != this->NormalMapFileName)
-  {
-    this->NormalMapFileName = value;
-    this->Modified();
-  }
+  this->SetMapFileName(this->NormalMap, name);
 }
 
 //------------------------------------------------------------------------------
-vtkImageData* vtkDetailMappingRepresentation::ReadMap(
-  vtkOIIOImageReader* reader, const std::string& fileName)
+int vtkDetailMappingRepresentation::FillInputPortInformation(int port, vtkInformation* info)
 {
-  if (fileName.empty())
+  if (port != HEIGHT_MAP_PORT && port != NORMAL_MAP_PORT)
+  {
+    return this->Superclass::FillInputPortInformation(port, info);
+  }
+  // Any data object, so that a map of the wrong type is reported and left out (RequestData)
+  // instead of failing the surface's pipeline.
+  info->Set(vtkAlgorithm::INPUT_REQUIRED_DATA_TYPE(), "vtkDataObject");
+  info->Set(vtkAlgorithm::INPUT_IS_OPTIONAL(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkDetailMappingRepresentation::RequestUpdateExtent(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  detailmapping::RequestWholeImage(inputVector[HEIGHT_MAP_PORT]);
+  detailmapping::RequestWholeImage(inputVector[NORMAL_MAP_PORT]);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkDetailMappingRepresentation::RequestData(
+  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+{
+  for (Map* map : { &this->HeightMap, &this->NormalMap })
+  {
+    map->FromPort->Initialize();
+    vtkDataObject* input = vtkDataObject::GetData(inputVector[map->Port], 0);
+    if (auto* image = vtkImageData::SafeDownCast(input))
+    {
+      map->FromPort->ShallowCopy(image);
+    }
+    else if (input)
+    {
+      vtkErrorMacro(<< (map->Port == HEIGHT_MAP_PORT ? "HeightMap" : "NormalMap") << " is a "
+                    << input->GetClassName() << ", not an image: it is not used.");
+    }
+  }
+  return this->Superclass::RequestData(request, inputVector, outputVector);
+}
+
+//------------------------------------------------------------------------------
+vtkImageData* vtkDetailMappingRepresentation::ResolveMap(Map& map, vtkInformation* viewInfo)
+{
+  auto* image =
+    vtkImageData::SafeDownCast(vtkPVView::GetDeliveredPiece(viewInfo, this, map.Port));
+  if (image && image->GetNumberOfPoints() > 0)
+  {
+    return image;
+  }
+  if (map.FileName.empty())
   {
     return nullptr;
   }
-  reader->SetFileName(fileName.c_str());
-  reader->Update();
-  vtkImageData* image = reader->GetOutput();
+  map.Reader->SetFileName(map.FileName.c_str());
+  map.Reader->Update();
+  image = map.Reader->GetOutput();
   return image->GetNumberOfPoints() > 0 ? image : nullptr;
 }
 
@@ -115,22 +174,37 @@ vtkImageData* vtkDetailMappingRepresentation::ReadMap(
 int vtkDetailMappingRepresentation::ProcessViewRequest(
   vtkInformationRequestKey* request_type, vtkInformation* inInfo, vtkInformation* outInfo)
 {
-  if (request_type == vtkPVView::REQUEST_RENDER())
+  if (!this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo))
   {
-    vtkImageData* height = ReadMap(this->HeightMapReader, this->HeightMapFileName);
-    vtkImageData* normal = ReadMap(this->NormalMapReader, this->NormalMapFileName);
+    return 0;
+  }
+  if (request_type == vtkPVView::REQUEST_UPDATE())
+  {
+    // Every rank holds the whole map (RequestUpdateExtent): the root's goes to the client,
+    // each rendering rank keeps its own.
+    for (Map* map : { &this->HeightMap, &this->NormalMap })
+    {
+      vtkPVView::SetPiece(inInfo, this, map->FromPort, 0, map->Port);
+      vtkPVRenderView::SetDeliverToClientAndRenderingProcesses(
+        inInfo, this, true, false, map->Port);
+    }
+  }
+  else if (request_type == vtkPVView::REQUEST_RENDER())
+  {
+    vtkImageData* height = this->ResolveMap(this->HeightMap, inInfo);
+    vtkImageData* normal = this->ResolveMap(this->NormalMap, inInfo);
     SetOnMappers(this->Mapper, this->LODMapper, &vtkDetailMappingMapper::SetHeightMap, height);
     SetOnMappers(this->Mapper, this->LODMapper, &vtkDetailMappingMapper::SetNormalMap, normal);
   }
-  return this->Superclass::ProcessViewRequest(request_type, inInfo, outInfo);
+  return 1;
 }
 
 //------------------------------------------------------------------------------
 void vtkDetailMappingRepresentation::PrintSelf(ostream& os, vtkIndent indent)
 {
   this->Superclass::PrintSelf(os, indent);
-  os << indent << "HeightMapFileName: " << this->HeightMapFileName << "\n";
-  os << indent << "NormalMapFileName: " << this->NormalMapFileName << "\n";
+  os << indent << "HeightMapFileName: " << this->HeightMap.FileName << "\n";
+  os << indent << "NormalMapFileName: " << this->NormalMap.FileName << "\n";
   os << indent << "DetailMapper:\n";
   this->GetDetailMapper()->PrintSelf(os, indent.GetNextIndent());
 }

@@ -9,9 +9,11 @@
  * vtkDetailMappingMapper with the settings below, which are that mapper's. Colouring,
  * lighting, block colours and visibility, LOD and parallel compositing are ParaView's.
  *
- * The height and normal maps come from files (HeightMapFileName, NormalMapFileName: any
- * image vtkOIIOImageReader reads, 16-bit and float maps at full precision), read on the
- * processes that render, where the file must be. A file that cannot be read gives
+ * The height and normal maps come from the pipeline (input ports 1 and 2: images, asked for
+ * whole on every rank and delivered wherever the surface is rendered) or from files
+ * (HeightMapFileName, NormalMapFileName: any image vtkOIIOImageReader reads, 16-bit and
+ * float maps at full precision, read on the processes that render, where the file must
+ * be); a connected map wins over its file. A file that cannot be read gives
  * vtkOIIOImageReader's error, and the mapper then renders without that map (its fallback,
  * with its warning). The surface needs texture coordinates and, for tangent-space work, the
  * MikkTSpace tangents Tangent Frames writes.
@@ -23,12 +25,12 @@
 
 #include "DetailMappingParaViewRepresentationsModule.h" // For export macro
 #include "vtkGeometryRepresentationWithFaces.h"
-#include "vtkNew.h" // For vtkNew
+#include "vtkImageData.h" // For vtkNew<vtkImageData>
+#include "vtkNew.h"       // For vtkNew
 
 #include <string> // For the file names
 
 class vtkDetailMappingMapper;
-class vtkImageData;
 class vtkOIIOImageReader;
 
 class DETAILMAPPINGPARAVIEWREPRESENTATIONS_EXPORT vtkDetailMappingRepresentation
@@ -80,26 +82,51 @@ public:
   int GetRenderedTechnique();
 
   /**
-   * Reads the maps before the view renders.
+   * Hands the maps of ports 1 and 2 to the view for delivery, and gives the mappers the
+   * maps before the view renders.
    */
   int ProcessViewRequest(vtkInformationRequestKey* request_type, vtkInformation* inInfo,
     vtkInformation* outInfo) override;
+
+  /**
+   * The input ports of the maps.
+   */
+  enum MapPorts
+  {
+    HEIGHT_MAP_PORT = 1,
+    NORMAL_MAP_PORT = 2
+  };
 
 protected:
   vtkDetailMappingRepresentation();
   ~vtkDetailMappingRepresentation() override;
 
+  int FillInputPortInformation(int port, vtkInformation* info) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+
 private:
   vtkDetailMappingRepresentation(const vtkDetailMappingRepresentation&) = delete;
   void operator=(const vtkDetailMappingRepresentation&) = delete;
 
-  // The image a map file gives, or nullptr for no file or one that did not read.
-  static vtkImageData* ReadMap(vtkOIIOImageReader* reader, const std::string& fileName);
+  // One map: its port's image, as this process holds it (empty when nothing is connected),
+  // and its file.
+  struct Map
+  {
+    int Port;
+    std::string FileName;
+    vtkNew<vtkImageData> FromPort;
+    vtkNew<vtkOIIOImageReader> Reader;
+  };
+  // The map the mappers use: the port's image as the view delivered it, else the file's,
+  // else nullptr.
+  vtkImageData* ResolveMap(Map& map, vtkInformation* viewInfo);
+  void SetMapFileName(Map& map, const char* name);
 
-  std::string HeightMapFileName;
-  std::string NormalMapFileName;
-  vtkNew<vtkOIIOImageReader> HeightMapReader;
-  vtkNew<vtkOIIOImageReader> NormalMapReader;
+  Map HeightMap;
+  Map NormalMap;
 };
 
 #endif

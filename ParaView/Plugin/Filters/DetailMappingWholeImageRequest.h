@@ -1,0 +1,34 @@
+// SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
+// SPDX-License-Identifier: BSD-3-Clause
+// The request a map input needs in a distributed run: its whole extent, as one piece and
+// without ghost levels, on every rank, since a surface's texture coordinates can point
+// anywhere in it (the pipeline would otherwise ask each rank for the output's piece).
+#ifndef DetailMappingWholeImageRequest_h
+#define DetailMappingWholeImageRequest_h
+
+#include "vtkInformation.h"
+#include "vtkInformationVector.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
+
+namespace detailmapping
+{
+// Asks the first connection of `port` (if any) for its whole image.
+inline void RequestWholeImage(vtkInformationVector* port)
+{
+  vtkInformation* info = port->GetInformationObject(0);
+  if (!info)
+  {
+    return;
+  }
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  info->Set(SDDP::UPDATE_PIECE_NUMBER(), 0);
+  info->Set(SDDP::UPDATE_NUMBER_OF_PIECES(), 1);
+  info->Set(SDDP::UPDATE_NUMBER_OF_GHOST_LEVELS(), 0);
+  if (info->Has(SDDP::WHOLE_EXTENT()))
+  {
+    info->Set(SDDP::UPDATE_EXTENT(), info->Get(SDDP::WHOLE_EXTENT()), 6);
+  }
+}
+}
+
+#endif
