@@ -17,6 +17,13 @@ add_test(NAME ParaView.PluginProxies
     "${plugin}" "${data}" "${temp}")
 set_tests_properties(ParaView.PluginProxies PROPERTIES LABELS "paraview;unit")
 
+# The check the plugin makes when loaded, that ParaView and VTK are those it was built against.
+add_executable(TestBuildCheck TestBuildCheck.cxx)
+target_link_libraries(TestBuildCheck PRIVATE DetailMapping::ParaViewRepresentations
+  ParaView::RemotingServerManager)
+add_test(NAME ParaView.BuildCheck COMMAND TestBuildCheck)
+set_tests_properties(ParaView.BuildCheck PROPERTIES LABELS "paraview;unit")
+
 # The "Detail Mapping Surface" representation: offered, its defaults, closer to the displaced
 # truth than Surface, block by block, and its fallbacks on bad input.
 add_test(NAME ParaView.Representation

@@ -1,4 +1,6 @@
 # SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 # SPDX-License-Identifier: BSD-3-Clause
 vtk_module_add_module(DetailMapping::ParaViewRepresentations
-  CLASSES vtkDetailMappingCompositeMapper vtkDetailMappingRepresentation)
+  CLASSES vtkDetailMappingCompositeMapper vtkDetailMappingRepresentation
+  SOURCES DetailMappingBuildCheck.cxx
+  HEADERS DetailMappingBuildCheck.h)
