@@ -2,18 +2,23 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkSeamPreservingDecimation.h"
 
+#include "DetailMappingGhostLevels.h"
 #include "DetailMappingValidate.h"
 
 #include "vtkCellArray.h"
+#include "vtkCommunicator.h"
 #include "vtkIdList.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
+#include "vtkMultiProcessController.h"
+#include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
 #include "vtkStaticPointLocator.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTriangleFilter.h"
 
 #include <glm/glm.hpp>
@@ -250,6 +255,42 @@ void KeepUsedPoints(vtkPolyData* mesh, const std::vector<unsigned>& simplified, 
   }
   output->SetPolys(polys);
 }
+
+// The triangles the polygons and strips of `mesh` make.
+vtkIdType CountTriangles(vtkPolyData* mesh)
+{
+  vtkIdType count = 0;
+  for (vtkCellArray* cells : { mesh->GetPolys(), mesh->GetStrips() })
+  {
+    const vtkIdType numCells = cells->GetNumberOfCells();
+    for (vtkIdType c = 0; c < numCells; ++c)
+    {
+      count += std::max<vtkIdType>(0, cells->GetCellSize(c) - 2);
+    }
+  }
+  return count;
+}
+
+// A piece's share of `target`: in proportion to its triangles among all ranks' (every rank
+// takes part in the sum, whatever its piece holds), or an equal share where no controller
+// spans the pieces.
+vtkIdType PieceTarget(vtkIdType target, vtkIdType localTriangles, int numberOfPieces)
+{
+  vtkMultiProcessController* controller = vtkMultiProcessController::GetGlobalController();
+  if (!controller || controller->GetNumberOfProcesses() != numberOfPieces)
+  {
+    return std::max<vtkIdType>(1, target / numberOfPieces);
+  }
+  vtkIdType globalTriangles = 0;
+  controller->AllReduce(&localTriangles, &globalTriangles, 1, vtkCommunicator::SUM_OP);
+  if (globalTriangles <= 0)
+  {
+    return target;
+  }
+  return std::max<vtkIdType>(1,
+    static_cast<vtkIdType>(std::llround(static_cast<double>(target) * localTriangles /
+      static_cast<double>(globalTriangles))));
+}
 }
 
 //------------------------------------------------------------------------------
@@ -259,6 +300,29 @@ int vtkSeamPreservingDecimation::RequestData(
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   this->Error = 0.0;
+  // One piece of several (a distributed run): the piece's own cells, without the ghost cells
+  // other ranks own, simplified to the piece's share of TargetNumberOfTriangles with its
+  // open borders locked, so that the pieces still meet along the partition boundary.
+  vtkIdType target = this->TargetNumberOfTriangles;
+  unsigned options = this->LockBorder ? static_cast<unsigned>(meshopt_SimplifyLockBorder) : 0u;
+  vtkNew<vtkPolyData> owned;
+  if (detailmapping::IsPieceOfSeveral(outputVector))
+  {
+    if (input)
+    {
+      owned->ShallowCopy(input);
+      owned->RemoveGhostCells();
+    }
+    const int numberOfPieces = outputVector->GetInformationObject(0)->Get(
+      vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES());
+    target = PieceTarget(target, CountTriangles(owned), numberOfPieces);
+    options |= static_cast<unsigned>(meshopt_SimplifyLockBorder);
+    if (owned->GetNumberOfCells() == 0)
+    {
+      return 1; // a rank that holds nothing
+    }
+    input = owned;
+  }
   const std::string why = detailmapping::CheckPolyData(input);
   if (!why.empty())
   {
@@ -276,13 +340,12 @@ int vtkSeamPreservingDecimation::RequestData(
   this->UpdateProgress(0.1);
 
   const double extent = mesh->GetLength();
-  Simplifier simplify{ indices, positions, static_cast<float>(this->MaxError),
-    this->LockBorder ? static_cast<unsigned>(meshopt_SimplifyLockBorder) : 0u,
+  Simplifier simplify{ indices, positions, static_cast<float>(this->MaxError), options,
     DegenerateAreaFraction * extent * extent, {} };
   const vtkIdType numTris = mesh->GetNumberOfPolys();
   float relativeError = 0.0f;
   const std::vector<unsigned> simplified = SimplifyToTarget(this, simplify,
-    static_cast<size_t>(std::min(this->TargetNumberOfTriangles, numTris)),
+    static_cast<size_t>(std::min(target, numTris)),
     static_cast<size_t>(numTris), relativeError);
   this->Error = relativeError *
     meshopt_simplifyScale(positions.data(), positions.size() / 3, 3 * sizeof(float));

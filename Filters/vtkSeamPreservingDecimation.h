@@ -27,6 +27,14 @@
  * target count decides); simplification also stops early where topology forbids more
  * collapses. GetError() reports the deformation reached, in the mesh's units. With
  * LockBorder on, points on open borders don't move.
+ *
+ * In a distributed run (the output asked for one piece of several), each piece simplifies
+ * the cells it owns (ghost cells are dropped) to its share of TargetNumberOfTriangles, in
+ * proportion to its triangles among all ranks' (vtkMultiProcessController's global
+ * controller; every rank must execute), with its open borders locked: the partition
+ * boundary stays where it is on both sides and the pieces still meet, at the price of more
+ * triangles along it than a serial run leaves. The output has no ghost cells; a filter
+ * downstream that needs them (Tangent Frames) asks for them through a ghost-cell generator.
  */
 #ifndef vtkSeamPreservingDecimation_h
 #define vtkSeamPreservingDecimation_h

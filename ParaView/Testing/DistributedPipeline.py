@@ -10,9 +10,10 @@
       -> Redistribute DataSet -> Extract Surface (the surface split across the ranks)
       -> Ghost Cells Generator (BuildIfRequired: only the ghost levels asked downstream)
       -> Tangent Frames -> Warp By Height Map (RecomputeNormals: the fan of every point)
+      -> (from the ghost cells generator) Seam Preserving Decimation to 2,000 triangles
 
 Each filter's output is written, a piece a rank (ghost cells included, marked in vtkGhostType),
-to <output prefix>-frames.pvtp and <output prefix>-warp.pvtp. (servermanager.Fetch would
+to <output prefix>-frames.pvtp, <output prefix>-warp.pvtp and <output prefix>-decimated.pvtp. (servermanager.Fetch would
 gather them through VTK's legacy format, which drops the 3-component Tangents.) With --no-redistribute
 the reader's pieces go on as they are: rank 0 holds everything, the other ranks nothing.
 With --render, Tangent Frames' output is also shown as "Detail Mapping Surface" (parallax
@@ -33,6 +34,10 @@ for folder in reversed(os.environ.get("PYTHONPATH", "").split(os.pathsep)):
         sys.path.insert(0, folder)
 
 from paraview.simple import *  # noqa: E402,F401,F403
+
+
+# Seam Preserving Decimation's TargetNumberOfTriangles (TestDistributed.py reads it).
+DECIMATED = 2000
 
 
 def render(frames, height_map, file_name):
@@ -81,9 +86,10 @@ def main(argv):
     frames = TangentFrames(Input=ghosts)
     warp = WarpByHeightMap(Input=frames, HeightMapFileName=height_map, HeightScale=0.05,
                            MidLevel=0.5, Interpolation="Cubic")
+    decimated = SeamPreservingDecimation(Input=ghosts, TargetNumberOfTriangles=DECIMATED)
     if "--render" in options:
         render(frames, height_map, prefix + "-render.png")
-    for name, proxy in (("frames", frames), ("warp", warp)):
+    for name, proxy in (("frames", frames), ("warp", warp), ("decimated", decimated)):
         # No ghost level from the writer (ParaView's asks for one by default): the ghost cells
         # in the files are those the filters asked for.
         SaveData("%s-%s.pvtp" % (prefix, name), proxy=proxy, GhostLevel=0)

@@ -18,20 +18,23 @@ included) must have the arrays and coordinates of a serial point with its Source
 serial ones, once each. Without ghost levels asked upstream the points on the partition
 boundaries have half their fans and fail. The second test puts the whole surface on rank 0
 (no redistribution): rank 1's piece is empty, and the run must give the serial arrays with
-no error or warning, and end. The third renders the surface as "Detail Mapping Surface" on
-2 ranks, composited by IceT, and the picture must match the serial one as VTK's regression
-tests compare pictures."""
+no error or warning, and end. In every run Seam Preserving Decimation's pieces must meet,
+with no open edge between them, and hold the target's triangles between them. The last test
+renders the surface as "Detail Mapping Surface" on 2 ranks, composited by IceT, and the
+picture must match the serial one as VTK's regression tests compare pictures."""
 import os
+import re
 import subprocess
 import sys
 import unittest
 
 from vtkmodules.vtkCommonCore import vtkIdTypeArray
 from vtkmodules.vtkCommonDataModel import vtkDataSetAttributes
+from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkFeatureEdges
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkFiltersTexture import vtkTextureMapToSphere
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkIOXML import vtkXMLPPolyDataReader, vtkXMLPolyDataWriter
+from vtkmodules.vtkIOXML import vtkXMLPPolyDataReader, vtkXMLPolyDataReader, vtkXMLPolyDataWriter
 from vtkmodules.vtkImagingCore import vtkImageDifference
 
 PLUGIN, DATA, TEMP, PVBATCH, MPIEXEC = sys.argv[1:6]
@@ -41,6 +44,7 @@ HEIGHT_MAP = os.path.join(DATA, "bricks-height.png")
 TIMEOUT = 180  # seconds a run may take (a few here) before it counts as a hang
 TOLERANCE = 1e-6  # float32 arrays: the runs differ by 6e-8 (one rounding) here
 GHOST_ARRAY = vtkDataSetAttributes.GhostArrayName()
+DECIMATED = 2000  # DistributedPipeline.py's TargetNumberOfTriangles
 
 
 def write_sphere(file_name, theta, phi):
@@ -80,7 +84,7 @@ def run_pipeline(prefix, input_file, ranks, *options):
         list(options)
     if ranks > 1:
         command = [MPIEXEC, "-np", str(ranks)] + command
-    for name in ("frames.pvtp", "warp.pvtp", "render.png"):
+    for name in ("frames.pvtp", "warp.pvtp", "decimated.pvtp", "render.png"):
         if os.path.exists("%s-%s" % (prefix, name)):
             os.remove("%s-%s" % (prefix, name))
     run = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -143,13 +147,36 @@ def worst_mismatch(values, candidates):
     return min(max(abs(a - b) for a, b in zip(values, other)) for other in candidates)
 
 
+def open_edges(surface):
+    """The edges of `surface` that are not shared by exactly two triangles, once points at
+    the same place (the two sides of a partition boundary) are merged."""
+    merged = vtkCleanPolyData()
+    merged.SetInputData(surface)
+    merged.SetTolerance(0.0)
+    edges = vtkFeatureEdges()
+    edges.SetInputConnection(merged.GetOutputPort())
+    edges.BoundaryEdgesOn()
+    edges.NonManifoldEdgesOn()
+    edges.FeatureEdgesOff()
+    edges.ManifoldEdgesOff()
+    edges.Update()
+    return edges.GetOutput().GetNumberOfCells()
+
+
 class TestDistributed(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
         cls.input_file = os.path.join(TEMP, "TestDistributed-input.vtp")
         write_sphere(cls.input_file, 96, 48)
+        reader = vtkXMLPolyDataReader()
+        reader.SetFileName(cls.input_file)
+        reader.Update()
+        cls.input_points = reader.GetOutput()
         cls.serial = os.path.join(TEMP, "TestDistributed-serial")
         run_pipeline(cls.serial, cls.input_file, 1)
+
+    def testSerialDecimation(self):
+        self.assertDecimatedWhole(self.serial)
 
     def assertSameArrays(self, parallel_prefix):
         for name in ("frames", "warp"):
@@ -178,9 +205,23 @@ class TestDistributed(unittest.TestCase):
                           "worst (difference, SourceId): %s" % (name, len(bad), TOLERANCE,
                                                                 sorted(bad)[-5:]))
 
+    def assertDecimatedWhole(self, prefix):
+        """Seam Preserving Decimation's pieces meet (no open edge between them), hold the
+        target's triangles between them, and keep input points only."""
+        decimated = read(prefix + "-decimated.pvtp")
+        self.assertEqual(open_edges(decimated), 0, "the decimated pieces do not meet")
+        triangles = decimated.GetNumberOfCells()
+        self.assertGreater(triangles, 0.9 * DECIMATED)
+        self.assertLess(triangles, 1.1 * DECIMATED)
+        ids = decimated.GetPointData().GetArray("SourceId")
+        for point in range(decimated.GetNumberOfPoints()):
+            original = self.input_points.GetPoint(int(ids.GetValue(point)))
+            self.assertEqual(decimated.GetPoint(point), original)
+
     def assertTwoRanks(self, prefix, *options):
         run_pipeline(prefix, self.input_file, 2, *options)
         self.assertSameArrays(prefix)
+        self.assertDecimatedWhole(prefix)
         # The run did split the surface: two pieces, each with cells of its own.
         reader = vtkXMLPPolyDataReader()
         reader.SetFileName(prefix + "-warp.pvtp")
@@ -207,6 +248,7 @@ class TestDistributed(unittest.TestCase):
         for word in ("ERR|", "WARN|", "ERROR", "Warning"):
             self.assertNotIn(word, output)
         self.assertSameArrays(prefix)
+        self.assertDecimatedWhole(prefix)
 
     def testRepresentationTwoRanks(self):
         """The representation on 2 ranks, composited, against the serial picture."""
@@ -215,8 +257,8 @@ class TestDistributed(unittest.TestCase):
             prefix = os.path.join(TEMP, "TestDistributed-render-%d" % ranks)
             output = run_pipeline(prefix, self.input_file, ranks, "--render")
             # Each rank rendered a piece of its own.
-            cells = [int(line.split()[3]) for line in output.splitlines()
-                     if line.startswith("rank ") and " rendered " in line]
+            # (The ranks' lines can interleave in the output.)
+            cells = [int(n) for n in re.findall(r"rank \d+ rendered (\d+) cells", output)]
             self.assertEqual(len(cells), ranks, output[-2000:])
             self.assertGreater(min(cells), 1000 if ranks > 1 else 8000, output[-2000:])
             print("%d rank(s): cells rendered per rank %s" % (ranks, cells))

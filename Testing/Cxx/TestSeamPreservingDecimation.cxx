@@ -6,7 +6,9 @@
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkCellArray.h"
+#include "vtkCellData.h"
 #include "vtkDataArray.h"
+#include "vtkDataSetAttributes.h"
 #include "vtkFeatureEdges.h"
 #include "vtkGenericCell.h"
 #include "vtkImageData.h"
@@ -17,13 +19,16 @@
 #include "vtkStaticCellLocator.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkTriangleFilter.h"
+#include "vtkUnsignedCharArray.h"
 #include "vtkWarpByHeightMap.h"
 
 #include <glm/glm.hpp>
 
 #include <cmath>
 #include <map>
+#include <set>
 #include <tuple>
+#include <vector>
 
 namespace
 {
@@ -172,6 +177,73 @@ int TestSeamPreservingDecimation(int, char*[])
   // the scale of what the coarse mesh may miss.
   check(worst < 0.05, "the coarse surface stays within the relief of the dense one");
   check(decimate->GetError() > 0.0 && decimate->GetError() < 0.05, "the reported deformation");
+  // One piece of two, as a distributed run gives it: the cells at x < 0 and a ring of ghost
+  // cells beyond. The piece simplifies its own cells only, to its share of the target (half:
+  // no controller spans the pieces here), and the points on its border with the other piece
+  // stay where they are.
+  {
+    vtkNew<vtkPolyData> piece;
+    piece->SetPoints(dense->GetPoints());
+    piece->GetPointData()->ShallowCopy(dense->GetPointData());
+    vtkNew<vtkCellArray> polys;
+    vtkNew<vtkUnsignedCharArray> ghosts;
+    ghosts->SetName(vtkDataSetAttributes::GhostArrayName());
+    std::vector<char> owned(static_cast<size_t>(dense->GetNumberOfPoints()), 0);
+    std::vector<char> ghosted(owned.size(), 0);
+    vtkIdType npts;
+    const vtkIdType* ids;
+    for (dense->GetPolys()->InitTraversal(); dense->GetPolys()->GetNextCell(npts, ids);)
+    {
+      double x = 0.0;
+      for (vtkIdType k = 0; k < npts; ++k)
+      {
+        x += dense->GetPoint(ids[k])[0] / npts;
+      }
+      if (x < 0.05)
+      {
+        polys->InsertNextCell(npts, ids);
+        ghosts->InsertNextValue(x < 0.0 ? 0 : vtkDataSetAttributes::DUPLICATECELL);
+        for (vtkIdType k = 0; k < npts; ++k)
+        {
+          (x < 0.0 ? owned : ghosted)[ids[k]] = 1;
+        }
+      }
+    }
+    piece->SetPolys(polys);
+    piece->GetCellData()->AddArray(ghosts);
+    vtkNew<vtkSeamPreservingDecimation> filter;
+    filter->SetInputData(piece);
+    filter->SetTargetNumberOfTriangles(1000);
+    filter->UpdatePiece(0, 2, 0);
+    vtkPolyData* half = filter->GetOutput();
+    std::cout << "piece 0 of 2: " << half->GetNumberOfPolys() << " triangles" << std::endl;
+    check(half->GetNumberOfPolys() >= 450 && half->GetNumberOfPolys() <= 550,
+      "piece of two: half the target");
+    std::set<std::tuple<double, double, double>> kept;
+    bool ownPoints = true;
+    for (vtkIdType p = 0; p < half->GetNumberOfPoints(); ++p)
+    {
+      const double* x = half->GetPoint(p);
+      kept.emplace(x[0], x[1], x[2]);
+      ownPoints = ownPoints && x[0] < 0.05;
+    }
+    check(ownPoints && !half->GetCellData()->GetArray(vtkDataSetAttributes::GhostArrayName()),
+      "piece of two: its own cells only, no ghosts");
+    int moved = 0, border = 0;
+    for (vtkIdType p = 0; p < dense->GetNumberOfPoints(); ++p)
+    {
+      // Not at the poles, where vtkTexturedSphereSource's copies of the pole point make
+      // triangles of no area, which the filter drops (see the class comment) on either side.
+      if (owned[p] && ghosted[p] && std::abs(dense->GetPoint(p)[2]) < 0.5)
+      {
+        ++border;
+        const double* x = dense->GetPoint(p);
+        moved += kept.count(std::make_tuple(x[0], x[1], x[2])) == 0;
+      }
+    }
+    std::cout << "piece of two: " << moved << " of " << border << " border points gone" << std::endl;
+    check(border > 100 && moved == 0, "piece of two: the border with the other piece is kept");
+  }
 
   // Bad input.
   {
