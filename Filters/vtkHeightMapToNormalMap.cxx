@@ -3,6 +3,7 @@
 #include "vtkHeightMapToNormalMap.h"
 
 #include "DetailMappingValidate.h"
+#include "DetailMappingWholeImageRequest.h"
 
 #include "vtkDataArray.h"
 #include "vtkHeightFieldSampler.h"
@@ -81,6 +82,18 @@ int vtkHeightMapToNormalMap::RequestInformation(
 {
   vtkDataObject::SetPointDataActiveScalarInfo(
     outputVector->GetInformationObject(0), ScalarTypeOf(this->OutputEncoding), 3);
+  // Any piece of the output can be asked for: RequestData crops its whole result to it.
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkHeightMapToNormalMap::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole map, whatever piece of the output is asked for: RequestData works on all of it
+  // (its wrap and its size in texels), then crops the output to the piece.
+  detailmapping::RequestWholeImage(inputVector[0]);
   return 1;
 }
 
@@ -185,6 +198,7 @@ int vtkHeightMapToNormalMap::RequestData(
       return 1;
     }
   }
+  detailmapping::CropToRequest(outputVector);
   this->UpdateProgress(1.0);
   return 1;
 }

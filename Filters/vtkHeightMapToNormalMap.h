@@ -22,7 +22,9 @@
  * Output: an image of the same extent with 3-component point scalars named "Normals":
  * float unit normals by default, or encoded as c = 0.5 n + 0.5 in unsigned char or
  * unsigned short (SetOutputEncodingToUnsignedChar/UnsignedShort). The green channel holds
- * +v (OpenGL convention) unless GreenConventionToDirectX, which stores -v.
+ * +v (OpenGL convention) unless GreenConventionToDirectX, which stores -v. Asked for a
+ * piece of its output (streaming, a distributed run), the filter reads the whole map and
+ * gives that piece of the whole map's normals.
  */
 #ifndef vtkHeightMapToNormalMap_h
 #define vtkHeightMapToNormalMap_h
@@ -129,6 +131,8 @@ protected:
   ~vtkHeightMapToNormalMap() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;

@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNormalMapToHeightMap.h"
 
+#include "DetailMappingWholeImageRequest.h"
+
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
@@ -143,6 +145,18 @@ int vtkNormalMapToHeightMap::RequestInformation(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
 {
   vtkDataObject::SetPointDataActiveScalarInfo(outputVector->GetInformationObject(0), VTK_FLOAT, 1);
+  // Any piece of the output can be asked for: RequestData crops its whole result to it.
+  outputVector->GetInformationObject(0)->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkNormalMapToHeightMap::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // The whole map, whatever piece of the output is asked for: RequestData works on all of it
+  // (its wrap and its size in texels), then crops the output to the piece.
+  detailmapping::RequestWholeImage(inputVector[0]);
   return 1;
 }
 
@@ -312,6 +326,7 @@ int vtkNormalMapToHeightMap::RequestData(
   {
     heights->SetValue(static_cast<vtkIdType>(t), static_cast<float>(x[t] - lowest));
   }
+  detailmapping::CropToRequest(outputVector);
   this->UpdateProgress(1.0);
   return 1;
 }

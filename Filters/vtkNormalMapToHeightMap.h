@@ -20,6 +20,9 @@
  * reconstructed as sqrt(1 - n_x^2 - n_y^2). The green channel holds +v (OpenGL) unless
  * GreenConventionToDirectX. Normals with n_z <= 0.01 are clamped to that (with a warning).
  * Output: a float image of the same extent, 1 component named "Height".
+ *
+ * The integration is global: asked for a piece of its output (streaming, a distributed run),
+ * the filter reads the whole normal map, integrates it, and gives that piece of the result.
  */
 #ifndef vtkNormalMapToHeightMap_h
 #define vtkNormalMapToHeightMap_h
@@ -96,6 +99,8 @@ protected:
   ~vtkNormalMapToHeightMap() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;

@@ -3,17 +3,21 @@
 """The pipeline TestDistributed.py runs once serially and once on several ranks, in pvbatch:
 
     [mpiexec -np N] pvbatch --symmetric DistributedPipeline.py <DetailMappingParaView.so>
-        <input.vtp> <height map> <output prefix> [--no-redistribute] [--paraview-ghost-levels G]
-        [--render]
+        <input.vtp> <height map> <heights.vti> <output prefix> [--no-redistribute]
+        [--paraview-ghost-levels G] [--render]
 
     XML PolyData Reader (input.vtp: one piece, so rank 0 reads all of it)
       -> Redistribute DataSet -> Extract Surface (the surface split across the ranks)
       -> Ghost Cells Generator (BuildIfRequired: only the ghost levels asked downstream)
       -> Tangent Frames -> Warp By Height Map (RecomputeNormals: the fan of every point)
       -> (from the ghost cells generator) Seam Preserving Decimation to 2,000 triangles
+    XML Image Data Reader (the height map as heights.vti: it reads the piece of the image it is
+      asked for) -> Height Map To Normal Map -> Normal Map To Height Map
 
 Each filter's output is written, a piece a rank (ghost cells included, marked in vtkGhostType),
-to <output prefix>-frames.pvtp, <output prefix>-warp.pvtp and <output prefix>-decimated.pvtp. (servermanager.Fetch would
+to <output prefix>-frames.pvtp, <output prefix>-warp.pvtp and <output prefix>-decimated.pvtp,
+and the images to <output prefix>-normals.pvti and <output prefix>-heights.pvti (a piece of
+the image a rank, as the pipeline splits images). (servermanager.Fetch would
 gather them through VTK's legacy format, which drops the 3-component Tangents.) With --no-redistribute
 the reader's pieces go on as they are: rank 0 holds everything, the other ranks nothing.
 With --render, Tangent Frames' output is also shown as "Detail Mapping Surface" (parallax
@@ -71,8 +75,8 @@ def render(frames, height_map, file_name):
 
 
 def main(argv):
-    plugin, input_file, height_map, prefix = argv[:4]
-    options = argv[4:]
+    plugin, input_file, height_map, height_image, prefix = argv[:5]
+    options = argv[5:]
     redistribute = "--no-redistribute" not in options
     if "--paraview-ghost-levels" in options:
         from paraview.modules.vtkRemotingCore import vtkProcessModule
@@ -89,6 +93,11 @@ def main(argv):
     decimated = SeamPreservingDecimation(Input=ghosts, TargetNumberOfTriangles=DECIMATED)
     if "--render" in options:
         render(frames, height_map, prefix + "-render.png")
+    normals = HeightMapToNormalMap(Input=XMLImageDataReader(FileName=[height_image]),
+                                   HeightScale=0.05)
+    heights = NormalMapToHeightMap(Input=normals, HeightScale=0.05)
+    SaveData(prefix + "-normals.pvti", proxy=normals)
+    SaveData(prefix + "-heights.pvti", proxy=heights)
     for name, proxy in (("frames", frames), ("warp", warp), ("decimated", decimated)):
         # No ghost level from the writer (ParaView's asks for one by default): the ghost cells
         # in the files are those the filters asked for.

@@ -19,7 +19,8 @@ serial ones, once each. Without ghost levels asked upstream the points on the pa
 boundaries have half their fans and fail. The second test puts the whole surface on rank 0
 (no redistribution): rank 1's piece is empty, and the run must give the serial arrays with
 no error or warning, and end. In every run Seam Preserving Decimation's pieces must meet,
-with no open edge between them, and hold the target's triangles between them. The last test
+with no open edge between them, and hold the target's triangles between them, and the image filters give
+the serial image texel for texel. The last test
 renders the surface as "Detail Mapping Surface" on 2 ranks, composited by IceT, and the
 picture must match the serial one as VTK's regression tests compare pictures."""
 import os
@@ -34,13 +35,17 @@ from vtkmodules.vtkFiltersCore import vtkCleanPolyData, vtkFeatureEdges
 from vtkmodules.vtkFiltersSources import vtkSphereSource
 from vtkmodules.vtkFiltersTexture import vtkTextureMapToSphere
 from vtkmodules.vtkIOImage import vtkPNGReader
-from vtkmodules.vtkIOXML import vtkXMLPPolyDataReader, vtkXMLPolyDataReader, vtkXMLPolyDataWriter
+from vtkmodules.vtkIOXML import (vtkXMLImageDataWriter, vtkXMLPImageDataReader,
+                                 vtkXMLPPolyDataReader, vtkXMLPolyDataReader,
+                                 vtkXMLPolyDataWriter)
 from vtkmodules.vtkImagingCore import vtkImageDifference
 
 PLUGIN, DATA, TEMP, PVBATCH, MPIEXEC = sys.argv[1:6]
 del sys.argv[1:6]
 PIPELINE = os.path.join(os.path.dirname(os.path.abspath(__file__)), "DistributedPipeline.py")
 HEIGHT_MAP = os.path.join(DATA, "bricks-height.png")
+# The height map as a VTK image file, whose reader reads the piece it is asked for.
+HEIGHT_IMAGE = os.path.join(TEMP, "TestDistributed-heights.vti")
 TIMEOUT = 180  # seconds a run may take (a few here) before it counts as a hang
 TOLERANCE = 1e-6  # float32 arrays: the runs differ by 6e-8 (one rounding) here
 GHOST_ARRAY = vtkDataSetAttributes.GhostArrayName()
@@ -80,11 +85,12 @@ def launch_environment():
 
 def run_pipeline(prefix, input_file, ranks, *options):
     """Runs DistributedPipeline.py on `ranks` ranks (1: plain pvbatch); returns its output."""
-    command = [PVBATCH, "--symmetric", PIPELINE, PLUGIN, input_file, HEIGHT_MAP, prefix] + \
-        list(options)
+    command = [PVBATCH, "--symmetric", PIPELINE, PLUGIN, input_file, HEIGHT_MAP, HEIGHT_IMAGE,
+               prefix] + list(options)
     if ranks > 1:
         command = [MPIEXEC, "-np", str(ranks)] + command
-    for name in ("frames.pvtp", "warp.pvtp", "decimated.pvtp", "render.png"):
+    for name in ("frames.pvtp", "warp.pvtp", "decimated.pvtp", "normals.pvti", "heights.pvti",
+                 "render.png"):
         if os.path.exists("%s-%s" % (prefix, name)):
             os.remove("%s-%s" % (prefix, name))
     run = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -166,6 +172,12 @@ def open_edges(surface):
 class TestDistributed(unittest.TestCase):
     @classmethod
     def setUpClass(cls):
+        png = vtkPNGReader()
+        png.SetFileName(HEIGHT_MAP)
+        image_writer = vtkXMLImageDataWriter()
+        image_writer.SetFileName(HEIGHT_IMAGE)
+        image_writer.SetInputConnection(png.GetOutputPort())
+        assert image_writer.Write()
         cls.input_file = os.path.join(TEMP, "TestDistributed-input.vtp")
         write_sphere(cls.input_file, 96, 48)
         reader = vtkXMLPolyDataReader()
@@ -218,10 +230,37 @@ class TestDistributed(unittest.TestCase):
             original = self.input_points.GetPoint(int(ids.GetValue(point)))
             self.assertEqual(decimated.GetPoint(point), original)
 
+    def assertSameImages(self, prefix):
+        """Height Map To Normal Map and Normal Map To Height Map give the serial image,
+        texel for texel, however the image is split."""
+        for name, tolerance in (("normals", 1e-6), ("heights", 1e-5)):
+            images = []
+            for run in (self.serial, prefix):
+                reader = vtkXMLPImageDataReader()
+                reader.SetFileName("%s-%s.pvti" % (run, name))
+                reader.Update()
+                images.append(reader.GetOutput())
+            serial, parallel = images
+            self.assertEqual(parallel.GetExtent(), serial.GetExtent(), name)
+            if prefix != self.serial and "no-redistribute" not in prefix:
+                pieces = vtkXMLPImageDataReader()
+                pieces.SetFileName("%s-%s.pvti" % (prefix, name))
+                pieces.UpdateInformation()
+                self.assertEqual(pieces.GetNumberOfPieces(), 2, name)
+            a = serial.GetPointData().GetScalars()
+            b = parallel.GetPointData().GetScalars()
+            worst = max(abs(a.GetComponent(t, c) - b.GetComponent(t, c))
+                        for t in range(a.GetNumberOfTuples())
+                        for c in range(a.GetNumberOfComponents()))
+            print("%s: largest difference from the serial image %g" % (name, worst))
+            self.assertLessEqual(worst, tolerance * max(1.0, max(abs(v) for v in a.GetRange())),
+                                 name)
+
     def assertTwoRanks(self, prefix, *options):
         run_pipeline(prefix, self.input_file, 2, *options)
         self.assertSameArrays(prefix)
         self.assertDecimatedWhole(prefix)
+        self.assertSameImages(prefix)
         # The run did split the surface: two pieces, each with cells of its own.
         reader = vtkXMLPPolyDataReader()
         reader.SetFileName(prefix + "-warp.pvtp")

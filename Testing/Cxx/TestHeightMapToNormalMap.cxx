@@ -9,13 +9,17 @@
 #include "vtkHeightMapToNormalMap.h"
 #include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkNormalMapToHeightMap.h"
 #include "vtkOIIOImageReader.h"
 #include "vtkPointData.h"
+#include "vtkRTAnalyticSource.h"
 #include "vtkTesting.h"
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
 #include <cmath>
+#include <initializer_list>
 
 namespace
 {
@@ -322,6 +326,65 @@ int TestHeightMapToNormalMap(int argc, char* argv[])
     }
     check(testing->RegressionTest(filter, 0.15) == vtkTesting::PASSED,
       "the brick normal map matches its baseline");
+  }
+
+  // A piece of the output (a streamed or distributed request), from a source that makes just
+  // the extent asked of it: the filters ask it for the whole map and give the piece of the
+  // whole map's result, texel for texel. Differentiated from the piece alone, the normals
+  // would be scaled by the piece's size and wrap at its edges.
+  {
+    // Source -> vtkHeightMapToNormalMap (-> vtkNormalMapToHeightMap), made anew each time, so
+    // that the one asked for a piece has never run on the whole.
+    struct Chain
+    {
+      vtkNew<vtkRTAnalyticSource> Source;
+      vtkNew<vtkHeightMapToNormalMap> Normals;
+      vtkNew<vtkNormalMapToHeightMap> Integrated;
+      Chain()
+      {
+        this->Source->SetWholeExtent(0, 63, 0, 47, 0, 0);
+        this->Normals->SetInputConnection(this->Source->GetOutputPort());
+        this->Normals->SetHeightScale(0.001);
+        this->Integrated->SetInputConnection(this->Normals->GetOutputPort());
+        this->Integrated->SetHeightScale(0.001);
+      }
+      vtkImageAlgorithm* Last(bool integrate)
+      {
+        return integrate ? static_cast<vtkImageAlgorithm*>(this->Integrated)
+                         : static_cast<vtkImageAlgorithm*>(this->Normals);
+      }
+    };
+    for (bool integrate : { false, true })
+    {
+      Chain wholeChain, pieceChain;
+      vtkImageAlgorithm* wholeFilter = wholeChain.Last(integrate);
+      wholeFilter->Update();
+      vtkImageData* whole = wholeFilter->GetOutput();
+      const int piece[6] = { 0, 63, 20, 47, 0, 0 };
+      vtkImageAlgorithm* pieceFilter = pieceChain.Last(integrate);
+      pieceFilter->UpdateExtent(piece);
+      vtkImageData* part = pieceFilter->GetOutput();
+      const bool same = std::equal(piece, piece + 6, part->GetExtent());
+      vtkDataArray* a = whole->GetPointData()->GetScalars();
+      vtkDataArray* b = part->GetPointData()->GetScalars();
+      double worst = 0.0;
+      for (int j = piece[2]; same && j <= piece[3]; ++j)
+      {
+        for (int i = piece[0]; i <= piece[1]; ++i)
+        {
+          int ijk[3] = { i, j, 0 };
+          const vtkIdType t = whole->ComputePointId(ijk);
+          const vtkIdType u = part->ComputePointId(ijk);
+          for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+          {
+            worst = std::max(worst, std::abs(a->GetComponent(t, c) - b->GetComponent(u, c)));
+          }
+        }
+      }
+      std::cout << pieceFilter->GetClassName() << ", a piece: extent " << (same ? "" : "not ")
+                << "as asked, largest difference " << worst << "\n";
+      check(same && worst <= 1e-6, "a piece of the output is that piece of the whole result");
+    }
   }
   return check.Result();
 }

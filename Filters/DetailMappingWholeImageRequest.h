@@ -2,10 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The request a map input needs in a distributed run: its whole extent, as one piece and
 // without ghost levels, on every rank, since a surface's texture coordinates can point
-// anywhere in it (the pipeline would otherwise ask each rank for the output's piece).
+// anywhere in it and the image filters work on the whole map (the pipeline would otherwise
+// ask each rank for the output's piece); and, for an image filter, the crop of its output
+// to the piece that was asked for.
 #ifndef DetailMappingWholeImageRequest_h
 #define DetailMappingWholeImageRequest_h
 
+#include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
@@ -27,6 +30,19 @@ inline void RequestWholeImage(vtkInformationVector* port)
   if (info->Has(SDDP::WHOLE_EXTENT()))
   {
     info->Set(SDDP::UPDATE_EXTENT(), info->Get(SDDP::WHOLE_EXTENT()), 6);
+  }
+}
+
+// Crops the image output of `outputVector` to the extent asked of it, where that is less
+// than what RequestData made.
+inline void CropToRequest(vtkInformationVector* outputVector)
+{
+  vtkInformation* info = outputVector->GetInformationObject(0);
+  vtkImageData* image = vtkImageData::GetData(info);
+  using SDDP = vtkStreamingDemandDrivenPipeline;
+  if (image && info->Has(SDDP::UPDATE_EXTENT()))
+  {
+    image->Crop(info->Get(SDDP::UPDATE_EXTENT()));
   }
 }
 }
