@@ -3,6 +3,7 @@
 #include "vtkWarpByHeightMap.h"
 
 #include "DetailMappingGhostLevels.h"
+#include "DetailMappingWholeImageRequest.h"
 #include "DetailMappingHeightField.h"
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
@@ -1134,8 +1135,14 @@ int vtkWarpByHeightMap::FillInputPortInformation(int port, vtkInformation* info)
 int vtkWarpByHeightMap::RequestUpdateExtent(
   vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
 {
-  return this->Superclass::RequestUpdateExtent(request, inputVector, outputVector) &&
-    detailmapping::RequestOneMoreGhostLevel(inputVector[0], outputVector);
+  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
+  {
+    return 0;
+  }
+  // The surface's piece with one ghost level more; the height map whole, since the piece's
+  // texture coordinates can point anywhere in it.
+  detailmapping::RequestWholeImage(inputVector[1]);
+  return detailmapping::RequestOneMoreGhostLevel(inputVector[0], outputVector);
 }
 
 //------------------------------------------------------------------------------

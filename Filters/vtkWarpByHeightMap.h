@@ -50,8 +50,7 @@
  * input for one ghost level more than it was asked for, as vtkPPolyDataNormals does, so that
  * the recomputed (or computed) normals of the points on a piece's boundary are those of the
  * whole surface; the ghost cells and points pass to the output, marked in the input's
- * vtkGhostType arrays. The height map on port 1 gets the request the output got (see
- * vtkPVWarpByHeightMap, which asks for all of it).
+ * vtkGhostType arrays. The height map on port 1 is asked for whole, on every rank.
  *
  * The work runs over points with vtkSMPTools, with progress and abort checks between
  * blocks of points.

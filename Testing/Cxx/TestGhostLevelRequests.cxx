@@ -4,19 +4,22 @@
 // (DetailMappingGhostLevels.h): asked for a piece of several with g ghost levels, each asks its
 // surface input for g + 1, so that a chain of them asks for one more a filter; asked for one
 // piece, each asks for what it was asked for (a serial run is unchanged). An empty piece of
-// several is no fault (no warning); an empty serial input still warns. ParaView.Distributed
-// (lane 4) checks the arrays of a run on 2 MPI ranks against the serial run.
+// several is no fault (no warning); an empty serial input still warns. vtkWarpByHeightMap asks
+// for its height map whole. ParaView.Distributed (lane 4) checks the arrays of a run on 2 MPI
+// ranks against the serial run.
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkPolyData.h"
+#include "vtkRTAnalyticSource.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTangentFrames.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkTriangleFilter.h"
 #include "vtkWarpByHeightMap.h"
 
+#include <algorithm>
 #include <string>
 
 namespace
@@ -60,6 +63,26 @@ int TestGhostLevelRequests(int, char*[])
     check(AskedGhostLevels(filter, 0, 1, 0) == 0, name + ": one piece asks for no ghost level");
     check(AskedGhostLevels(filter, 0, 1, 1) == serialGhosts,
       name + ": one piece asks for what a plain filter asks for");
+  }
+
+  // The height map on port 1, from a source that makes the extent asked of it: asked for
+  // whole, as one piece, whatever piece of the surface is asked for.
+  {
+    vtkNew<vtkRTAnalyticSource> heights;
+    heights->SetWholeExtent(0, 15, 0, 15, 0, 0);
+    vtkNew<vtkWarpByHeightMap> mapped;
+    mapped->SetInputConnection(sphere->GetOutputPort());
+    mapped->SetInputConnection(1, heights->GetOutputPort());
+    mapped->SetHeightScale(0.001);
+    mapped->UpdatePiece(1, 2, 0);
+    vtkInformation* map = mapped->GetInputInformation(1, 0);
+    using SDDP = vtkStreamingDemandDrivenPipeline;
+    const int* asked = map->Get(SDDP::UPDATE_EXTENT());
+    const int whole[6] = { 0, 15, 0, 15, 0, 0 };
+    check(asked && std::equal(whole, whole + 6, asked) &&
+        map->Get(SDDP::UPDATE_NUMBER_OF_PIECES()) == 1 &&
+        heights->GetOutput()->GetNumberOfPoints() == 16 * 16,
+      "the height map is asked for whole by a piece of the surface");
   }
 
   // A chain: each fan-dependent filter adds its level.

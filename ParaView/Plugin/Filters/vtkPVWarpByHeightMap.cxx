@@ -2,8 +2,6 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkPVWarpByHeightMap.h"
 
-#include "DetailMappingWholeImageRequest.h"
-
 #include "vtkImageData.h"
 #include "vtkInformation.h"
 #include "vtkInformationVector.h"
@@ -19,20 +17,6 @@ vtkPVWarpByHeightMap::vtkPVWarpByHeightMap() = default;
 vtkPVWarpByHeightMap::~vtkPVWarpByHeightMap()
 {
   this->SetHeightMapFileName(nullptr);
-}
-
-//------------------------------------------------------------------------------
-int vtkPVWarpByHeightMap::RequestUpdateExtent(
-  vtkInformation* request, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
-{
-  if (!this->Superclass::RequestUpdateExtent(request, inputVector, outputVector))
-  {
-    return 0;
-  }
-  // Port 0 keeps the piece the executive copied to it from the output; the map is asked
-  // for whole.
-  detailmapping::RequestWholeImage(inputVector[1]);
-  return 1;
 }
 
 //------------------------------------------------------------------------------

@@ -4,13 +4,9 @@
  * @class   vtkPVWarpByHeightMap
  * @brief   vtkWarpByHeightMap for ParaView: the height map from port 1 or from a file
  *
- * vtkPVWarpByHeightMap is vtkWarpByHeightMap with two things a ParaView pipeline needs:
- * - the height map can come from a file, HeightMapFileName (any image vtkOIIOImageReader
- *   reads; 16-bit and float maps keep their precision), used when nothing is connected to
- *   port 1; a connected map wins over the file;
- * - in a distributed run every rank needs the whole height map, not the piece of it the
- *   pipeline would ask for by default: the request for port 1 is for its whole extent, as
- *   one piece.
+ * vtkPVWarpByHeightMap is vtkWarpByHeightMap with the height map from a file,
+ * HeightMapFileName (any image vtkOIIOImageReader reads; 16-bit and float maps keep their
+ * precision), used when nothing is connected to port 1; a connected map wins over the file.
  *
  * @sa vtkWarpByHeightMap vtkOIIOImageReader
  */
@@ -42,8 +38,6 @@ protected:
   vtkPVWarpByHeightMap();
   ~vtkPVWarpByHeightMap() override;
 
-  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
-    vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
 
