@@ -22,11 +22,11 @@ set(private_headers
   vtkTangentFramesGrouping.h
   vtkTangentFramesWeld.h)
 
-# The request a map input needs in a distributed run: public, for the ParaView plugin's
+# The request of a whole input in a distributed run: public, for the ParaView plugin's
 # filters and representation too.
 vtk_module_add_module(DetailMapping::Filters
   CLASSES ${classes}
-  HEADERS DetailMappingWholeImageRequest.h
+  HEADERS DetailMappingWholeRequest.h
   PRIVATE_HEADERS ${private_headers})
 vtk_module_link(DetailMapping::Filters
   PRIVATE embree meshoptimizer::meshoptimizer)

@@ -3,7 +3,7 @@
 #include "vtkHeightMapToNormalMap.h"
 
 #include "DetailMappingValidate.h"
-#include "DetailMappingWholeImageRequest.h"
+#include "DetailMappingWholeRequest.h"
 
 #include "vtkDataArray.h"
 #include "vtkHeightFieldSampler.h"
@@ -93,7 +93,7 @@ int vtkHeightMapToNormalMap::RequestUpdateExtent(
 {
   // The whole map, whatever piece of the output is asked for: RequestData works on all of it
   // (its wrap and its size in texels), then crops the output to the piece.
-  detailmapping::RequestWholeImage(inputVector[0]);
+  detailmapping::RequestWhole(inputVector[0]);
   return 1;
 }
 

@@ -24,6 +24,7 @@
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingTupleReader.h"
 #include "DetailMappingValidate.h"
+#include "DetailMappingWholeRequest.h"
 
 #include <embree3/rtcore.h>
 #include <glm/gtc/type_ptr.hpp>
@@ -979,6 +980,19 @@ int vtkNormalMapBaker::RequestInformation(
   outInfo->Set(vtkDataObject::SPACING(), spacing, 3);
   outInfo->Set(vtkDataObject::ORIGIN(), origin, 3);
   vtkDataObject::SetPointDataActiveScalarInfo(outInfo, VTK_FLOAT, 3);
+  // Any piece of the maps can be asked for: RequestData crops the whole bake to it.
+  outInfo->Set(vtkAlgorithm::CAN_PRODUCE_SUB_EXTENT(), 1);
+  return 1;
+}
+
+//------------------------------------------------------------------------------
+int vtkNormalMapBaker::RequestUpdateExtent(
+  vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector*)
+{
+  // Both meshes whole, whatever piece of the maps is asked for: a texel's ray can meet the
+  // high-poly anywhere, and any low-poly triangle can cover the piece's texels.
+  detailmapping::RequestWhole(inputVector[0]);
+  detailmapping::RequestWhole(inputVector[1]);
   return 1;
 }
 
@@ -1009,7 +1023,12 @@ int vtkNormalMapBaker::RequestData(
   }
   try
   {
-    return this->Bake(lowInput, highInput, output);
+    const int baked = this->Bake(lowInput, highInput, output);
+    if (baked)
+    {
+      detailmapping::CropToRequest(outputVector);
+    }
+    return baked;
   }
   catch (const std::bad_alloc&)
   {

@@ -47,6 +47,11 @@
  * Embree). The work is threaded with vtkSMPTools over rows of texels, with progress
  * events and abort checks. Samples that two low-poly triangles both cover (overlapping
  * UVs) are baked from the last one and counted (GetNumberOfContestedTexels, with a warning).
+ *
+ * Asked for a piece of the maps (streaming, a distributed run), the baker asks for both
+ * meshes whole, as one piece, bakes the whole maps and gives that piece of them: every rank
+ * bakes all of it (the meshes come whole from readers and sources, not from filters that
+ * partition them).
  */
 #ifndef vtkNormalMapBaker_h
 #define vtkNormalMapBaker_h
@@ -198,6 +203,8 @@ protected:
 
   int FillInputPortInformation(int port, vtkInformation* info) override;
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
+    vtkInformationVector* outputVector) override;
+  int RequestUpdateExtent(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;
   int RequestData(vtkInformation* request, vtkInformationVector** inputVector,
     vtkInformationVector* outputVector) override;

@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNormalMapToHeightMap.h"
 
-#include "DetailMappingWholeImageRequest.h"
+#include "DetailMappingWholeRequest.h"
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
@@ -156,7 +156,7 @@ int vtkNormalMapToHeightMap::RequestUpdateExtent(
 {
   // The whole map, whatever piece of the output is asked for: RequestData works on all of it
   // (its wrap and its size in texels), then crops the output to the piece.
-  detailmapping::RequestWholeImage(inputVector[0]);
+  detailmapping::RequestWhole(inputVector[0]);
   return 1;
 }
 

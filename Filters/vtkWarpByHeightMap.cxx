@@ -3,7 +3,7 @@
 #include "vtkWarpByHeightMap.h"
 
 #include "DetailMappingGhostLevels.h"
-#include "DetailMappingWholeImageRequest.h"
+#include "DetailMappingWholeRequest.h"
 #include "DetailMappingHeightField.h"
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
@@ -1141,7 +1141,7 @@ int vtkWarpByHeightMap::RequestUpdateExtent(
   }
   // The surface's piece with one ghost level more; the height map whole, since the piece's
   // texture coordinates can point anywhere in it.
-  detailmapping::RequestWholeImage(inputVector[1]);
+  detailmapping::RequestWhole(inputVector[1]);
   return detailmapping::RequestOneMoreGhostLevel(inputVector[0], outputVector);
 }
 

@@ -4,7 +4,7 @@
 
     [mpiexec -np N] pvbatch --symmetric DistributedPipeline.py <DetailMappingParaView.so>
         <input.vtp> <height map> <heights.vti> <output prefix> [--no-redistribute]
-        [--paraview-ghost-levels G] [--render]
+        [--paraview-ghost-levels G] [--bake] [--render]
 
     XML PolyData Reader (input.vtp: one piece, so rank 0 reads all of it)
       -> Redistribute DataSet -> Extract Surface (the surface split across the ranks)
@@ -13,11 +13,13 @@
       -> (from the ghost cells generator) Seam Preserving Decimation to 2,000 triangles
     XML Image Data Reader (the height map as heights.vti: it reads the piece of the image it is
       asked for) -> Height Map To Normal Map -> Normal Map To Height Map
+    with --bake: XML PolyData Reader -> Seam Preserving Decimation -> Tangent Frames (low
+      poly), and XML PolyData Reader -> Warp By Height Map (high poly) -> Normal Map Baker
 
 Each filter's output is written, a piece a rank (ghost cells included, marked in vtkGhostType),
 to <output prefix>-frames.pvtp, <output prefix>-warp.pvtp and <output prefix>-decimated.pvtp,
-and the images to <output prefix>-normals.pvti and <output prefix>-heights.pvti (a piece of
-the image a rank, as the pipeline splits images). (servermanager.Fetch would
+and the images to <output prefix>-normals.pvti, <output prefix>-heights.pvti and
+<output prefix>-baked.pvti (a piece of the image a rank, as the pipeline splits images). (servermanager.Fetch would
 gather them through VTK's legacy format, which drops the 3-component Tangents.) With --no-redistribute
 the reader's pieces go on as they are: rank 0 holds everything, the other ranks nothing.
 With --render, Tangent Frames' output is also shown as "Detail Mapping Surface" (parallax
@@ -42,6 +44,17 @@ from paraview.simple import *  # noqa: E402,F401,F403
 
 # Seam Preserving Decimation's TargetNumberOfTriangles (TestDistributed.py reads it).
 DECIMATED = 2000
+
+
+def bake(input_file, height_map, file_name):
+    # The baker asks for both meshes whole: from the reader, every rank reads all of them.
+    # (The mirrored texture coordinates overlap: the baker warns of contested texels.)
+    reader = XMLPolyDataReader(FileName=[input_file])
+    low = TangentFrames(Input=SeamPreservingDecimation(Input=reader, TargetNumberOfTriangles=600))
+    high = WarpByHeightMap(Input=reader, HeightMapFileName=height_map, HeightScale=0.02,
+                           MidLevel=0.5)
+    baker = NormalMapBaker(LowPoly=low, HighPoly=high, Resolution=[64, 32], MaxRayDistance=0.05)
+    SaveData(file_name, proxy=baker)
 
 
 def render(frames, height_map, file_name):
@@ -98,6 +111,9 @@ def main(argv):
     heights = NormalMapToHeightMap(Input=normals, HeightScale=0.05)
     SaveData(prefix + "-normals.pvti", proxy=normals)
     SaveData(prefix + "-heights.pvti", proxy=heights)
+    if "--bake" in options:
+        bake(input_file, height_map, prefix + "-baked.pvti")
+
     for name, proxy in (("frames", frames), ("warp", warp), ("decimated", decimated)):
         # No ghost level from the writer (ParaView's asks for one by default): the ghost cells
         # in the files are those the filters asked for.

@@ -19,8 +19,8 @@ serial ones, once each. Without ghost levels asked upstream the points on the pa
 boundaries have half their fans and fail. The second test puts the whole surface on rank 0
 (no redistribution): rank 1's piece is empty, and the run must give the serial arrays with
 no error or warning, and end. In every run Seam Preserving Decimation's pieces must meet,
-with no open edge between them, and hold the target's triangles between them, and the image filters give
-the serial image texel for texel. The last test
+with no open edge between them, and hold the target's triangles between them, and the image filters and
+the baker give the serial image texel for texel. The last test
 renders the surface as "Detail Mapping Surface" on 2 ranks, composited by IceT, and the
 picture must match the serial one as VTK's regression tests compare pictures."""
 import os
@@ -90,7 +90,7 @@ def run_pipeline(prefix, input_file, ranks, *options):
     if ranks > 1:
         command = [MPIEXEC, "-np", str(ranks)] + command
     for name in ("frames.pvtp", "warp.pvtp", "decimated.pvtp", "normals.pvti", "heights.pvti",
-                 "render.png"):
+                 "baked.pvti", "render.png"):
         if os.path.exists("%s-%s" % (prefix, name)):
             os.remove("%s-%s" % (prefix, name))
     run = subprocess.run(command, stdout=subprocess.PIPE, stderr=subprocess.STDOUT,
@@ -185,7 +185,7 @@ class TestDistributed(unittest.TestCase):
         reader.Update()
         cls.input_points = reader.GetOutput()
         cls.serial = os.path.join(TEMP, "TestDistributed-serial")
-        run_pipeline(cls.serial, cls.input_file, 1)
+        run_pipeline(cls.serial, cls.input_file, 1, "--bake")
 
     def testSerialDecimation(self):
         self.assertDecimatedWhole(self.serial)
@@ -231,9 +231,9 @@ class TestDistributed(unittest.TestCase):
             self.assertEqual(decimated.GetPoint(point), original)
 
     def assertSameImages(self, prefix):
-        """Height Map To Normal Map and Normal Map To Height Map give the serial image,
-        texel for texel, however the image is split."""
-        for name, tolerance in (("normals", 1e-6), ("heights", 1e-5)):
+        """Height Map To Normal Map, Normal Map To Height Map and Normal Map Baker give the
+        serial image, texel for texel, however the image is split."""
+        for name, tolerance in (("normals", 1e-6), ("heights", 1e-5), ("baked", 1e-6)):
             images = []
             for run in (self.serial, prefix):
                 reader = vtkXMLPImageDataReader()
@@ -257,7 +257,7 @@ class TestDistributed(unittest.TestCase):
                                  name)
 
     def assertTwoRanks(self, prefix, *options):
-        run_pipeline(prefix, self.input_file, 2, *options)
+        run_pipeline(prefix, self.input_file, 2, "--bake", *options)
         self.assertSameArrays(prefix)
         self.assertDecimatedWhole(prefix)
         self.assertSameImages(prefix)

@@ -13,6 +13,8 @@
 
 #include <glm/glm.hpp>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdlib>
 #include <functional>
 #include <iostream>
@@ -111,6 +113,42 @@ inline vtkSmartPointer<vtkImageData> MakeImage(
 }
 
 // Tuple i of a 3-component array.
+// The largest difference, over the texels of `part` (an image of a sub-extent of `whole`),
+// between the point array `name` (the scalars if null) of `part` and of `whole`; -1 where
+// either lacks the array or `part` reaches outside `whole`.
+inline double LargestPieceDifference(vtkImageData* whole, vtkImageData* part, const char* name)
+{
+  vtkDataArray* a =
+    name ? whole->GetPointData()->GetArray(name) : whole->GetPointData()->GetScalars();
+  vtkDataArray* b = name ? part->GetPointData()->GetArray(name) : part->GetPointData()->GetScalars();
+  const int* extent = part->GetExtent();
+  const int* outer = whole->GetExtent();
+  if (!a || !b || a->GetNumberOfComponents() != b->GetNumberOfComponents() ||
+    extent[0] < outer[0] || extent[1] > outer[1] || extent[2] < outer[2] || extent[3] > outer[3] ||
+    extent[4] < outer[4] || extent[5] > outer[5])
+  {
+    return -1.0;
+  }
+  double worst = 0.0;
+  for (int k = extent[4]; k <= extent[5]; ++k)
+  {
+    for (int j = extent[2]; j <= extent[3]; ++j)
+    {
+      for (int i = extent[0]; i <= extent[1]; ++i)
+      {
+        int ijk[3] = { i, j, k };
+        const vtkIdType t = whole->ComputePointId(ijk);
+        const vtkIdType u = part->ComputePointId(ijk);
+        for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+        {
+          worst = std::max(worst, std::abs(a->GetComponent(t, c) - b->GetComponent(u, c)));
+        }
+      }
+    }
+  }
+  return worst;
+}
+
 inline glm::dvec3 Tuple3(vtkDataArray* array, vtkIdType i)
 {
   double t[3];

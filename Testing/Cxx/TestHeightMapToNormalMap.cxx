@@ -365,25 +365,11 @@ int TestHeightMapToNormalMap(int argc, char* argv[])
       pieceFilter->UpdateExtent(piece);
       vtkImageData* part = pieceFilter->GetOutput();
       const bool same = std::equal(piece, piece + 6, part->GetExtent());
-      vtkDataArray* a = whole->GetPointData()->GetScalars();
-      vtkDataArray* b = part->GetPointData()->GetScalars();
-      double worst = 0.0;
-      for (int j = piece[2]; same && j <= piece[3]; ++j)
-      {
-        for (int i = piece[0]; i <= piece[1]; ++i)
-        {
-          int ijk[3] = { i, j, 0 };
-          const vtkIdType t = whole->ComputePointId(ijk);
-          const vtkIdType u = part->ComputePointId(ijk);
-          for (int c = 0; c < a->GetNumberOfComponents(); ++c)
-          {
-            worst = std::max(worst, std::abs(a->GetComponent(t, c) - b->GetComponent(u, c)));
-          }
-        }
-      }
+      const double worst = dmtest::LargestPieceDifference(whole, part, nullptr);
       std::cout << pieceFilter->GetClassName() << ", a piece: extent " << (same ? "" : "not ")
                 << "as asked, largest difference " << worst << "\n";
-      check(same && worst <= 1e-6, "a piece of the output is that piece of the whole result");
+      check(same && worst >= 0.0 && worst <= 1e-6,
+        "a piece of the output is that piece of the whole result");
     }
   }
   return check.Result();

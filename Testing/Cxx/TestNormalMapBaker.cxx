@@ -10,11 +10,13 @@
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
 #include "vtkImageData.h"
+#include "vtkInformation.h"
 #include "vtkNew.h"
 #include "vtkNormalMapBaker.h"
 #include "vtkPlaneSource.h"
 #include "vtkPointData.h"
 #include "vtkPolyData.h"
+#include "vtkStreamingDemandDrivenPipeline.h"
 #include "vtkTangentFrames.h"
 #include "vtkTexturedSphereSource.h"
 #include "vtkTransform.h"
@@ -392,6 +394,34 @@ int TestNormalMapBaker(int, char*[])
       vtkDataArray* coverage = bake->GetPointData()->GetArray("Coverage");
       check(coverage && coverage->GetRange()[0] == 1.0 && catcher->Errors.empty(),
         "a non-manifold high-poly bakes");
+    }
+    // A piece of the maps (a streamed or distributed request): both meshes are asked for
+    // whole, as one piece, and the piece is that piece of the whole bake, texel for texel.
+    {
+      auto whole = Bake(lowPlane, highPlane, 64, 64);
+      vtkNew<vtkNormalMapBaker> baker;
+      baker->SetLowPolyData(lowPlane);
+      baker->SetHighPolyData(highPlane);
+      baker->SetResolution(64, 64);
+      baker->SetMaxRayDistance(0.1);
+      const int piece[6] = { 0, 63, 16, 47, 0, 0 };
+      baker->UpdateExtent(piece);
+      vtkImageData* part = baker->GetOutput();
+      bool same = std::equal(piece, piece + 6, part->GetExtent());
+      for (int port = 0; port < 2; ++port)
+      {
+        same = same &&
+          baker->GetInputInformation(port, 0)->Get(
+            vtkStreamingDemandDrivenPipeline::UPDATE_NUMBER_OF_PIECES()) == 1;
+      }
+      double worst = 0.0;
+      for (const char* name : { "Normals", "Height", "Coverage" })
+      {
+        const double difference = dmtest::LargestPieceDifference(whole, part, name);
+        same = same && difference >= 0.0;
+        worst = std::max(worst, difference);
+      }
+      check(same && worst == 0.0, "a piece of the maps: whole meshes, that piece of the bake");
     }
     {
       auto far = vtkSmartPointer<vtkPolyData>::New();

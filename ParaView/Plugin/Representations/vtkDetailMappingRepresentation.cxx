@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkDetailMappingRepresentation.h"
 
-#include "DetailMappingWholeImageRequest.h"
+#include "DetailMappingWholeRequest.h"
 #include "vtkDetailMappingCompositeMapper.h"
 #include "vtkDetailMappingMapper.h"
 #include "vtkImageData.h"
@@ -125,8 +125,8 @@ int vtkDetailMappingRepresentation::RequestUpdateExtent(
   {
     return 0;
   }
-  detailmapping::RequestWholeImage(inputVector[HEIGHT_MAP_PORT]);
-  detailmapping::RequestWholeImage(inputVector[NORMAL_MAP_PORT]);
+  detailmapping::RequestWhole(inputVector[HEIGHT_MAP_PORT]);
+  detailmapping::RequestWhole(inputVector[NORMAL_MAP_PORT]);
   return 1;
 }
 

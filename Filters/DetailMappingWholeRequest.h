@@ -1,12 +1,13 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
-// The request a map input needs in a distributed run: its whole extent, as one piece and
-// without ghost levels, on every rank, since a surface's texture coordinates can point
-// anywhere in it and the image filters work on the whole map (the pipeline would otherwise
-// ask each rank for the output's piece); and, for an image filter, the crop of its output
-// to the piece that was asked for.
-#ifndef DetailMappingWholeImageRequest_h
-#define DetailMappingWholeImageRequest_h
+// The request an input needs when the filter works on all of it in a distributed run or a
+// streamed one: its whole data, as one piece without ghost levels, on every rank (an image's
+// whole extent: a surface's texture coordinates can point anywhere in a map, and the image
+// filters differentiate or integrate the whole map; both meshes of a bake). The pipeline
+// would otherwise ask each rank for the output's piece. And, for a filter whose output is an
+// image, the crop of its result to the piece that was asked for.
+#ifndef DetailMappingWholeRequest_h
+#define DetailMappingWholeRequest_h
 
 #include "vtkImageData.h"
 #include "vtkInformation.h"
@@ -15,8 +16,8 @@
 
 namespace detailmapping
 {
-// Asks the first connection of `port` (if any) for its whole image.
-inline void RequestWholeImage(vtkInformationVector* port)
+// Asks the first connection of `port` (if any) for all of its data.
+inline void RequestWhole(vtkInformationVector* port)
 {
   vtkInformation* info = port->GetInformationObject(0);
   if (!info)
