@@ -26,7 +26,8 @@ set(detailmapping_core_tests
   TestWarpByHeightMapParity
   TestWarpByHeightMapBadInput
   TestGhostLevelRequests
-  TestDetailMappingBadInput)
+  TestDetailMappingBadInput
+  TestMeshFileCheck)
 set(detailmapping_rendering_unit_tests
   TestBakeRoundTrip
   TestDetailMappingFallbacks
