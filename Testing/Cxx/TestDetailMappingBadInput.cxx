@@ -2,9 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Inconsistent input, one class at a time, through every filter that reads it: point arrays
 // shorter than the points, cell ids past the end, images whose scalars do not cover their
-// extent, non-finite settings, NaN and infinite points. Each inconsistency is an error
-// (the filter returns 0 with an empty output); non-finite data values are a warning and
-// never reach the output. Nothing crashes.
+// extent, non-finite settings, NaN and infinite points, and the finite values whose
+// arithmetic overflows that fuzzing found (points too far for Embree, derivatives beyond
+// float, heights beyond float). Each inconsistency is an error (the filter returns 0 with
+// an empty output); non-finite data values are a warning and never reach the output.
+// Nothing crashes.
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -25,6 +27,7 @@
 #include <cmath>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -251,23 +254,34 @@ int TestDetailMappingBadInput(int, char*[])
 
   // Class 5: NaN and infinite data values: skipped or repaired with one warning, and the
   // output is finite.
+  // The baker, with point 40 of the low-poly and of the high-poly plane moved to `low` and
+  // `high`: one warning that mentions `needles`, no error, and finite maps.
+  const auto expectSkipped = [&](const glm::dvec3& low, const glm::dvec3& high,
+                               const std::vector<std::string>& needles, const std::string& what)
   {
-    auto low = Plane();
-    low->GetPoints()->SetPoint(40, NaN, 0.5, 0.0);
-    auto high = Plane(0.1);
-    high->GetPoints()->SetPoint(40, Inf, 0.5, 0.1);
+    auto lowPlane = Plane();
+    lowPlane->GetPoints()->SetPoint(40, low.x, low.y, low.z);
+    auto highPlane = Plane(0.1);
+    highPlane->GetPoints()->SetPoint(40, high.x, high.y, high.z);
     vtkNew<dmtest::MessageCatcher> catcher;
-    auto baker = Baker(low, high);
+    auto baker = Baker(lowPlane, highPlane);
     catcher->Watch(baker);
     baker->Update();
     vtkImageData* maps = baker->GetOutput();
-    check(catcher->Errors.empty() &&
-        catcher->WarningMentions({ "low-poly", "high-poly", "NaN or infinite" }),
-      "vtkNormalMapBaker, NaN low-poly and Inf high-poly points: one warning");
+    check(catcher->Errors.empty() && catcher->WarningMentions(needles),
+      "vtkNormalMapBaker, " + what + ": one warning");
     check(maps->GetNumberOfPoints() == 256 && Finite(maps->GetPointData()->GetScalars()) &&
         Finite(maps->GetPointData()->GetArray("Height")) && baker->GetNumberOfCoveredTexels() > 0,
-      "vtkNormalMapBaker, NaN low-poly and Inf high-poly points: finite maps, texels covered");
-  }
+      "vtkNormalMapBaker, " + what + ": finite maps, texels covered");
+  };
+  expectSkipped({ NaN, 0.5, 0.0 }, { Inf, 0.5, 0.1 },
+    { "low-poly", "high-poly", "NaN or infinite" }, "NaN low-poly and Inf high-poly points");
+  // Finite points too far for Embree (FuzzBaker's regress-far-coordinates): a ray from or
+  // towards a point beyond 1e15 is invalid as a float ray, and Embree asserts. They are
+  // skipped like non-finite points, in the same warning.
+  expectSkipped({ 0.5, 0.5, 1e30 }, { 0.5, 0.5, 1e30 },
+    { "Skipped 6 low-poly and 6 high-poly triangle(s)", "or points beyond 1e+15" },
+    "low-poly and high-poly points at 1e30");
   for (double bad : { NaN, Inf, -Inf, 1e300 })
   {
     auto map = dmtest::MakeImage(
@@ -303,6 +317,94 @@ int TestDetailMappingBadInput(int, char*[])
         Finite(pd->GetNormals()) && Finite(pd->GetArray("MikkTSpaceTangents")) &&
         Finite(pd->GetArray("Height")),
       "vtkWarpByHeightMap, a non-finite point: finite output");
+  }
+
+  // Finite coordinates whose derivatives overflow float (FuzzMeshToWarp's
+  // regress-obj-overflowing-derivatives): a plane 3e38 wide (float's largest is 3.4e38)
+  // whose texture coordinates span 1, so that each triangle's dP/du fits in float but a
+  // point's weighted sum of them does not (vtkTangentFrames), and the same plane with
+  // texture coordinates spanning 0.5, so that dP/du is 6e38 (vtkWarpByHeightMap, which sums
+  // in double). Such derivatives are written as zero, as a point's without UV area are, and
+  // the tangents keep their direction.
+  {
+    vtkNew<vtkPlaneSource> source;
+    source->SetResolution(4, 4);
+    source->SetOrigin(0, 0, 0);
+    source->SetPoint1(3e38, 0, 0);
+    source->SetPoint2(0, 3e38, 0);
+    source->Update();
+    vtkNew<vtkPolyData> halved;
+    halved->DeepCopy(source->GetOutput());
+    vtkDataArray* uv = halved->GetPointData()->GetTCoords();
+    for (vtkIdType p = 0; p < uv->GetNumberOfTuples(); ++p)
+    {
+      uv->SetTuple2(p, 0.5 * uv->GetComponent(p, 0), 0.5 * uv->GetComponent(p, 1));
+    }
+    // Zero derivatives everywhere, finite frames and no message: the input is sound, only
+    // float cannot hold its derivatives. `alongX`: the tangents must be along +x.
+    const auto expectZeroDerivatives =
+      [&](vtkAlgorithm* filter, vtkPolyData* out, bool alongX, const std::string& what)
+    {
+      vtkNew<dmtest::MessageCatcher> catcher;
+      catcher->Watch(filter);
+      filter->Update();
+      vtkPointData* pd = out->GetPointData();
+      vtkDataArray* t = pd->GetArray("MikkTSpaceTangents");
+      vtkDataArray* du = pd->GetArray("dPdu");
+      vtkDataArray* dv = pd->GetArray("dPdv");
+      check(catcher->Errors.empty() && catcher->Warnings.empty(), what + ": no message");
+      check(out->GetNumberOfPoints() == 25 && Finite(out->GetPoints()->GetData()) && t &&
+          Finite(t) && du && Finite(du) && dv && Finite(dv) && Finite(pd->GetNormals()),
+        what + ": finite output");
+      check(du && dv && du->GetNumberOfTuples() == 25 && dv->GetNumberOfTuples() == 25 &&
+          du->GetMaxNorm() == 0.0 && dv->GetMaxNorm() == 0.0,
+        what + ": dPdu and dPdv are zero");
+      if (alongX)
+      {
+        bool along = t != nullptr;
+        for (vtkIdType p = 0; along && p < t->GetNumberOfTuples(); ++p)
+        {
+          along = std::abs(t->GetComponent(p, 0) - 1.0) < 1e-6;
+        }
+        check(along, what + ": the tangents are along +x");
+      }
+    };
+    vtkNew<vtkTangentFrames> frames;
+    frames->SetInputConnection(source->GetOutputPort());
+    frames->OutputDerivativesOn();
+    expectZeroDerivatives(
+      frames, frames->GetOutput(), false, "vtkTangentFrames, dP/du of 3e38 a triangle");
+    vtkNew<vtkWarpByHeightMap> warp;
+    warp->SetInputData(halved);
+    warp->SetHeightMapData(Ramp());
+    warp->OutputTangentFramesOn();
+    expectZeroDerivatives(warp, warp->GetOutput(), true, "vtkWarpByHeightMap, dP/du of 6e38");
+  }
+  // Normals whose heights exceed float's range (FuzzImageToNormalMap's
+  // regress-height-overflow): slopes of 0.58 / HeightScale integrate to about 1e40 with a
+  // HeightScale of 1e-40. An error, not Inf heights; 1e-30 still fits.
+  {
+    auto slanted = vtkSmartPointer<vtkImageData>::New();
+    slanted->SetDimensions(16, 16, 1);
+    slanted->AllocateScalars(VTK_FLOAT, 3);
+    vtkDataArray* normals = slanted->GetPointData()->GetScalars();
+    for (vtkIdType p = 0; p < 256; ++p)
+    {
+      normals->SetTuple3(p, -0.5, 0.0, std::sqrt(0.75));
+    }
+    vtkNew<vtkNormalMapToHeightMap> integrate;
+    integrate->SetInputData(slanted);
+    integrate->SetWrapToClamp(); // a constant slope that repeats integrates to a flat map
+    integrate->SetHeightScale(1e-40);
+    ExpectError(check, integrate, "The heights exceed float's range (HeightScale 1e-40",
+      "vtkNormalMapToHeightMap, HeightScale 1e-40");
+    vtkNew<dmtest::MessageCatcher> catcher;
+    catcher->Watch(integrate);
+    integrate->SetHeightScale(1e-30);
+    integrate->Update();
+    check(catcher->Errors.empty() && integrate->GetOutput()->GetNumberOfPoints() == 256 &&
+        Finite(integrate->GetOutput()->GetPointData()->GetScalars()),
+      "vtkNormalMapToHeightMap, HeightScale 1e-30: finite heights, no error");
   }
 
   // Class 6: settings that leave nothing: a warning, not silence.
