@@ -11,6 +11,7 @@
 #include "vtkOIIOImageWriter.h"
 #include "vtkPointData.h"
 
+#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <random>
@@ -182,6 +183,31 @@ int TestOIIOImageBadInput(int argc, char* argv[])
         "a header declaring 8,323,088 x 130 pixels is refused under the default limit");
       check(reader->GetOutput()->GetNumberOfPoints() == 0, "empty output for the huge header");
     }
+  }
+
+  {
+    // A header attribute that states more bytes than the file holds: OpenEXR 3.1 allocates
+    // what it states before reading it, inside OpenImageIO's open, before MaximumImageBytes
+    // can be checked. FuzzImageToNormalMap's regress-exr-huge-attribute (its first 6 bytes
+    // are the target's settings, the rest is the file): a 595-byte file whose string
+    // attribute states 1.76 GB.
+    const std::string input = ReadBytes(
+      dmtest::Argument(argc, argv, "-D") + "/fuzz/FuzzImageToNormalMap/regress-exr-huge-attribute");
+    check(input.size() == 601, "read regress-exr-huge-attribute");
+    const std::string huge = temp + "/huge-attribute.exr";
+    WriteBytes(huge, input.substr(std::min<size_t>(6, input.size())));
+    vtkNew<vtkOIIOImageReader> reader;
+    vtkNew<dmtest::MessageCatcher> catcher;
+    catcher->Watch(reader);
+    check(reader->CanReadFile(huge.c_str()) == 0, "CanReadFile refuses the huge attribute");
+    reader->SetFileName(huge.c_str());
+    reader->Update();
+    check(catcher->ErrorMentions({ huge,
+            "its header attribute \"Exif:ImageHistory\" states 1761607766 bytes, more than "
+            "the file holds" }),
+      "an EXR header attribute larger than the file is refused, with its size");
+    check(reader->GetErrorCode() != 0 && reader->GetOutput()->GetNumberOfPoints() == 0,
+      "ErrorCode and empty output for the huge attribute");
   }
 
   // Images and files the writer must refuse.
