@@ -18,8 +18,13 @@
 //    needs a property (vtkPLY::ply_close frees an unset pointer otherwise), a face's point
 //    ids must name points, and "vertex" and "face" elements are one each.
 //  - CheckOBJIndices: vtkOBJReader. A face corner "1/1/1" in a file with no "vn" line
-//    makes it read normal 1 of an empty array (SIGSEGV). Every index of a face, line or
-//    point element must name a vertex, texture coordinate or normal the file has.
+//    makes it read normal 1 of an empty array (SIGSEGV), and one naming a texture
+//    coordinate past the "vt" lines makes it write past its texture coordinate array (heap
+//    corruption). Every index of a face, line or point element must name a vertex, texture
+//    coordinate or normal the file has; a negative (relative) index one that the lines
+//    before it define, as the reader counts them as it goes. A corner must not end in "/":
+//    the reader parses corners with sscanf("%d/%d"), which skips the white space after the
+//    "/" and takes the next corner's number for the texture coordinate or normal.
 #ifndef DetailMappingMeshFileCheck_h
 #define DetailMappingMeshFileCheck_h
 
@@ -421,34 +426,44 @@ inline std::string CheckOBJIndices(const std::string& fileName)
   {
     return "cannot open the file";
   }
-  // First the counts of "v", "vt" and "vn" lines (an element may name one defined later),
-  // then every index of the "f", "l" and "p" lines against them.
+  // First the counts of "v", "vt" and "vn" lines (an element may name one defined later)
+  // and, for each "f", "l" and "p" line, those before it (what a negative index counts
+  // back from); then every index of those lines against them.
+  struct Element
+  {
+    std::string Line;
+    size_t Number;
+    long long Before[3];
+  };
   long long counts[3] = { 0, 0, 0 };
-  std::vector<std::string> elements;
-  std::vector<size_t> lineNumbers;
+  std::vector<Element> elements;
   std::string line;
   for (size_t n = 1; std::getline(in, line); ++n)
   {
     std::istringstream words(line);
     std::string keyword;
     words >> keyword;
+    if (keyword == "f" || keyword == "l" || keyword == "p")
+    {
+      elements.push_back({ line, n, { counts[0], counts[1], counts[2] } });
+    }
     counts[0] += keyword == "v";
     counts[1] += keyword == "vt";
     counts[2] += keyword == "vn";
-    if (keyword == "f" || keyword == "l" || keyword == "p")
-    {
-      elements.push_back(line);
-      lineNumbers.push_back(n);
-    }
   }
   static const char* const kinds[3] = { "vertex", "texture coordinate", "normal" };
-  for (size_t e = 0; e < elements.size(); ++e)
+  for (const Element& element : elements)
   {
-    std::istringstream words(elements[e]);
+    const std::string where = "OBJ line " + std::to_string(element.Number) + ": \"";
+    std::istringstream words(element.Line);
     std::string corner;
     words >> corner; // the keyword
     while (words >> corner)
     {
+      if (corner.back() == '/')
+      {
+        return where + corner + "\" ends in \"/\"";
+      }
       // v, v/vt, v//vn or v/vt/vn; an empty field names nothing.
       size_t begin = 0;
       for (int kind = 0; kind < 3 && begin <= corner.size(); ++kind)
@@ -462,11 +477,11 @@ inline std::string CheckOBJIndices(const std::string& fileName)
         }
         char* end = nullptr;
         const long long index = std::strtoll(field.c_str(), &end, 10);
-        if (field.empty() || *end != '\0' || index == 0 || index > counts[kind] ||
-          -index > counts[kind])
+        const long long count = index < 0 ? element.Before[kind] : counts[kind];
+        if (field.empty() || *end != '\0' || index == 0 || index > count || -index > count)
         {
-          return "OBJ line " + std::to_string(lineNumbers[e]) + ": \"" + corner + "\" names " +
-            kinds[kind] + " " + field + " of " + std::to_string(counts[kind]);
+          return where + corner + "\" names " + kinds[kind] + " " + field + " of " +
+            std::to_string(count) + (index < 0 ? " before it" : "");
         }
       }
     }

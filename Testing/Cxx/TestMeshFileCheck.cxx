@@ -4,13 +4,15 @@
 // and the fuzz target run before VTK 9.1's readers: one file a class of the files that
 // crash those readers (found by FuzzMeshToWarp; its inputs are in Testing/Data/fuzz), each
 // refused with its reason, and sound files, ASCII and binary, accepted. The crashing files
-// never reach a reader here: the check is the only thing between them and a crash.
+// never reach a reader here: the check is the only thing between them and a crash (the OBJ
+// reader's writes past its arrays do not even crash at once: they corrupt the heap).
 #include "DetailMappingMeshFileCheck.h"
 #include "DetailMappingTestUtilities.h"
 
 #include <cstdint>
 #include <fstream>
 #include <string>
+#include <vector>
 
 #include <vtksys/SystemTools.hxx>
 
@@ -83,8 +85,20 @@ int TestMeshFileCheck(int argc, char* argv[])
     std::string File;
     const char* Reason;
   };
+  // Each of `cases`, written to `path`, refused by `checkFile` with its reason.
+  const auto expectRefused = [&](std::string (*checkFile)(const std::string&), const char* name,
+                               const std::string& path, const std::vector<Case>& cases)
+  {
+    for (const Case& c : cases)
+    {
+      const std::string reason = checkFile(Write(path, c.File));
+      check(reason.find(c.Reason) != std::string::npos,
+        std::string(name) + " refuses " + c.What + ": \"" + c.Reason + "\" (got \"" + reason +
+          "\")");
+    }
+  };
   const int32_t outOfRange[3] = { 0, 2, 9 };
-  const Case cases[] = {
+  const std::vector<Case> cases = {
     { "an empty header line", Replace(Header, "element face", "\nelement face") + Body,
       "PLY header line 7: an empty line" },
     { "a NUL in an element's name",
@@ -125,23 +139,29 @@ int TestMeshFileCheck(int argc, char* argv[])
     { "a binary body shorter than its header says", BinaryPLY(inRange, 2),
       "the PLY file ends before its last element" },
   };
-  for (const Case& c : cases)
-  {
-    const std::string reason = detailmapping::CheckPLYFile(Write(ply, c.File));
-    check(reason.find(c.Reason) != std::string::npos,
-      std::string("CheckPLYFile refuses ") + c.What + ": \"" + c.Reason + "\" (got \"" + reason +
-        "\")");
-  }
+  expectRefused(detailmapping::CheckPLYFile, "CheckPLYFile", ply, cases);
 
-  // OBJ: a corner naming a normal of a file without normals (vtkOBJReader reads normal 1 of
-  // an empty array).
+  // OBJ: indices that make vtkOBJReader read or write past its arrays. Its texture
+  // coordinate array holds one tuple a "vt" line, and it writes the tuple a corner names.
   const std::string obj = temp + "/mesh.obj";
-  const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n";
-  check(
-    detailmapping::CheckOBJIndices(Write(obj, quad + "f 1/1 2/2 3/3\n")).empty(), "a sound OBJ");
-  const std::string reason =
-    detailmapping::CheckOBJIndices(Write(obj, quad + "f 1/1/1 2/2/1 3/3/1\n"));
-  check(reason.find("OBJ line 7: \"1/1/1\" names normal 1 of 0") != std::string::npos,
-    "CheckOBJIndices refuses a normal the file lacks (got \"" + reason + "\")");
+  const std::string quad = "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nvt 0 0\nvt 1 0\nvt 1 1\n";
+  for (const char* face : { "f 1/1 2/2 3/3\n", "f -4/-3 -3/-2 -2/-1\n", "f 1//1 2//1 3//1\n" })
+  {
+    const std::string reason =
+      detailmapping::CheckOBJIndices(Write(obj, quad + "vn 0 0 1\n" + face));
+    check(reason.empty(), std::string("a sound OBJ face ") + face + " (got \"" + reason + "\")");
+  }
+  const std::vector<Case> objCases = {
+    { "a normal the file lacks", quad + "f 1/1/1 2/2/1 3/3/1\n",
+      "OBJ line 8: \"1/1/1\" names normal 1 of 0" },
+    // sscanf("%d/%d") reads "2/ 4" as vertex 2 with texture coordinate 4 (past the 3 "vt"
+    // lines), then "4" as a vertex.
+    { "a corner ending in /", quad + "f 1/1 2/ 4 3/3\n", "OBJ line 8: \"2/\" ends in \"/\"" },
+    // A negative index counts back from the lines read so far: none before this face.
+    { "a relative index before the lines it counts back from",
+      "v 0 0 0\nv 1 0 0\nv 1 1 0\nf 1/-1 2/-1 3/-1\nvt 0 0\nvt 1 0\nvt 1 1\n",
+      "OBJ line 4: \"1/-1\" names texture coordinate -1 of 0 before it" },
+  };
+  expectRefused(detailmapping::CheckOBJIndices, "CheckOBJIndices", obj, objCases);
   return check.Result();
 }
