@@ -95,7 +95,7 @@ vtkSmartPointer<vtkPolyData> Mesh(dmfuzz::Bytes& bytes, bool low)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  dmfuzz::Quiet();
+  dmfuzz::Setup();
   dmfuzz::Bytes bytes(data, size);
   vtkNew<vtkNormalMapBaker> baker;
   const int w = 1 + bytes.Pick(32), h = 1 + bytes.Pick(32);

@@ -1,6 +1,6 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
-// What the fuzz targets share: quiet VTK output, a reader of the fuzzer's bytes, a
+// What the fuzz targets share: sequential, quiet VTK, a reader of the fuzzer's bytes, a
 // per-process scratch file for readers that need a file name, and the check that an
 // output holds no NaN or Inf (the filters promise it). A target aborts (a finding) when a
 // promise is broken; errors the filters report are no finding.
@@ -11,6 +11,7 @@
 #include "vtkFieldData.h"
 #include "vtkObject.h"
 #include "vtkOutputWindow.h"
+#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cmath>
@@ -29,18 +30,28 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size);
 
 namespace dmfuzz
 {
-// Errors and warnings are expected on hostile input; printing them costs most of the time.
-// DETAILMAPPING_FUZZ_VERBOSE=1 in the environment keeps them, to see what an input does.
-inline void Quiet()
+// Once a process, before the first input:
+//  - VTK's SMP loops run sequentially, so that an input covers the same code on every run
+//    and a bounded run (-seed, -runs: scripts/test-fuzz.sh) is repeatable; with threads,
+//    how many chunks and threads a loop uses, and so how often its per-chunk and
+//    per-thread code runs, depends on the scheduling.
+//  - Errors and warnings are expected on hostile input; printing them costs most of the
+//    time. DETAILMAPPING_FUZZ_VERBOSE=1 in the environment keeps them, to see what an input
+//    does.
+inline void Setup()
 {
   static const bool once = []()
   {
-    if (std::getenv("DETAILMAPPING_FUZZ_VERBOSE"))
+    if (!vtkSMPTools::SetBackend("Sequential"))
     {
-      return true;
+      std::fprintf(stderr, "VTK's Sequential SMP backend is not available\n");
+      std::abort();
     }
-    vtkObject::GlobalWarningDisplayOff();
-    vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+    if (!std::getenv("DETAILMAPPING_FUZZ_VERBOSE"))
+    {
+      vtkObject::GlobalWarningDisplayOff();
+      vtkOutputWindow::GetInstance()->SetDisplayModeToNever();
+    }
     return true;
   }();
   (void)once;

@@ -26,7 +26,7 @@ constexpr vtkTypeInt64 FuzzMaximumImageBytes = 4 << 20;
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  dmfuzz::Quiet();
+  dmfuzz::Setup();
   dmfuzz::Bytes bytes(data, size);
   const int format = bytes.Pick(NumberOfExtensions);
   const uint8_t settings = bytes.Byte();

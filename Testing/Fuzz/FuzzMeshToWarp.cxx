@@ -96,7 +96,7 @@ void Warp(vtkPolyData* mesh, uint8_t settings, const char* where)
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size)
 {
-  dmfuzz::Quiet();
+  dmfuzz::Setup();
   dmfuzz::Bytes bytes(data, size);
   static const char* const extensions[] = { ".obj", ".vtp", ".ply" };
   const int which = bytes.Pick(3);
