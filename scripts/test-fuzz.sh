@@ -7,18 +7,35 @@
 # scripts/sanitize-leaks.supp (OpenImageIO's, each with its reason).
 #  1. every test that needs no OpenGL: the C++ unit tests of DetailMappingCoreTests and the
 #     replay of the committed fuzz corpus (Testing/Data/fuzz/<target>/);
-#  2. each fuzz target (Testing/Fuzz) for $DETAILMAPPING_FUZZ_SECONDS seconds (default 60,
-#     as scripts/test.sh runs it; 0 skips this step), starting from the corpus; any crash,
-#     hang (10 s an input), leak or sanitizer report fails the lane, and the input is left
-#     in <build>/fuzz-artifacts/.
+#  2. each fuzz target (Testing/Fuzz), starting from the committed corpus, for a bounded
+#     run that is the same on every run and machine, so that CI cannot fail (or pass) by
+#     luck: a crash it reports is found again by the same run. That takes
+#      - libFuzzer's -seed=1 and a fixed number of executions a target (-runs, sized for
+#        about 60 s each on 2 cores), no reloading of the corpus folder (-reload=0);
+#      - no comparison-guided mutations (-use_cmp=0): their dictionary, which libFuzzer
+#        takes from comparisons in every library (through the memcmp and strcmp
+#        interceptors), differed between two runs under setarch -R;
+#      - no address randomization (setarch -R): with it, the same inputs covered different
+#        edges from one process to the next (the image corpus 759 to 788, one seed file up
+#        to 3 more or less), which changes what the fuzzer keeps;
+#      - VTK's SMP loops sequential inside the targets (Testing/Fuzz/FuzzCommon.h).
+#     Two runs then keep the same inputs and end with the same statistics; FuzzBaker's
+#     execution counter once differed by one for a few lines at the start (libFuzzer runs
+#     an input again, to look for a leak, when its mallocs and frees do not match).
+#     Where setarch -R is not permitted, the bounded run is skipped, with a message.
+#     DETAILMAPPING_FUZZ_SECONDS=<s> instead fuzzes each target for s seconds, with all of
+#     libFuzzer's mutations (longer runs by hand, not repeatable; 0 skips this step).
+#     Any crash, hang (10 s an input), leak or sanitizer report fails the lane, and the
+#     input is left in <build>/fuzz-artifacts/.
 #   scripts/test-fuzz.sh [ctest arguments...]
-# New inputs the fuzzers find go to <build>/fuzz-corpus/<target>/, not into the committed
-# corpus. Run a target longer by hand: <build>/bin/<target> -max_total_time=600 <dir>...
+# The bounded run's new inputs go to <build>/fuzz-bounded/<target>/ (emptied first), the
+# timed run's to <build>/fuzz-corpus/<target>/ (kept), never into the committed corpus.
+# Run a target longer by hand: <build>/bin/<target> -max_total_time=600 <dir>...
 # The build goes to $DETAILMAPPING_FUZZ_BUILD_DIR (default: build-fuzz/).
 set -euo pipefail
 root="$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)"
 build="${DETAILMAPPING_FUZZ_BUILD_DIR:-$root/build-fuzz}"
-seconds="${DETAILMAPPING_FUZZ_SECONDS:-60}"
+seconds="${DETAILMAPPING_FUZZ_SECONDS:-}"
 flags="-fsanitize=address,undefined,fuzzer-no-link -fno-sanitize-recover=undefined"
 flags+=" -fno-omit-frame-pointer -g"
 
@@ -44,19 +61,40 @@ ctest --test-dir "$build" --output-on-failure -j2 -L unit "$@" || status=1
 
 artifacts="$build/fuzz-artifacts"
 mkdir -p "$artifacts"
+# The bounded run's executions a target (about 60 s each on this project's 2-core machine).
+declare -A runs=([FuzzImageToNormalMap]=2000 [FuzzMeshToWarp]=7500 [FuzzBaker]=7500)
 targets=(FuzzImageToNormalMap FuzzMeshToWarp FuzzBaker)
 [ "$seconds" != 0 ] || targets=()
+fixed=(setarch "$(uname -m)" -R)
+if [ -z "$seconds" ] && [ "${#targets[@]}" -gt 0 ] && ! "${fixed[@]}" true 2>/dev/null; then
+  echo "NOT RUN: the bounded fuzz runs (setarch -R, no address randomization, is not" \
+    "permitted here, and without it the runs are not repeatable)"
+  targets=()
+fi
 for target in "${targets[@]}"; do
-  corpus="$build/fuzz-corpus/$target"
+  if [ -z "$seconds" ]; then
+    corpus="$build/fuzz-bounded/$target"
+    rm -rf "$corpus"
+    run=("${fixed[@]}")
+    bound=(-seed=1 "-runs=${runs[$target]}" -reload=0 -use_cmp=0)
+    echo "Fuzzing $target: ${runs[$target]} executions, seed 1"
+  else
+    corpus="$build/fuzz-corpus/$target"
+    run=()
+    bound=(-max_total_time="$seconds")
+    echo "Fuzzing $target for $seconds s"
+  fi
   mkdir -p "$corpus"
-  echo "Fuzzing $target for $seconds s"
-  if ! "$build/bin/$target" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  start=$SECONDS
+  if ! "${run[@]}" "$build/bin/$target" "${bound[@]}" -timeout=10 -rss_limit_mb=2048 \
     -print_final_stats=1 -artifact_prefix="$artifacts/$target-" \
     "$corpus" "$root/Testing/Data/fuzz/$target" >"$build/$target.log" 2>&1; then
     echo "$target failed; the input is in $artifacts:"
     tail -n 40 "$build/$target.log"
     status=1
   fi
-  grep -E "stat::number_of_executed_units|stat::peak_rss_mb" "$build/$target.log" || true
+  grep -E "DONE|stat::number_of_executed_units|stat::new_units_added|stat::peak_rss_mb" \
+    "$build/$target.log" || true
+  echo "$target: $((SECONDS - start)) s"
 done
 exit "$status"

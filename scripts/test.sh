@@ -13,10 +13,10 @@
 #     DETAILMAPPING_VTK_BUILD_MINUTES (default 40); the next run goes on where it stopped. Until it has finished, lane 2 is reported NOT RUN (loudly, and as a failure
 #     with DETAILMAPPING_REQUIRE_EGL_LANE=1); --no-egl-lane skips it.
 #  3. the sanitizer lane (scripts/test-fuzz.sh): Core, Filters and IO built with clang, ASan,
-#     UBSan (fatal) and LeakSanitizer; every test that needs no OpenGL and the replay of the
-#     committed fuzz corpus. The timed fuzz runs are left to scripts/test-fuzz.sh by hand
-#     (DETAILMAPPING_FUZZ_SECONDS), so that CI's result does not depend on luck.
-#     --no-fuzz-lane skips it.
+#     UBSan (fatal) and LeakSanitizer; every test that needs no OpenGL, the replay of the
+#     committed fuzz corpus, and a bounded run of each fuzz target (a fixed seed and number
+#     of executions, about a minute each, the same on every run: CI's result does not
+#     depend on luck). --no-fuzz-lane skips it.
 #  4. the ParaView lane (scripts/test-paraview.sh): the DetailMappingParaView plugin built
 #     against Debian's ParaView 5.11 (VTK 9.2 inside), its proxies test and the pvpython
 #     examples of Examples/ParaView as regression image tests. --no-paraview-lane skips it.
@@ -67,7 +67,7 @@ lane3="not run (--no-fuzz-lane)"
 if [ "$fuzz" = 1 ]; then
   echo "Lane 3: ASan, UBSan and the fuzz corpus (clang, no Rendering)"
   lane3="passed"
-  DETAILMAPPING_FUZZ_SECONDS=0 "$root/scripts/test-fuzz.sh" "$@" || {
+  "$root/scripts/test-fuzz.sh" "$@" || {
     lane3="FAILED"
     status=1
   }
