@@ -18,15 +18,18 @@
 #      - no address randomization (setarch -R): with it, the same inputs covered different
 #        edges from one process to the next (the image corpus 759 to 788, one seed file up
 #        to 3 more or less), which changes what the fuzzer keeps;
+#      - no leak check between inputs (-detect_leaks=0): libFuzzer runs an input a second
+#        time, to look for a leak, when its mallocs and frees do not match, and that shifted
+#        FuzzBaker's executions by one from run to run. LeakSanitizer still checks at exit:
+#        a leak still fails the lane, only without the input that leaked;
 #      - VTK's SMP loops sequential inside the targets (Testing/Fuzz/FuzzCommon.h).
-#     Two runs then keep the same inputs and end with the same statistics; FuzzBaker's
-#     execution counter once differed by one for a few lines at the start (libFuzzer runs
-#     an input again, to look for a leak, when its mallocs and frees do not match).
+#     Two runs then print the same lines of progress (new inputs, coverage, features,
+#     corpus, execution counts) and end with the same statistics.
 #     Where setarch -R is not permitted, the bounded run is skipped, with a message.
 #     DETAILMAPPING_FUZZ_SECONDS=<s> instead fuzzes each target for s seconds, with all of
 #     libFuzzer's mutations (longer runs by hand, not repeatable; 0 skips this step).
 #     Any crash, hang (10 s an input), leak or sanitizer report fails the lane, and the
-#     input is left in <build>/fuzz-artifacts/.
+#     input (but for a leak in the bounded run) is left in <build>/fuzz-artifacts/.
 #   scripts/test-fuzz.sh [ctest arguments...]
 # The bounded run's new inputs go to <build>/fuzz-bounded/<target>/ (emptied first), the
 # timed run's to <build>/fuzz-corpus/<target>/ (kept), never into the committed corpus.
@@ -76,7 +79,7 @@ for target in "${targets[@]}"; do
     corpus="$build/fuzz-bounded/$target"
     rm -rf "$corpus"
     run=("${fixed[@]}")
-    bound=(-seed=1 "-runs=${runs[$target]}" -reload=0 -use_cmp=0)
+    bound=(-seed=1 "-runs=${runs[$target]}" -reload=0 -use_cmp=0 -detect_leaks=0)
     echo "Fuzzing $target: ${runs[$target]} executions, seed 1"
   else
     corpus="$build/fuzz-corpus/$target"
