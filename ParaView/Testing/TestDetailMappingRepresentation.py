@@ -30,25 +30,25 @@ SIZE = 160
 HEIGHT_SCALE = 0.04
 # The technique numbers of vtkDetailMappingMapper::Techniques.
 NONE, NORMAL_MAP, PARALLAX_OCCLUSION = 0, 2, 7
-# The representation's properties and the names vtkDetailMappingMapper::PrintSelf gives them,
-# with how PrintSelf writes the XML default.
+# The representation's properties, each with how vtkDetailMappingMapper::PrintSelf (which
+# prints them under the same names) writes its XML default.
 DEFAULTS = {
-    "Technique": ("Technique", lambda p: p.GetData()),
-    "HeightScale": ("HeightScale", lambda p: "%g" % p.GetData()),
-    "MidLevel": ("MidLevel", lambda p: "%g" % p.GetData()),
-    "NormalSpace": ("NormalSpace", lambda p: p.GetData()),
-    "GreenConvention": ("GreenConvention", lambda p: p.GetData()),
-    "MinSteps": ("MinSteps", lambda p: str(p.GetData())),
-    "MaxSteps": ("MaxSteps", lambda p: str(p.GetData())),
-    "RefinementSteps": ("RefinementSteps", lambda p: str(p.GetData())),
-    "SelfShadowing": ("SelfShadowing", lambda p: str(p.GetData())),
-    "DepthCorrection": ("DepthCorrection", lambda p: str(p.GetData())),
-    "VertexDisplacement": ("VertexDisplacement", lambda p: str(p.GetData())),
-    "ClipToTextureBounds": ("ClipToTextureBounds", lambda p: str(p.GetData())),
-    "HeightComponent": ("HeightComponent", lambda p: str(p.GetData())),
-    "Wrap": ("Wrap", lambda p: p.GetData()),
-    "TessellationEdgeLength": ("TessellationEdgeLength", lambda p: "%g" % p.GetData()),
-    "TangentsArrayName": ("TangentsArrayName", lambda p: p.GetData()),
+    "Technique": lambda p: p.GetData(),
+    "HeightScale": lambda p: "%g" % p.GetData(),
+    "MidLevel": lambda p: "%g" % p.GetData(),
+    "NormalSpace": lambda p: p.GetData(),
+    "GreenConvention": lambda p: p.GetData(),
+    "MinSteps": lambda p: str(p.GetData()),
+    "MaxSteps": lambda p: str(p.GetData()),
+    "RefinementSteps": lambda p: str(p.GetData()),
+    "SelfShadowing": lambda p: str(p.GetData()),
+    "DepthCorrection": lambda p: str(p.GetData()),
+    "VertexDisplacement": lambda p: str(p.GetData()),
+    "ClipToTextureBounds": lambda p: str(p.GetData()),
+    "HeightComponent": lambda p: str(p.GetData()),
+    "Wrap": lambda p: p.GetData(),
+    "TessellationEdgeLength": lambda p: "%g" % p.GetData(),
+    "TangentsArrayName": lambda p: p.GetData(),
 }
 
 
@@ -151,8 +151,8 @@ class TestDetailMappingRepresentation(unittest.TestCase):
         for line in str(representation).splitlines():
             name, _, value = line.strip().partition(": ")
             printed.setdefault(name, value)
-        for name, (printed_name, text) in DEFAULTS.items():
-            expected = printed[printed_name]
+        for name, text in DEFAULTS.items():
+            expected = printed[name]
             # Enumerations: the XML's text has spaces where the mapper's name has none.
             given = str(text(display.GetProperty(name))).replace(" ", "")
             self.assertEqual(given, expected, name)
