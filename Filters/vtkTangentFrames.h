@@ -55,8 +55,8 @@
  * piece gives an empty output without a warning.
  *
  * The filter is threaded with vtkSMPTools. Its large work and output arrays are blocks of
- * DetailMappingLargeArray.h (on huge pages where Linux offers them); they go back to the
- * system when freed unless vtkDetailMappingBlockCache::SetLimit() asks to keep some.
+ * DetailMappingLargeArray.h (from malloc, on huge pages where Linux offers them); they are
+ * freed as VTK's arrays are unless vtkDetailMappingBlockCache::SetLimit() asks to keep some.
  */
 #ifndef vtkTangentFrames_h
 #define vtkTangentFrames_h

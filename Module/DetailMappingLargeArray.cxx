@@ -14,6 +14,7 @@
 #include <vector>
 
 #if defined(__linux__)
+#include <malloc.h>   // For malloc_usable_size
 #include <sys/mman.h> // For mmap, madvise
 #define DETAILMAPPING_MAPPED_BLOCKS 1
 #endif
@@ -130,12 +131,22 @@ void* AllocateLarge(std::size_t bytes)
   }
   const std::size_t rounded = (bytes + Page - 1) / Page * Page;
   BlockCache& cache = Cache();
-  if (cache.Limit.load(std::memory_order_relaxed) > 0)
+  if (cache.Limit.load(std::memory_order_relaxed) == 0)
   {
-    if (void* block = Reuse(cache, rounded))
+    // From malloc, as VTK's arrays are, so that memory the process freed is reused alike.
+    void* block = nullptr;
+    if (posix_memalign(&block, Huge, bytes) != 0)
     {
-      return block;
+      return nullptr;
     }
+#if defined(MADV_HUGEPAGE)
+    madvise(block, rounded, MADV_HUGEPAGE);
+#endif
+    return block;
+  }
+  if (void* block = Reuse(cache, rounded))
+  {
+    return block;
   }
   void* block = Map(rounded);
   if (block)
@@ -179,7 +190,7 @@ void* ReallocateLarge(void* block, std::size_t used, std::size_t bytes)
     BlockCache& cache = Cache();
     std::lock_guard<std::mutex> lock(cache.Lock);
     const auto it = cache.Sizes.find(block);
-    if (it != cache.Sizes.end() ? bytes <= it->second : bytes <= used)
+    if (bytes <= (it != cache.Sizes.end() ? it->second : malloc_usable_size(block)))
     {
       return block;
     }

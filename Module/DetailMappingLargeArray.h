@@ -2,19 +2,21 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Uninitialized memory for large work and output arrays.
 //
-// On Linux, blocks of MappedBlockSize (2 MiB) or more are mapped on their own, starting on a
-// 2 MiB boundary, in whole 4 KiB pages, and advised onto transparent huge pages: filling
-// fresh memory costs a page fault per page, and in a virtual machine a 4 KiB fault can cost
-// more than the work done on the page (4 to 17 us a fault on the machines where this was
-// measured), while a 2 MiB page is one fault. Smaller blocks come from malloc; elsewhere
-// every block does. Freed blocks go back to the system at once.
+// On Linux, blocks of MappedBlockSize (2 MiB) or more start on a 2 MiB boundary and are
+// advised onto transparent huge pages: filling fresh memory costs a page fault per page,
+// and in a virtual machine a 4 KiB fault can cost more than the work done on the page (4 to
+// 17 us a fault on the machines where this was measured), while a 2 MiB page is one fault.
+// They come from malloc, as VTK's own arrays do, so that memory the process freed is
+// reused for them as it is for VTK's arrays; smaller blocks come from plain malloc, and
+// elsewhere every block does.
 //
 // An application that runs the filters again and again in one process (time steps, a
-// parameter sweep) on a virtual machine where faults are expensive may keep freed blocks
-// for reuse instead: SetLargeBlockCacheLimit (vtkDetailMappingBlockCache::SetLimit from
-// Python) sets how many bytes of them are kept, 0 (none) by default. The cache is process
-// wide and invisible to the rest of the application: it holds that memory until the limit
-// is lowered or ReleaseCachedLargeBlocks is called.
+// parameter sweep) on a virtual machine where faults are expensive may keep freed large
+// blocks for reuse instead: SetLargeBlockCacheLimit (vtkDetailMappingBlockCache::SetLimit
+// from Python) sets how many bytes of them are kept, 0 (none) by default. While it is not
+// 0, large blocks are mapped on their own (in whole 4 KiB pages) and kept when freed, up to
+// the limit. The cache is process wide and invisible to the rest of the application: it
+// holds that memory until the limit is lowered or ReleaseCachedLargeBlocks is called.
 //
 // Free blocks with FreeLarge, never with std::free; AdoptLarge makes one the memory of a
 // new vtkDataArray.
@@ -31,7 +33,8 @@
 
 namespace detailmapping
 {
-// Blocks from this size on are mapped on their own (on Linux).
+// Blocks from this size on are aligned to 2 MiB and advised onto huge pages, or mapped on
+// their own while the cache limit is not 0 (on Linux).
 constexpr std::size_t MappedBlockSize = std::size_t(2) << 20;
 
 // At least `bytes` of uninitialized memory (never a null block for 0 bytes), or null.
@@ -44,9 +47,10 @@ DETAILMAPPINGCORE_EXPORT void FreeLarge(void* block);
 // frees unless it is the block returned), or null, leaving `block` as it was.
 DETAILMAPPINGCORE_EXPORT void* ReallocateLarge(void* block, std::size_t used, std::size_t bytes);
 
-// Bytes of freed mapped blocks kept for reuse, at most (default 0: none are kept). Beyond
-// the limit the oldest are unmapped; lowering it unmaps the kept blocks beyond the new
-// limit at once. No effect where blocks are not mapped (not Linux).
+// Bytes of freed large blocks kept for reuse, at most (default 0: none are kept, and large
+// blocks come from malloc). Beyond the limit the oldest are unmapped; lowering it unmaps
+// the kept blocks beyond the new limit at once. No effect where blocks are not mapped (not
+// Linux).
 DETAILMAPPINGCORE_EXPORT void SetLargeBlockCacheLimit(std::size_t bytes);
 DETAILMAPPINGCORE_EXPORT std::size_t GetLargeBlockCacheLimit();
 

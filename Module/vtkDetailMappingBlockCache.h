@@ -5,11 +5,11 @@
  * @brief   opt-in reuse of the filters' large freed blocks (off by default)
  *
  * The filters of DetailMapping allocate their large work and output arrays (2 MiB and more)
- * as blocks mapped on their own, on transparent huge pages where Linux offers them (see
- * DetailMappingLargeArray.h), and give them back to the system when they are freed.
+ * from malloc, as VTK's arrays are, aligned to 2 MiB and on transparent huge pages where
+ * Linux offers them (see DetailMappingLargeArray.h), and free them as VTK's arrays are.
  *
- * SetLimit() lets a process keep up to that many bytes of freed blocks and hand them out
- * again: an optimisation for repeated runs (time steps, parameter sweeps) on virtual
+ * SetLimit() instead maps each large block on its own and lets a process keep up to that
+ * many bytes of freed blocks and hand them out again: an optimisation for repeated runs (time steps, parameter sweeps) on virtual
  * machines, where faulting in fresh memory can cost more than the filter's work (4 to 17 us
  * a 4 KiB page has been measured on machines of the same kind). The default is 0: nothing
  * is kept. The cache is one per process (per MPI rank), outside the host application's

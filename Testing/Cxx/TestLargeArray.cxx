@@ -1,8 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
 // The large-block allocator of DetailMappingLargeArray.h: small blocks from malloc, large ones
-// aligned to 2 MiB in whole 4 KiB pages; no cache by default (a freed block goes back to the
-// system); with a cache limit set, freed large blocks kept and handed out again to requests
+// aligned to 2 MiB; no cache by default (a large block comes from malloc and a freed one goes
+// back to it); with a cache limit set (blocks mapped in whole 4 KiB pages), freed large blocks kept and handed out again to requests
 // they fit (but not to ones less than half their size), the limit kept, lowered and
 // released; reallocation that keeps the contents; a vtkFloatArray that frees its adopted
 // block; vtkDetailMappingBlockCache, the wrapped limit.
