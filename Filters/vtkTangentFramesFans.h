@@ -80,14 +80,16 @@ struct FanBatch
   Index Vertex[Vertices];
   Index First[Vertices]; // its first corner in the batch
   Index Count[Vertices];
+  bool OnePoint[Vertices]; // every corner is at the vertex's own point (no weld)
   float W[Vertices]; // the frame's w, before FlipHandedness
   glm::vec3 Normal[Vertices];
   float SX[Vertices]; // the angle-weighted sum of tangents, then the frame
   float SY[Vertices];
   float SZ[Vertices];
-  // Per corner: its triangle, the edge before it, its tangent and bitangent, with its
-  // vertex's normal; per edge: the edge, with the normal.
+  // Per corner: its triangle and point, the edge before it, its tangent and bitangent, with
+  // its vertex's normal; per edge: the edge, with the normal.
   Index Triangle[Corners];
+  Index Point[Corners];
   Index Previous[Corners];
   float TX[Corners], TY[Corners], TZ[Corners];
   float BX[Corners], BY[Corners], BZ[Corners];
@@ -568,10 +570,11 @@ private:
   }
 
   // The common case: the fan of welded vertex v is simple when all its corners belong to
-  // point v itself, to triangles of one handedness that have an area and a texture mapping,
-  // joined across their edges into one manifold fan (a cycle or a single chain), and no two
-  // tangents are nearly opposite. Then the fan is one group and one point class, and the
-  // frame is the angle-weighted average of its corners' tangents, as FanFrames would find.
+  // triangles of one handedness that have an area and a texture mapping, joined across
+  // their edges into one manifold fan (a cycle or a single chain), and no two tangents are
+  // nearly opposite. Then the fan is one group and each of its points (v itself, or the
+  // points welded into v, as in unindexed triangles) one point class, and the frame is the
+  // angle-weighted average of its corners' tangents, as FanFrames would find.
   // Adds the fan to the batch if it may be simple (FinishBatch checks the tangents); returns
   // false, having added nothing, otherwise.
   bool AddSimpleFan(Index v, FanBatch& batch) const
@@ -583,11 +586,13 @@ private:
       return false;
     }
     Index triangles[SimpleFanSize];
+    Index points[SimpleFanSize];
     Index nextPoint[SimpleFanSize];
     Index prevPoint[SimpleFanSize];
     Index nextVertex[SimpleFanSize];
     Index prevVertex[SimpleFanSize];
     std::uint8_t orientation = 0;
+    bool onePoint = true;
     for (Index k = 0; k < count; ++k)
     {
       Index t;
@@ -595,13 +600,15 @@ private:
       this->TriangleCorner(this->FanCorners[begin + k], t, corner);
       const IdT* ids = this->Connectivity + 3 * static_cast<vtkIdType>(t);
       const std::uint8_t flags = this->Flags[t];
-      if (static_cast<Index>(ids[corner]) != v || (flags & (Degenerate | GroupWithAny)) ||
+      if ((flags & (Degenerate | GroupWithAny)) ||
         (k > 0 && (flags & OrientPreserving) != orientation))
       {
         return false;
       }
       orientation = flags & OrientPreserving;
       triangles[k] = t;
+      points[k] = static_cast<Index>(ids[corner]);
+      onePoint = onePoint && points[k] == v;
       nextPoint[k] = static_cast<Index>(ids[corner == 2 ? 0 : corner + 1]);
       prevPoint[k] = static_cast<Index>(ids[corner == 0 ? 2 : corner - 1]);
       nextVertex[k] = this->Representative(nextPoint[k]);
@@ -696,6 +703,7 @@ private:
       const Directions& frame = this->Frames[triangles[k]];
       const glm::vec3 edge = this->Mesh.Points->Vec3(nextPoint[k]) - center;
       batch.Triangle[i] = triangles[k];
+      batch.Point[i] = points[k];
       batch.Previous[i] = right[k] >= 0 ? first + right[k] : border;
       FanBatch::Put(batch.TX, batch.TY, batch.TZ, i, frame.Os);
       FanBatch::Put(batch.BX, batch.BY, batch.BZ, i, frame.Ot);
@@ -708,6 +716,7 @@ private:
     batch.Vertex[batch.Size] = v;
     batch.First[batch.Size] = first;
     batch.Count[batch.Size] = count;
+    batch.OnePoint[batch.Size] = onePoint;
     batch.W[batch.Size] = orientation ? 1.0f : -1.0f;
     batch.Normal[batch.Size] = n;
     ++batch.Size;
@@ -793,7 +802,7 @@ private:
       b.SZ[f] = z;
       PointClass& pc = classes[f];
       pc = { glm::vec4(0.0f), glm::vec3(0.0f), glm::vec3(0.0f), 0.0f };
-      if (this->Derivatives)
+      if (this->Derivatives && b.OnePoint[f])
       {
         for (Index i = first; i < last; ++i)
         {
@@ -824,11 +833,45 @@ private:
       PointClass& pc = classes[f];
       const glm::vec3 frame(b.SX[f], b.SY[f], b.SZ[f]);
       pc.Frame = glm::vec4(Finite(frame) ? frame : AnyTangent(b.Normal[f]), b.W[f]);
-      this->Finish(pc);
-      this->WritePoint(b.Vertex[f], pc);
+      if (b.OnePoint[f])
+      {
+        this->Finish(pc);
+        this->WritePoint(b.Vertex[f], pc);
+      }
+      else
+      {
+        this->WriteWeldedFan(b, f, pc);
+      }
     }
     b.Size = 0;
     b.CornerCount = 0;
+  }
+
+  // Writes the frame `pc` (derivatives not yet added) of the batch's fan f to each of the
+  // fan's points, with each point's derivatives from its own corners in fan order, as
+  // WriteFan does.
+  void WriteWeldedFan(const FanBatch& b, Index f, const PointClass& pc) const
+  {
+    const Index first = b.First[f];
+    const Index last = first + b.Count[f];
+    for (Index i = first; i < last; ++i)
+    {
+      const Index p = b.Point[i];
+      if (std::find(b.Point + first, b.Point + i, p) != b.Point + i)
+      {
+        continue; // written with its first corner
+      }
+      PointClass mine = pc;
+      for (Index j = i; j < last && this->Derivatives; ++j)
+      {
+        if (b.Point[j] == p)
+        {
+          this->AddDerivatives(b.Triangle[j], b.Angle[j], mine);
+        }
+      }
+      this->Finish(mine);
+      this->WritePoint(p, mine);
+    }
   }
 
   void EvaluateFans()
