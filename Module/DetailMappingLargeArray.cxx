@@ -134,13 +134,18 @@ void* AllocateLarge(std::size_t bytes)
   if (cache.Limit.load(std::memory_order_relaxed) == 0)
   {
     // From malloc, as VTK's arrays are, so that memory the process freed is reused alike.
-    void* block = nullptr;
-    if (posix_memalign(&block, Huge, bytes) != 0)
-    {
-      return nullptr;
-    }
+    // Not over-aligned: glibc maps a block of its own at or above its threshold, which it
+    // raises to the size of such a block when it is freed, so that a block of the same
+    // size after it comes from the heap, and is reused, only if the request is no larger.
+    void* block = std::malloc(bytes);
 #if defined(MADV_HUGEPAGE)
-    madvise(block, rounded, MADV_HUGEPAGE);
+    const std::uintptr_t begin = reinterpret_cast<std::uintptr_t>(block);
+    const std::uintptr_t first = (begin + Huge - 1) / Huge * Huge;
+    const std::uintptr_t last = (begin + bytes) / Huge * Huge;
+    if (block && last > first)
+    {
+      madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);
+    }
 #endif
     return block;
   }

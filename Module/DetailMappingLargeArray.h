@@ -2,20 +2,19 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Uninitialized memory for large work and output arrays.
 //
-// On Linux, blocks of MappedBlockSize (2 MiB) or more start on a 2 MiB boundary and are
-// advised onto transparent huge pages: filling fresh memory costs a page fault per page,
-// and in a virtual machine a 4 KiB fault can cost more than the work done on the page (4 to
-// 17 us a fault on the machines where this was measured), while a 2 MiB page is one fault.
-// They come from malloc, as VTK's own arrays do, so that memory the process freed is
-// reused for them as it is for VTK's arrays; smaller blocks come from plain malloc, and
-// elsewhere every block does.
+// Every block comes from malloc, as VTK's own arrays do, so that memory the process freed
+// is reused for them as it is for VTK's arrays. On Linux, the whole 2 MiB pages inside a
+// block of MappedBlockSize (2 MiB) or more are advised onto transparent huge pages:
+// filling fresh memory costs a page fault per page, and in a virtual machine a 4 KiB fault
+// can cost more than the work done on the page (4 to 17 us a fault on the machines where
+// this was measured), while a 2 MiB page is one fault.
 //
 // An application that runs the filters again and again in one process (time steps, a
 // parameter sweep) on a virtual machine where faults are expensive may keep freed large
 // blocks for reuse instead: SetLargeBlockCacheLimit (vtkDetailMappingBlockCache::SetLimit
 // from Python) sets how many bytes of them are kept, 0 (none) by default. While it is not
-// 0, large blocks are mapped on their own (in whole 4 KiB pages) and kept when freed, up to
-// the limit. The cache is process wide and invisible to the rest of the application: it
+// 0, large blocks are mapped on their own instead (on a 2 MiB boundary, in whole 4 KiB
+// pages, on huge pages) and kept when freed, up to the limit. The cache is process wide and invisible to the rest of the application: it
 // holds that memory until the limit is lowered or ReleaseCachedLargeBlocks is called.
 //
 // Free blocks with FreeLarge, never with std::free; AdoptLarge makes one the memory of a
@@ -33,8 +32,8 @@
 
 namespace detailmapping
 {
-// Blocks from this size on are aligned to 2 MiB and advised onto huge pages, or mapped on
-// their own while the cache limit is not 0 (on Linux).
+// Blocks from this size on are advised onto huge pages, or mapped on their own while the
+// cache limit is not 0 (on Linux).
 constexpr std::size_t MappedBlockSize = std::size_t(2) << 20;
 
 // At least `bytes` of uninitialized memory (never a null block for 0 bytes), or null.

@@ -5,8 +5,7 @@
  * @brief   opt-in reuse of the filters' large freed blocks (off by default)
  *
  * The filters of DetailMapping allocate their large work and output arrays (2 MiB and more)
- * from malloc, as VTK's arrays are, aligned to 2 MiB and on transparent huge pages where
- * Linux offers them (see DetailMappingLargeArray.h), and free them as VTK's arrays are.
+ * from malloc, as VTK's arrays are, on transparent huge pages where Linux offers them (see DetailMappingLargeArray.h), and free them as VTK's arrays are.
  *
  * SetLimit() instead maps each large block on its own and lets a process keep up to that
  * many bytes of freed blocks and hand them out again: an optimisation for repeated runs (time steps, parameter sweeps) on virtual

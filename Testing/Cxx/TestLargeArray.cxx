@@ -1,9 +1,9 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
-// The large-block allocator of DetailMappingLargeArray.h: small blocks from malloc, large ones
-// aligned to 2 MiB; no cache by default (a large block comes from malloc and a freed one goes
-// back to it); with a cache limit set (blocks mapped in whole 4 KiB pages), freed large blocks kept and handed out again to requests
-// they fit (but not to ones less than half their size), the limit kept, lowered and
+// The large-block allocator of DetailMappingLargeArray.h: no cache by default (every block
+// comes from malloc and a freed one goes back to it); with a cache limit set (large blocks
+// mapped on a 2 MiB boundary in whole 4 KiB pages), freed large blocks kept and handed out again to
+// requests they fit (but not to ones less than half their size), the limit kept, lowered and
 // released; reallocation that keeps the contents; a vtkFloatArray that frees its adopted
 // block; vtkDetailMappingBlockCache, the wrapped limit.
 #include "DetailMappingLargeArray.h"
@@ -42,28 +42,21 @@ int TestLargeArray(int, char*[])
   check(dm::AllocateLarge(~std::size_t(0) - 100) == nullptr, "an impossible size gives null");
 #endif
 
-  // A large block: aligned, writable; without a cache, freed to the system.
+  // A large block: writable; without a cache, from malloc and freed to it.
   auto* large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
   check(large != nullptr, "a 3 MiB block");
   std::memset(large, 1, 3 * MiB);
-#if defined(__linux__)
-  check(
-    reinterpret_cast<std::uintptr_t>(large) % (2 * MiB) == 0, "a large block is aligned to 2 MiB");
-#endif
   dm::FreeLarge(large);
   check(dm::CachedLargeBytes() == 0, "without a cache limit nothing is kept");
 
-  // Reallocation: in place while the block's pages hold it, moved with its contents after.
+  // Reallocation: in place while the block holds it, moved with its contents after.
   const std::size_t odd = 3 * MiB - 100;
   large = static_cast<unsigned char*>(dm::AllocateLarge(odd));
   for (std::size_t i = 0; i < odd; ++i)
   {
     large[i] = static_cast<unsigned char>(i * 31);
   }
-#if defined(__linux__)
-  check(dm::ReallocateLarge(large, odd, 3 * MiB) == large,
-    "growing within the block's pages stays in place");
-#endif
+  check(dm::ReallocateLarge(large, odd, odd - 1000) == large, "shrinking stays in place");
   auto* moved = static_cast<unsigned char*>(dm::ReallocateLarge(large, odd, 9 * MiB));
   check(moved != nullptr && moved != large, "growing beyond them moves the block");
   bool kept = moved != nullptr;
@@ -79,7 +72,11 @@ int TestLargeArray(int, char*[])
   // again.
   vtkDetailMappingBlockCache::SetLimit(64 * MiB);
   check(dm::GetLargeBlockCacheLimit() == 64 * MiB, "the wrapped setter sets the limit");
-  large = static_cast<unsigned char*>(dm::AllocateLarge(3 * MiB));
+  large = static_cast<unsigned char*>(dm::AllocateLarge(odd));
+  check(reinterpret_cast<std::uintptr_t>(large) % (2 * MiB) == 0,
+    "with a limit, a large block is mapped on a 2 MiB boundary");
+  check(dm::ReallocateLarge(large, odd, 3 * MiB) == large,
+    "growing within the mapped block's pages stays in place");
   dm::FreeLarge(large);
   check(dm::CachedLargeBytes() == 3 * MiB, "a freed 3 MiB block is kept as 3 MiB");
   void* again = dm::AllocateLarge(2 * MiB + MiB / 2);
