@@ -173,7 +173,8 @@ int main(int argc, char* argv[])
     static_cast<long long>(High->GetNumberOfPolys()),
     static_cast<long long>(Low->GetNumberOfPolys()), Base.c_str(), vtkSMPTools::GetBackend(),
     parent.LoadBefore.c_str());
-  std::printf("cold: one run in a fresh process; warm: best (median) of 3 runs in turns\n");
+  std::printf("cold: one run in a fresh process; warm: best (median) of the 3 runs after it in "
+              "that process\n");
   vtkSMPTools::Initialize(1);
   const double embreeRays = static_cast<double>(Bake(EmbreeSize, vtkNormalMapBaker::EMBREE));
   const double locatorRays =
@@ -189,8 +190,8 @@ int main(int argc, char* argv[])
       t[0].Best(), t[0].Median(), embreeRays / t[0].Best() * 1e-6);
     std::printf("  %-44s %6.2f s  %7.2f (%7.2f) s  %10.3f\n", "vtkStaticCellLocator, 256^2 texels",
       t[1].Cold, t[1].Best(), t[1].Median(), locatorRays / t[1].Best() * 1e-6);
-    std::printf("  %-44s %6.2f s  %7.2f s (second bake)\n", "Blender 3.4 Cycles bake, 1024^2 texels",
-      blender.first, blender.second);
+    std::printf("  %-44s %6.2f s  %7.2f s (second bake)\n",
+      "Blender 3.4 Cycles bake, 1024^2 texels", blender.first, blender.second);
     std::printf("  Embree casts %.1fx the rays per second of vtkStaticCellLocator (warm)\n",
       (embreeRays / t[0].Best()) / (locatorRays / t[1].Best()));
     if (blender.first > 0)

@@ -89,8 +89,8 @@ int main(int argc, char* argv[])
   std::printf("vtkTangentFrames (indexed): peak memory %.1f MiB above the %.1f MiB before it "
               "ran (output included)\n",
     dmbench::PeakMiB() - before, before);
-  std::printf("cold: one run in a fresh process; warm: best (median) of 7 runs in turns; cpu: "
-              "best processor time of a warm run, all threads\n");
+  std::printf("cold: one run in a fresh process; warm: best (median) of the 7 runs after it in "
+              "that process; cpu: best processor time of a warm run, all threads\n");
 
   const std::vector<dmbench::Case> cases = Cases();
   const char* labels[] = { "vtkTangentFrames, indexed", "vtkPolyDataTangents, indexed",
@@ -99,8 +99,7 @@ int main(int argc, char* argv[])
   for (const int threads : { 1, 2 })
   {
     const std::vector<dmbench::Timing> t = dmbench::TimeCases(parent.Program, cases, threads, 7);
-    std::printf(
-      "\n%d thread(s); load average %s\n", threads, dmbench::LoadAverage().c_str());
+    std::printf("\n%d thread(s); load average %s\n", threads, dmbench::LoadAverage().c_str());
     std::printf("  %-34s %9s %18s %9s\n", "", "cold", "warm (median)", "cpu");
     for (size_t c = 0; c < cases.size(); ++c)
     {
@@ -111,7 +110,8 @@ int main(int argc, char* argv[])
     {
       std::printf("  ratio vtkTangentFrames / vtkPolyDataTangents, %-9s cold %.2f  warm %.2f  "
                   "(goal <= 2)\n",
-        c == 0 ? "indexed:" : "unindexed:", t[c].Cold / t[c + 1].Cold, t[c].Best() / t[c + 1].Best());
+        c == 0 ? "indexed:" : "unindexed:", t[c].Cold / t[c + 1].Cold,
+        t[c].Best() / t[c + 1].Best());
     }
     best2 = t[0].Best();
   }

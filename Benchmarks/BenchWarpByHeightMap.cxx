@@ -51,10 +51,10 @@ double Pattern(double u, double v)
 
 struct Inputs
 {
-  vtkSmartPointer<vtkPolyData> Mesh;        // points, normals, texture coordinates, scalars
-  vtkSmartPointer<vtkPolyData> WithFrames;  // the same with dPdu, dPdv
-  vtkSmartPointer<vtkImageData> Map;        // the height map, texel centres at (i + 0.5) / W
-  vtkSmartPointer<vtkImageData> ProbedMap;  // the same texels spanning [0, 1]^2, for probing
+  vtkSmartPointer<vtkPolyData> Mesh;       // points, normals, texture coordinates, scalars
+  vtkSmartPointer<vtkPolyData> WithFrames; // the same with dPdu, dPdv
+  vtkSmartPointer<vtkImageData> Map;       // the height map, texel centres at (i + 0.5) / W
+  vtkSmartPointer<vtkImageData> ProbedMap; // the same texels spanning [0, 1]^2, for probing
 };
 
 Inputs Data;
@@ -162,8 +162,8 @@ void ProbeChain()
   probe->Update();
   vtkNew<vtkPolyData> heights;
   heights->ShallowCopy(mesh);
-  heights->GetPointData()->SetScalars(
-    probe->GetOutput()->GetPointData()->GetArray(Data.Map->GetPointData()->GetScalars()->GetName()));
+  heights->GetPointData()->SetScalars(probe->GetOutput()->GetPointData()->GetArray(
+    Data.Map->GetPointData()->GetScalars()->GetName()));
   WarpScalarChain(heights, 1);
 }
 
@@ -225,8 +225,8 @@ int main(int argc, char* argv[])
               "%d x %d float map; SMP backend %s; load average %s\n",
     static_cast<long long>(n), static_cast<long long>(Data.Mesh->GetNumberOfPolys()), MapSize,
     MapSize, vtkSMPTools::GetBackend(), parent.LoadBefore.c_str());
-  std::printf("cold: one run in a fresh process; warm: best (median) of 5 runs in turns; cpu: "
-              "best processor time of a warm run, all threads\n");
+  std::printf("cold: one run in a fresh process; warm: best (median) of the 5 runs after it in "
+              "that process; cpu: best processor time of a warm run, all threads\n");
   // Bytes each memory-bound case must move per point (float arrays): read P, N (+ scalar,
   // or texture coordinates + dP/du + dP/dv), write P (+ N).
   const double scalarBytes = 12 + 12 + 4 + 12;
@@ -244,8 +244,8 @@ int main(int argc, char* argv[])
     vtkSMPTools::Initialize(threads);
     const double triad = dmbench::TriadBytesPerSecond();
     const std::vector<dmbench::Timing> t = dmbench::TimeCases(parent.Program, cases, threads, 5);
-    std::printf("\n%d thread(s); STREAM triad %.1f GB/s; load average %s\n", threads,
-      triad * 1e-9, dmbench::LoadAverage().c_str());
+    std::printf("\n%d thread(s); STREAM triad %.1f GB/s; load average %s\n", threads, triad * 1e-9,
+      dmbench::LoadAverage().c_str());
     std::printf("  %-68s %9s %18s %8s %s\n", "", "cold", "warm (median)", "cpu", "warm % of triad");
     for (size_t c = 0; c < cases.size(); ++c)
     {
@@ -267,8 +267,8 @@ int main(int argc, char* argv[])
       WarpScalarNormals, "(goal >= 5x)");
     ratio("texture default vs the same, no split, no consistency", TextureDerived,
       WarpScalarNormalsFast, "");
-    ratio("texture default vs vtkProbeFilter + that chain", TextureDerived,
-      ProbeWarpScalarNormals, "");
+    ratio(
+      "texture default vs vtkProbeFilter + that chain", TextureDerived, ProbeWarpScalarNormals, "");
     ratio("point scalars default vs vtkWarpScalar + vtkPolyDataNormals", ScalarsRecompute,
       WarpScalarNormals, "(goal >= 5x)");
     ratio("point scalars default vs the same, no split, no consistency", ScalarsRecompute,

@@ -2,11 +2,13 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // What the filter benchmarks share: figures that hold on another machine.
 //
-// - Every measured case runs once cold, in a fresh process (the benchmark runs itself again
-//   with `--cold <case> <threads>`; the child builds its input untimed, then times the
-//   case's first run), beside the best of several warm runs in the benchmark's own process.
-//   Cold runs pay for faulting in fresh memory, whose cost differs several times between
-//   virtual machines of the same kind; warm runs in turn show the work itself.
+// - Every measured case runs in a fresh process of its own (the benchmark runs itself again
+//   with `--cold <case> <threads> <runs>`; the child builds its input untimed, then times
+//   the case's runs back to back): its first run is the cold figure, the best of the others
+//   the warm one. Cold runs pay for faulting in fresh memory, whose cost differs several
+//   times between virtual machines of the same kind; warm runs show the work itself, with
+//   the memory the process freed reused as malloc reuses it for that case alone: no case's
+//   figure depends on what another case left in the heap.
 // - Every figure is also a ratio against anchors measured in the same run, and memory-bound
 //   kernels a fraction of a STREAM triad measured in the same run.
 // - The load average is printed before and after, so that a reader sees whether the
@@ -27,6 +29,7 @@
 #include <fstream>
 #include <functional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace dmbench
@@ -45,8 +48,7 @@ inline std::string LoadAverage()
 
 inline double WallSeconds()
 {
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch())
-    .count();
+  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
 }
 
 // Processor time of all the process's threads.
@@ -73,14 +75,6 @@ struct Timing
     std::vector<double> sorted = this->Warm;
     std::sort(sorted.begin(), sorted.end());
     return sorted.empty() ? 0.0 : sorted[sorted.size() / 2];
-  }
-  void Run(const std::function<void()>& f)
-  {
-    const double cpu = CpuSeconds();
-    const double start = WallSeconds();
-    f();
-    this->Warm.push_back(WallSeconds() - start);
-    this->Cpu = std::min(this->Cpu, CpuSeconds() - cpu);
   }
 };
 
@@ -118,9 +112,9 @@ inline double TriadBytesPerSecond()
 }
 
 // In a child run (`<program> --cold <case> <threads> [runs]`): runs the case named so once
-// (or `runs` times, for a profiler) on that many threads, after `setup`, and prints the
-// wall-clock and processor seconds of each run. True if this is a child run (the
-// program then exits); false for the parent.
+// (or `runs` times: the cold run and the warm ones after it, or for a profiler) on that many
+// threads, after `setup`, and prints the wall-clock and processor seconds of each run. True if this
+// is a child run (the program then exits); false for the parent.
 inline bool RunColdChild(int argc, char* argv[], const std::function<void()>& setup,
   const std::function<std::vector<Case>()>& cases, int& status)
 {
@@ -156,23 +150,39 @@ inline std::string SelfPath(const char* argv0)
   return length > 0 ? std::string(path, length) : std::string(argv0);
 }
 
-// The seconds of the case's first run in a fresh process, or 0 if it failed.
-inline double ColdSeconds(const std::string& program, const std::string& name, int threads)
+// The case's figures from `1 + warm` runs in a fresh process: the first is the cold one,
+// the others the warm ones (all 0 if the child failed).
+inline Timing ChildTimes(const std::string& program, const std::string& name, int threads, int warm)
 {
-  const std::string command =
-    "'" + program + "' --cold " + name + " " + std::to_string(threads) + " 2>/dev/null";
+  const std::string command = "'" + program + "' --cold " + name + " " + std::to_string(threads) +
+    " " + std::to_string(1 + warm) + " 2>/dev/null";
+  Timing timing;
   FILE* child = popen(command.c_str(), "r");
   if (!child)
   {
-    return 0.0;
+    return timing;
   }
   char line[256] = { 0 };
-  double seconds = 0.0;
+  std::vector<std::pair<double, double>> runs; // wall and processor seconds
   while (std::fgets(line, sizeof line, child))
   {
-    seconds = std::atof(line); // the last line (the case may print warnings before)
+    double wall, cpu;
+    if (std::sscanf(line, "%lf %lf", &wall, &cpu) == 2)
+    {
+      runs.emplace_back(wall, cpu); // the case may print warnings between them
+    }
   }
-  return pclose(child) == 0 ? seconds : 0.0;
+  if (pclose(child) != 0 || runs.size() != static_cast<size_t>(1 + warm))
+  {
+    return timing;
+  }
+  timing.Cold = runs[0].first;
+  for (size_t r = 1; r < runs.size(); ++r)
+  {
+    timing.Warm.push_back(runs[r].first);
+    timing.Cpu = std::min(timing.Cpu, runs[r].second);
+  }
+  return timing;
 }
 
 // What the parent run (the benchmark itself) keeps: its program, to run again for the cold
@@ -184,8 +194,8 @@ struct Parent
 
   void PrintLoad() const
   {
-    std::printf("\nload average before %s, after %s\n", this->LoadBefore.c_str(),
-      LoadAverage().c_str());
+    std::printf(
+      "\nload average before %s, after %s\n", this->LoadBefore.c_str(), LoadAverage().c_str());
   }
 };
 
@@ -204,23 +214,14 @@ inline bool Begin(int argc, char* argv[], const std::function<void()>& setup,
   return false;
 }
 
-// Times every case: first cold (each in its own process), then `rounds` warm runs in turns,
-// so that a varying load affects them alike.
+// Times every case in a fresh process of its own: one cold run, then `rounds` warm ones.
 inline std::vector<Timing> TimeCases(
   const std::string& program, const std::vector<Case>& cases, int threads, int rounds)
 {
-  std::vector<Timing> timings(cases.size());
-  for (size_t c = 0; c < cases.size(); ++c)
+  std::vector<Timing> timings;
+  for (const Case& c : cases)
   {
-    timings[c].Cold = ColdSeconds(program, cases[c].Name, threads);
-  }
-  vtkSMPTools::Initialize(threads);
-  for (int r = 0; r < rounds; ++r)
-  {
-    for (size_t c = 0; c < cases.size(); ++c)
-    {
-      timings[c].Run(cases[c].Run);
-    }
+    timings.push_back(ChildTimes(program, c.Name, threads, rounds));
   }
   return timings;
 }
