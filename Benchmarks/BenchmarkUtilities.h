@@ -6,9 +6,11 @@
 //   with `--cold <case> <threads> <runs>`; the child builds its input untimed, then times
 //   the case's runs back to back): its first run is the cold figure, the best of the others
 //   the warm one. Cold runs pay for faulting in fresh memory, whose cost differs several
-//   times between virtual machines of the same kind; warm runs show the work itself, with
-//   the memory the process freed reused as malloc reuses it for that case alone: no case's
-//   figure depends on what another case left in the heap.
+//   times between virtual machines of the same kind. Before the warm runs, malloc is told
+//   (glibc's mallopt) to keep and reuse what the process frees, large blocks included, so
+//   that warm runs show the work itself without page faults, for VTK's filters as for ours,
+//   as in a long-running process whose heap already holds the memory. No case's figure
+//   depends on what another case left in the heap.
 // - Every figure is also a ratio against anchors measured in the same run, and memory-bound
 //   kernels a fraction of a STREAM triad measured in the same run.
 // - The load average is printed before and after, so that a reader sees whether the
@@ -19,6 +21,9 @@
 #include "vtkSMPTools.h"
 
 #include <time.h>
+#if defined(__GLIBC__)
+#include <malloc.h> // For mallopt
+#endif
 #include <unistd.h>
 
 #include <algorithm>
@@ -28,6 +33,7 @@
 #include <cstring>
 #include <fstream>
 #include <functional>
+#include <limits>
 #include <string>
 #include <utility>
 #include <vector>
@@ -111,10 +117,11 @@ inline double TriadBytesPerSecond()
   return 24.0 * n / best;
 }
 
-// In a child run (`<program> --cold <case> <threads> [runs]`): runs the case named so once
-// (or `runs` times: the cold run and the warm ones after it, or for a profiler) on that many
-// threads, after `setup`, and prints the wall-clock and processor seconds of each run. True if this
-// is a child run (the program then exits); false for the parent.
+// In a child run (`<program> --cold <case> <threads> [runs]`): runs the case named so once,
+// or `runs` times (the cold run, then the warm ones with freed memory kept for reuse; or for
+// a profiler), on that many threads, after `setup`, and prints the wall-clock and processor
+// seconds of each run. True if this is a child run (the program then exits); false for the
+// parent.
 inline bool RunColdChild(int argc, char* argv[], const std::function<void()>& setup,
   const std::function<std::vector<Case>()>& cases, int& status)
 {
@@ -135,6 +142,14 @@ inline bool RunColdChild(int argc, char* argv[], const std::function<void()>& se
         const double start = WallSeconds(), cpu = CpuSeconds();
         c.Run();
         std::printf("%.6f %.6f\n", WallSeconds() - start, CpuSeconds() - cpu);
+        std::fflush(stdout);
+#if defined(__GLIBC__)
+        if (r == 0)
+        {
+          mallopt(M_MMAP_MAX, 0); // large blocks from the heap too, ...
+          mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max()); // ... which keeps them
+        }
+#endif
       }
       status = EXIT_SUCCESS;
     }
