@@ -81,7 +81,7 @@ struct FanBatch
   Index First[Vertices]; // its first corner in the batch
   Index Count[Vertices];
   bool OnePoint[Vertices]; // every corner is at the vertex's own point (no weld)
-  float W[Vertices]; // the frame's w, before FlipHandedness
+  float W[Vertices];       // the frame's w, before FlipHandedness
   glm::vec3 Normal[Vertices];
   float SX[Vertices]; // the angle-weighted sum of tangents, then the frame
   float SY[Vertices];
@@ -145,6 +145,7 @@ struct Scratch : FanScratch
   std::vector<Index> ByPoint;
   std::vector<ExtraPoint> Extras;
   std::vector<SplitCorner> Splits;
+  vtkIdType SimpleFans = 0; // fans the fast path finished
 };
 
 //------------------------------------------------------------------------------
@@ -160,6 +161,8 @@ public:
   float Handedness = 1.0f;
   // Off: every fan takes the general path, which the fast one must equal (for the tests).
   bool SimpleFans = true;
+  // Output: how many fans the fast path finished (for the tests).
+  vtkIdType SimpleFanCount = 0;
 
   // Outputs: one frame (its xyz part too, and derivatives) per input point, and the points
   // to add.
@@ -830,6 +833,7 @@ private:
         this->WriteFan(s);
         continue;
       }
+      ++s.SimpleFans;
       PointClass& pc = classes[f];
       const glm::vec3 frame(b.SX[f], b.SY[f], b.SZ[f]);
       pc.Frame = glm::vec4(Finite(frame) ? frame : AnyTangent(b.Normal[f]), b.W[f]);
@@ -904,6 +908,7 @@ private:
       });
     for (Scratch& s : this->Scratches)
     {
+      this->SimpleFanCount += s.SimpleFans;
       this->Extras.insert(this->Extras.end(), s.Extras.begin(), s.Extras.end());
       this->Splits.insert(this->Splits.end(), s.Splits.begin(), s.Splits.end());
     }

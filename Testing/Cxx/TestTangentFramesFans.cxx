@@ -3,7 +3,10 @@
 // vtkTangentFrames' frame per fan (vtkTangentFramesFans.h): the fast path for simple fans
 // (one group, batched over many vertices) must give the same bits as the general path,
 // which every fan takes with SimpleFans off. Compared on meshes where most fans are simple:
-// a wavy grid, its mirrored-UV version, the grid unindexed (welded again), a sphere.
+// a wavy grid, its mirrored-UV version, the grid unindexed (welded again), a sphere; on
+// each, the fast path must have finished at least 90 % of the fans, so that the comparison
+// covers it (the unindexed grid's went the general path before welded fans could be
+// simple).
 #include "DetailMappingTestMeshes.h"
 #include "DetailMappingTestUtilities.h"
 
@@ -31,6 +34,7 @@ struct Output
   std::vector<float> Tangents, XYZ, Du, Dv;
   std::vector<ExtraPoint> Extras;
   std::vector<SplitCorner> Splits;
+  vtkIdType SimpleFans = 0;
 };
 
 Output Run(vtkPolyData* mesh, bool simpleFans)
@@ -71,6 +75,7 @@ Output Run(vtkPolyData* mesh, bool simpleFans)
   mikk.Execute();
   out.Extras = mikk.Extras;
   out.Splits = mikk.Splits;
+  out.SimpleFans = mikk.SimpleFanCount;
   return out;
 }
 
@@ -79,10 +84,16 @@ bool SameBits(const std::vector<float>& a, const std::vector<float>& b)
   return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
 }
 
-void Compare(dmtest::Checker& check, vtkPolyData* mesh, const std::string& what)
+// `vertices`: the mesh's welded vertices, of which the fast path must finish at least 90 %
+// (else the comparison would prove little).
+void Compare(dmtest::Checker& check, vtkPolyData* mesh, vtkIdType vertices, const std::string& what)
 {
   const Output fast = Run(mesh, true);
   const Output general = Run(mesh, false);
+  check(fast.SimpleFans >= vertices * 9 / 10 && fast.SimpleFans <= vertices,
+    what + ": the fast path finished most fans (" + std::to_string(fast.SimpleFans) + " of " +
+      std::to_string(vertices) + ")");
+  check(general.SimpleFans == 0, what + ": with SimpleFans off, the general path all");
   check(SameBits(fast.Tangents, general.Tangents), what + ": the same tangents");
   check(SameBits(fast.XYZ, general.XYZ), what + ": the same xyz tangents");
   check(SameBits(fast.Du, general.Du) && SameBits(fast.Dv, general.Dv),
@@ -142,15 +153,16 @@ int TestTangentFramesFans(int, char*[])
       t[0] = 2 * x + 0.2 * y * y;
       t[1] = y;
     });
-  Compare(check, grid, "wavy grid");
-  Compare(check, Unindexed(grid), "wavy grid, unindexed");
+  const vtkIdType gridVertices = grid->GetNumberOfPoints();
+  Compare(check, grid, gridVertices, "wavy grid");
+  Compare(check, Unindexed(grid), gridVertices, "wavy grid, unindexed");
   auto mirrored = dmtest::Grid(40, 30, height,
     [](double x, double y, double t[2])
     {
       t[0] = 2 * std::fabs(x - 0.5);
       t[1] = y;
     });
-  Compare(check, mirrored, "mirrored grid");
+  Compare(check, mirrored, mirrored->GetNumberOfPoints(), "mirrored grid");
 
   vtkNew<vtkSphereSource> sphere;
   sphere->SetThetaResolution(48);
@@ -159,6 +171,7 @@ int TestTangentFramesFans(int, char*[])
   map->SetInputConnection(sphere->GetOutputPort());
   map->PreventSeamOff();
   map->Update();
-  Compare(check, vtkPolyData::SafeDownCast(map->GetOutput()), "sphere");
+  vtkPolyData* textured = vtkPolyData::SafeDownCast(map->GetOutput());
+  Compare(check, textured, textured->GetNumberOfPoints(), "sphere");
   return check.Result();
 }
