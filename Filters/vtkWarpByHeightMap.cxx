@@ -3,12 +3,12 @@
 #include "vtkWarpByHeightMap.h"
 
 #include "DetailMappingGhostLevels.h"
-#include "DetailMappingWholeRequest.h"
 #include "DetailMappingHeightField.h"
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingTupleReader.h"
 #include "DetailMappingValidate.h"
+#include "DetailMappingWholeRequest.h"
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
 #include "vtkCellData.h"
@@ -145,8 +145,8 @@ struct TriangleSums
       this->Points.template Get<ValueT>(id, 1), this->Points.template Get<ValueT>(id, 2), h);
   }
 
-  DETAILMAPPING_ALWAYS_INLINE void AddTriangle(vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType lo, vtkIdType hi,
-    DerivativeSums* sums) const
+  DETAILMAPPING_ALWAYS_INLINE void AddTriangle(
+    vtkIdType a, vtkIdType b, vtkIdType c, vtkIdType lo, vtkIdType hi, DerivativeSums* sums) const
   {
     const bool inA = a >= lo && a < hi, inB = b >= lo && b < hi, inC = c >= lo && c < hi;
     if (!(inA || inB || inC))
@@ -276,6 +276,7 @@ struct WarpWork
   float* OutHeight = nullptr;
   std::atomic<vtkIdType> NonFiniteCoordinates{ 0 };
   std::atomic<vtkIdType> NonFiniteHeights{ 0 };
+  std::atomic<vtkIdType> NonFinitePoints{ 0 }; // output points, for RepairNonFinitePoints
 
   // The heights and normals (and frames) of up to Size consecutive points, computed a step
   // at a time over all of them, in arrays of one value per point: the steps without
@@ -550,6 +551,7 @@ struct WarpWork
     FrameBatch frames;
     vtkIdType badCoordinates = 0;
     vtkIdType badHeights = 0;
+    vtkIdType badPoints = 0;
     for (vtkIdType first = begin; first < end; first += FrameBatch::Size)
     {
       const int count = static_cast<int>(std::min<vtkIdType>(end - first, FrameBatch::Size));
@@ -560,10 +562,12 @@ struct WarpWork
         const vtkIdType id = first + k;
         const glm::dvec3 N = this->Normals.Vec3<ValueT>(id);
         const double d = this->Scale * (frames.H[k] - this->Mid);
+        PointT* o = out + 3 * id;
         for (int i = 0; i < 3; ++i)
         {
-          out[3 * id + i] = static_cast<PointT>(in[3 * id + i] + d * N[i]);
+          o[i] = static_cast<PointT>(in[3 * id + i] + d * N[i]);
         }
+        badPoints += !(std::isfinite(o[0]) & std::isfinite(o[1]) & std::isfinite(o[2]));
         if (this->OutHeight)
         {
           this->OutHeight[id] = static_cast<float>(frames.H[k]);
@@ -578,6 +582,7 @@ struct WarpWork
     }
     this->NonFiniteCoordinates += badCoordinates;
     this->NonFiniteHeights += badHeights;
+    this->NonFinitePoints += badPoints;
   }
 };
 
@@ -682,6 +687,23 @@ vtkSmartPointer<vtkDataArray> BaseNormals(vtkWarpByHeightMap* self, vtkPolyData*
   return normals;
 }
 
+// Whether the warp reads the input's cells: to compute the base normals (the input has
+// none) or the triangles' derivatives (recomputed normals without both dP/du and dP/dv
+// given in texture mode). Otherwise they pass to the output unread, as in vtkWarpScalar,
+// and are not checked.
+bool ReadsCells(vtkWarpByHeightMap* self, vtkPolyData* input)
+{
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  vtkPointData* inPD = input->GetPointData();
+  auto has = [&](vtkDataArray* array, int components)
+  { return ValidPointArray(array, components, numPts) != nullptr; };
+  const bool givenFrames = self->GetHeightSource() == vtkWarpByHeightMap::TEXTURE &&
+    self->GetDPduArrayName() && self->GetDPdvArrayName() &&
+    has(inPD->GetArray(self->GetDPduArrayName()), 3) &&
+    has(inPD->GetArray(self->GetDPdvArrayName()), 3);
+  return !has(inPD->GetNormals(), 3) || (self->GetRecomputeNormals() && !givenFrames);
+}
+
 // Whether the displaced normals can be computed: RecomputeNormals, and texture coordinates
 // in point-scalar mode (warnings where a setting cannot be honoured).
 bool CanRecomputeNormals(vtkWarpByHeightMap* self, bool texture, vtkDataArray* tcoords)
@@ -772,8 +794,8 @@ bool SetUpDerivatives(vtkWarpByHeightMap* self, vtkPolyData* input, vtkPoints* i
     sums.TCoords = uv;
     sums.Heights = heights;
     sums.Mid = self->GetMidLevel();
-    work.SumTriangles = [sums](vtkIdType firstCell, vtkIdType lastCell, bool strips,
-                          vtkIdType lo, vtkIdType hi, DerivativeSums* out)
+    work.SumTriangles = [sums](vtkIdType firstCell, vtkIdType lastCell, bool strips, vtkIdType lo,
+                          vtkIdType hi, DerivativeSums* out)
     { sums.Sum(firstCell, lastCell, strips, lo, hi, out); };
     if (local)
     {
@@ -911,7 +933,8 @@ bool WarpInBlocks(vtkWarpByHeightMap* self, WarpWork& work, const DerivativePlan
           for (vtkIdType b = firstBlock; b < lastBlock; ++b)
           {
             const vtkIdType lo = b * plan.Block, hi = std::min(numPts, lo + plan.Block);
-            work.SumTriangles(plan.Spans[b].first, plan.Spans[b].second, false, lo, hi, sums.data());
+            work.SumTriangles(
+              plan.Spans[b].first, plan.Spans[b].second, false, lo, hi, sums.data());
             work.Run(in, out, lo, hi, sums.data(), lo);
           }
         });
@@ -957,7 +980,7 @@ void ReportNonFinite(vtkWarpByHeightMap* self, const WarpWork& work)
 // Points the displacement left with a non-finite coordinate (NaN or infinite input
 // points) are placed at the origin, and their computed normals, frames and heights given
 // finite defaults, so that the output holds no NaN or infinity. Returns how many there were.
-// A pass over the output that changes nothing where every point is finite.
+// Run only where the warp counted some (WarpWork::NonFinitePoints).
 vtkIdType RepairNonFinitePoints(const WarpOutput& out)
 {
   vtkDataArray* points = out.Points->GetData();
@@ -1153,7 +1176,7 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   vtkImageData* image = vtkImageData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   const vtkIdType numPts = input->GetNumberOfPoints();
-  std::string why = detailmapping::CheckPolyData(input);
+  std::string why = detailmapping::CheckPolyData(input, ReadsCells(this, input));
   for (const std::string& more : { detailmapping::CheckImage(image),
          detailmapping::CheckSetting("HeightScale", this->HeightScale, -1e15, 1e15),
          detailmapping::CheckSetting("MidLevel", this->MidLevel, -1e15, 1e15) })
@@ -1217,7 +1240,7 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
     return 1; // aborted
   }
   ReportNonFinite(this, work);
-  if (const vtkIdType repaired = RepairNonFinitePoints(out))
+  if (const vtkIdType repaired = work.NonFinitePoints > 0 ? RepairNonFinitePoints(out) : 0)
   {
     vtkWarningMacro(<< repaired
                     << " point(s) have NaN or infinite coordinates: they are placed at the "

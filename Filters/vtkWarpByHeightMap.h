@@ -41,6 +41,10 @@
  * keep the input's precision.
  *
  * Without input normals they are computed with vtkPolyDataNormals (with a warning).
+ * The input's cells are checked (point ids in range, enough points) where the warp reads
+ * them: to compute those normals or the triangles' derivatives. Where it does not (input
+ * normals, and dP/du and dP/dv given in texture mode or RecomputeNormals off) they pass to
+ * the output unread and unchecked, as in vtkWarpScalar.
  * NaN heights (in a float map or in the scalars) and points whose texture coordinates are
  * not finite get h = MidLevel, with a warning. Missing texture coordinates or height map
  * in texture mode, a bad map or HeightComponent, or missing scalars are errors, with an

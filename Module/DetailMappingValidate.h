@@ -158,9 +158,10 @@ inline std::string CheckCellIds(vtkCellArray* cells, vtkIdType numberOfPoints,
         numberOfPoints, minimumSize, kind);
 }
 
-// A mesh's point arrays cover its points, and its verts, lines, polys and strips name
+// A mesh's point arrays cover its points, and (unless `cells` is false, for a filter that
+// passes the cells through without reading them) its verts, lines, polys and strips name
 // only its points and have enough of them.
-inline std::string CheckPolyData(vtkPolyData* mesh)
+inline std::string CheckPolyData(vtkPolyData* mesh, bool cells = true)
 {
   if (!mesh)
   {
@@ -168,6 +169,10 @@ inline std::string CheckPolyData(vtkPolyData* mesh)
   }
   const vtkIdType n = mesh->GetNumberOfPoints();
   std::string why = CheckAllPointArrays(mesh->GetPointData(), n);
+  if (!cells)
+  {
+    return why;
+  }
   why = why.empty() ? CheckCellIds(mesh->GetVerts(), n, 1, "vertex cell") : why;
   why = why.empty() ? CheckCellIds(mesh->GetLines(), n, 2, "line") : why;
   why = why.empty() ? CheckCellIds(mesh->GetPolys(), n, 3, "polygon") : why;

@@ -203,6 +203,73 @@ int TestDetailMappingBadInput(int, char*[])
     ExpectError(check, highBaker, "point id 1000", "vtkNormalMapBaker, high-poly cell id");
   }
   {
+    // Where the warp reads no cell (input normals, and dP/du and dP/dv given in texture mode
+    // or normals not recomputed), the cells pass through unread and unchecked, as in
+    // vtkWarpScalar: no error, and the same points as from the sound mesh.
+    auto framed = [](bool broken)
+    {
+      auto mesh = Plane();
+      for (const char* name : { "dPdu", "dPdv" })
+      {
+        vtkNew<vtkFloatArray> d;
+        d->SetName(name);
+        d->SetNumberOfComponents(3);
+        d->SetNumberOfTuples(mesh->GetNumberOfPoints());
+        for (vtkIdType p = 0; p < mesh->GetNumberOfPoints(); ++p)
+        {
+          d->SetTuple3(p, name[3] == 'u', name[3] == 'v', 0.0);
+        }
+        mesh->GetPointData()->AddArray(d);
+      }
+      if (broken)
+      {
+        BreakCell(mesh);
+      }
+      return mesh;
+    };
+    for (const bool recompute : { true, false })
+    {
+      const std::string what = std::string("vtkWarpByHeightMap, cell id past the end, ") +
+        (recompute ? "dPdu and dPdv given" : "normals not recomputed");
+      vtkPolyData* outputs[2];
+      vtkNew<vtkWarpByHeightMap> warps[2];
+      vtkNew<dmtest::MessageCatcher> catcher;
+      for (int broken = 0; broken < 2; ++broken)
+      {
+        catcher->Watch(warps[broken]);
+        warps[broken]->SetInputData(framed(broken));
+        warps[broken]->SetHeightMapData(Ramp());
+        warps[broken]->SetRecomputeNormals(recompute);
+        warps[broken]->Update();
+        outputs[broken] = warps[broken]->GetOutput();
+      }
+      vtkDataArray* a = outputs[0]->GetPoints()->GetData();
+      vtkDataArray* b = outputs[1]->GetPoints()->GetData();
+      bool same =
+        a->GetNumberOfTuples() == 81 && b->GetNumberOfTuples() == 81 && a->GetRange(2)[1] > 0.0;
+      for (vtkIdType v = 0; same && v < 3 * 81; ++v)
+      {
+        same = a->GetComponent(v / 3, v % 3) == b->GetComponent(v / 3, v % 3);
+      }
+      check(catcher->Errors.empty() && same, what + ": no error, the same warped points");
+      check(outputs[1]->GetPolys() ==
+          vtkPolyData::SafeDownCast(warps[1]->GetInputDataObject(0, 0))->GetPolys(),
+        what + ": the cells passed through");
+    }
+    // Point-scalar mode derives the height's derivatives from the triangles: checked.
+    auto mesh = framed(true);
+    vtkNew<vtkFloatArray> heights;
+    heights->SetName("h");
+    heights->SetNumberOfTuples(mesh->GetNumberOfPoints());
+    heights->Fill(0.5);
+    mesh->GetPointData()->SetScalars(heights);
+    vtkNew<vtkWarpByHeightMap> warp;
+    warp->SetInputData(mesh);
+    warp->SetHeightSourceToPointScalars();
+    ExpectError(
+      check, warp, "point id 1000", "vtkWarpByHeightMap, point scalars, cell id past the end");
+  }
+  {
     // A polygon of 2 points (fuzzing found it in a .vtp): vtkPolyData cannot build its cell
     // map, and vtkPolyDataNormals, which the warp runs without input normals, read a null
     // pointer.
