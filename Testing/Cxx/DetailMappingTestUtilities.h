@@ -10,6 +10,7 @@
 #include "vtkObject.h"
 #include "vtkPointData.h"
 #include "vtkSmartPointer.h"
+#include "vtksys/SystemTools.hxx"
 
 #include <glm/glm.hpp>
 
@@ -92,6 +93,14 @@ inline std::string Argument(int argc, char* argv[], const std::string& flag)
     }
   }
   return std::string();
+}
+
+// The test's own folder `name` in the temporary directory given with -T (made if need be).
+inline std::string TemporaryDirectory(int argc, char* argv[], const std::string& name)
+{
+  const std::string folder = Argument(argc, argv, "-T") + "/" + name;
+  vtksys::SystemTools::MakeDirectory(folder);
+  return folder;
 }
 
 // A W x H single-component image of `type` whose texel (i, j) holds value(i, j).

@@ -66,8 +66,7 @@ std::string Write(const std::string& path, const std::string& bytes)
 int TestMeshFileCheck(int argc, char* argv[])
 {
   dmtest::Checker check;
-  const std::string temp = dmtest::Argument(argc, argv, "-T") + "/TestMeshFileCheck";
-  vtksys::SystemTools::MakeDirectory(temp);
+  const std::string temp = dmtest::TemporaryDirectory(argc, argv, "TestMeshFileCheck");
   const std::string ply = temp + "/mesh.ply";
 
   check(detailmapping::CheckPLYFile(Write(ply, Header + Body)).empty(), "a sound ASCII PLY");

@@ -47,8 +47,7 @@ vtkSmartPointer<vtkImageData> MakeImage(int w, int h, int channels)
 int TestOIIOImageBadInput(int argc, char* argv[])
 {
   dmtest::Checker check;
-  const std::string temp = dmtest::Argument(argc, argv, "-T") + "/TestOIIOImageBadInput";
-  vtksys::SystemTools::MakeDirectory(temp);
+  const std::string temp = dmtest::TemporaryDirectory(argc, argv, "TestOIIOImageBadInput");
 
   // Files the reader must refuse.
   const std::string directory = temp + "/a-directory.png";

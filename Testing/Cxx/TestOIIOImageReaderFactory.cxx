@@ -62,8 +62,7 @@ double Value(int i, int j, int c)
 int TestOIIOImageReaderFactory(int argc, char* argv[])
 {
   dmtest::Checker check;
-  const std::string temp = dmtest::Argument(argc, argv, "-T") + "/TestOIIOImageReaderFactory";
-  vtksys::SystemTools::MakeDirectory(temp);
+  const std::string temp = dmtest::TemporaryDirectory(argc, argv, "TestOIIOImageReaderFactory");
 
   // A 3-channel float OpenEXR file, W != H, so that a transposed or flipped read shows.
   const int w = 7, h = 5, channels = 3;

@@ -357,8 +357,7 @@ int TestTangentFramesReference(int argc, char* argv[])
   dmtest::Checker check;
   const std::string node = dmtest::Argument(argc, argv, "-NODE");
   const std::string js = dmtest::Argument(argc, argv, "-JS");
-  const std::string temp = dmtest::Argument(argc, argv, "-T") + "/TestTangentFramesReference";
-  vtksys::SystemTools::MakeDirectory(temp);
+  const std::string temp = dmtest::TemporaryDirectory(argc, argv, "TestTangentFramesReference");
   if (!check(!node.empty() && !js.empty(), "-NODE and -JS are given"))
   {
     return check.Result();
