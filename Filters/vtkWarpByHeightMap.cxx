@@ -70,6 +70,22 @@ vtkDataArray* ValidPointArray(vtkDataArray* array, int components, vtkIdType num
     : nullptr;
 }
 
+// The input's point normals, if they can be read (3 components, a tuple per point).
+vtkDataArray* InputNormals(vtkPolyData* input)
+{
+  return ValidPointArray(input->GetPointData()->GetNormals(), 3, input->GetNumberOfPoints());
+}
+
+// The input's dP/du and dP/dv arrays (by name), each null unless it can be read.
+std::pair<vtkDataArray*, vtkDataArray*> InputDerivatives(
+  vtkPolyData* input, const char* dPduName, const char* dPdvName)
+{
+  vtkPointData* inPD = input->GetPointData();
+  const vtkIdType numPts = input->GetNumberOfPoints();
+  return { ValidPointArray(inPD->GetArray(dPduName), 3, numPts),
+    ValidPointArray(inPD->GetArray(dPdvName), 3, numPts) };
+}
+
 // Sums, over the triangles (of polygons and strips) around a point, of area * (dP/du, h_u),
 // area * (dP/dv, h_v) and the area (h_u, h_v are 0 without heights). Their quotients are
 // the area-weighted averages of the triangles' derivatives; a point without a triangle of
@@ -660,8 +676,7 @@ bool SetUpHeightSource(vtkWarpByHeightMap* self, vtkImageData* image, vtkDataArr
 vtkSmartPointer<vtkDataArray> BaseNormals(vtkWarpByHeightMap* self, vtkPolyData* input)
 {
   const vtkIdType numPts = input->GetNumberOfPoints();
-  vtkSmartPointer<vtkDataArray> normals =
-    ValidPointArray(input->GetPointData()->GetNormals(), 3, numPts);
+  vtkSmartPointer<vtkDataArray> normals = InputNormals(input);
   if (normals)
   {
     return normals;
@@ -691,17 +706,13 @@ vtkSmartPointer<vtkDataArray> BaseNormals(vtkWarpByHeightMap* self, vtkPolyData*
 // none) or the triangles' derivatives (recomputed normals without both dP/du and dP/dv
 // given in texture mode). Otherwise they pass to the output unread, as in vtkWarpScalar,
 // and are not checked.
-bool ReadsCells(vtkWarpByHeightMap* self, vtkPolyData* input)
+bool ReadsCells(
+  vtkWarpByHeightMap* self, vtkPolyData* input, const char* dPduName, const char* dPdvName)
 {
-  const vtkIdType numPts = input->GetNumberOfPoints();
-  vtkPointData* inPD = input->GetPointData();
-  auto has = [&](vtkDataArray* array, int components)
-  { return ValidPointArray(array, components, numPts) != nullptr; };
-  const bool givenFrames = self->GetHeightSource() == vtkWarpByHeightMap::TEXTURE &&
-    self->GetDPduArrayName() && self->GetDPdvArrayName() &&
-    has(inPD->GetArray(self->GetDPduArrayName()), 3) &&
-    has(inPD->GetArray(self->GetDPdvArrayName()), 3);
-  return !has(inPD->GetNormals(), 3) || (self->GetRecomputeNormals() && !givenFrames);
+  const auto given = InputDerivatives(input, dPduName, dPdvName);
+  const bool givenFrames =
+    self->GetHeightSource() == vtkWarpByHeightMap::TEXTURE && given.first && given.second;
+  return !InputNormals(input) || (self->GetRecomputeNormals() && !givenFrames);
 }
 
 // Whether the displaced normals can be computed: RecomputeNormals, and texture coordinates
@@ -759,9 +770,7 @@ bool SetUpDerivatives(vtkWarpByHeightMap* self, vtkPolyData* input, vtkPoints* i
   WarpWork& work, DerivativePlan& plan)
 {
   const vtkIdType numPts = input->GetNumberOfPoints();
-  vtkPointData* inPD = input->GetPointData();
-  vtkDataArray* dPdu = ValidPointArray(inPD->GetArray(dPduName), 3, numPts);
-  vtkDataArray* dPdv = ValidPointArray(inPD->GetArray(dPdvName), 3, numPts);
+  const auto [dPdu, dPdv] = InputDerivatives(input, dPduName, dPdvName);
   if (dPdu && dPdv)
   {
     work.DPdu = TupleReader(dPdu);
@@ -1176,7 +1185,10 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   vtkImageData* image = vtkImageData::GetData(inputVector[1]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
   const vtkIdType numPts = input->GetNumberOfPoints();
-  std::string why = detailmapping::CheckPolyData(input, ReadsCells(this, input));
+  const char* dPduName = this->DPduArrayName ? this->DPduArrayName : "";
+  const char* dPdvName = this->DPdvArrayName ? this->DPdvArrayName : "";
+  std::string why =
+    detailmapping::CheckPolyData(input, ReadsCells(this, input, dPduName, dPdvName));
   for (const std::string& more : { detailmapping::CheckImage(image),
          detailmapping::CheckSetting("HeightScale", this->HeightScale, -1e15, 1e15),
          detailmapping::CheckSetting("MidLevel", this->MidLevel, -1e15, 1e15) })
@@ -1214,8 +1226,6 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   const bool recompute = CanRecomputeNormals(this, work.Texture, tcoords);
   vtkSmartPointer<vtkPoints> inPoints = FloatOrDoublePoints(input);
   const char* tangentsName = this->TangentsArrayName ? this->TangentsArrayName : "";
-  const char* dPduName = this->DPduArrayName ? this->DPduArrayName : "";
-  const char* dPdvName = this->DPdvArrayName ? this->DPdvArrayName : "";
   DerivativePlan plan;
   if (recompute &&
     !SetUpDerivatives(this, input, inPoints, tcoords, scalars, dPduName, dPdvName, work, plan))
