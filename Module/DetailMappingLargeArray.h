@@ -14,8 +14,9 @@
 // blocks for reuse instead: SetLargeBlockCacheLimit (vtkDetailMappingBlockCache::SetLimit
 // from Python) sets how many bytes of them are kept, 0 (none) by default. While it is not
 // 0, large blocks are mapped on their own instead (on a 2 MiB boundary, in whole 4 KiB
-// pages, on huge pages) and kept when freed, up to the limit. The cache is process wide and invisible to the rest of the application: it
-// holds that memory until the limit is lowered or ReleaseCachedLargeBlocks is called.
+// pages, on huge pages) and kept when freed, up to the limit. The cache is process wide
+// and invisible to the rest of the application: it holds that memory until the limit is
+// lowered or ReleaseCachedLargeBlocks is called.
 //
 // Free blocks with FreeLarge, never with std::free; AdoptLarge makes one the memory of a
 // new vtkDataArray.

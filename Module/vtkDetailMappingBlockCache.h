@@ -5,13 +5,14 @@
  * @brief   opt-in reuse of the filters' large freed blocks (off by default)
  *
  * The filters of DetailMapping allocate their large work and output arrays (2 MiB and more)
- * from malloc, as VTK's arrays are, on transparent huge pages where Linux offers them (see DetailMappingLargeArray.h), and free them as VTK's arrays are.
+ * from malloc, as VTK's arrays are, on transparent huge pages where Linux offers them
+ * (see DetailMappingLargeArray.h), and free them as VTK's arrays are.
  *
  * SetLimit() instead maps each large block on its own and lets a process keep up to that
- * many bytes of freed blocks and hand them out again: an optimisation for repeated runs (time steps, parameter sweeps) on virtual
- * machines, where faulting in fresh memory can cost more than the filter's work (4 to 17 us
- * a 4 KiB page has been measured on machines of the same kind). The default is 0: nothing
- * is kept. The cache is one per process (per MPI rank), outside the host application's
+ * many bytes of freed blocks and hand them out again: an optimisation for repeated runs
+ * (time steps, parameter sweeps) on virtual machines, where faulting in fresh memory can
+ * cost more than the filter's work (4 to 17 us a 4 KiB page has been measured on machines
+ * of the same kind). The default is 0: nothing is kept. The cache is one per process (per MPI rank), outside the host application's
  * view; what it keeps stays allocated until the limit is lowered or Release() is called.
  * It has no effect where blocks are not mapped (other systems than Linux).
  *
