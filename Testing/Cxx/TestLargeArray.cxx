@@ -2,10 +2,10 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // The large-block allocator of DetailMappingLargeArray.h: no cache by default (every block
 // comes from malloc and a freed one goes back to it); with a cache limit set (large blocks
-// mapped on a 2 MiB boundary in whole 4 KiB pages), freed large blocks kept and handed out again to
-// requests they fit (but not to ones less than half their size), the limit kept, lowered and
-// released; reallocation that keeps the contents; a vtkFloatArray that frees its adopted
-// block; vtkDetailMappingBlockCache, the wrapped limit.
+// mapped on a 2 MiB boundary in whole 4 KiB pages), freed large blocks kept and handed out
+// again to requests they fit (but not to ones less than half their size), the limit kept,
+// lowered and released; reallocation that keeps the contents; a vtkFloatArray that frees
+// its adopted block; vtkDetailMappingBlockCache, the wrapped limit.
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTestUtilities.h"
 #include "vtkDetailMappingBlockCache.h"
