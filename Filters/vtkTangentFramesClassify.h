@@ -16,6 +16,8 @@
 #include "vtkSMPThreadLocal.h"
 
 #include <algorithm>
+#include <atomic>
+#include <new>
 
 namespace detailmapping
 {
@@ -120,6 +122,19 @@ public:
     const vtkIdType triangles = this->Mesh.NumberOfTriangles;
     this->Flags = NewLargeArray<std::uint8_t>(triangles);
     this->Frames = NewLargeArray<Directions>(triangles);
+    if (this->Welded)
+    {
+      const vtkIdType n = this->Mesh.NumberOfPoints;
+      this->Used = NewLargeArray<std::atomic<std::uint8_t>>(n);
+      vtkSMPTools::For(0, n,
+        [this](vtkIdType begin, vtkIdType end)
+        {
+          for (vtkIdType p = begin; p < end; ++p)
+          {
+            new (&this->Used[p]) std::atomic<std::uint8_t>(0);
+          }
+        });
+    }
     const vtkIdType chunks =
       std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), MaxClassifyChunks));
     this->ChunkSize = (triangles + chunks - 1) / chunks;
@@ -229,6 +244,13 @@ public:
     corner = static_cast<int>(id - 3 * static_cast<std::uint32_t>(triangle));
   }
   Index Representative(Index point) const { return this->Welded ? this->Canonical[point] : point; }
+  // Whether some triangle has a corner at the point: where no point is welded to another,
+  // exactly where the point's fan has corners.
+  bool IsUsed(Index point) const
+  {
+    return this->Welded ? this->Used[point].load(std::memory_order_relaxed) != 0
+                        : this->FanOffsets[point] != this->FanOffsets[point + 1];
+  }
   Index VertexOf(vtkIdType corner) const { return this->Representative(this->PointOf(corner)); }
 
   // The classification.
@@ -250,6 +272,7 @@ protected:
   Welder Welding;
   bool Welded = false;                    // some point's representative is another point
   const Index* Canonical = nullptr;       // point -> welded representative point
+  LargeArray<std::atomic<std::uint8_t>> Used; // per point, where Welded: see IsUsed
   LargeArray<std::uint8_t> Flags;         // per triangle
   LargeArray<Directions> Frames;          // per triangle
   bool AnyGroupWithAny = false;           // some triangle has neither area nor texture
@@ -280,6 +303,10 @@ protected:
         for (int k = 0; k < 3; ++k)
         {
           ++count[this->Representative(static_cast<Index>(c[k]))];
+          if (this->Welded)
+          {
+            this->Used[c[k]].store(1, std::memory_order_relaxed);
+          }
           const float* p = points->Pointer(c[k]);
           const float* uv = tcoords->Pointer(c[k]);
           batch.X[k][i] = p[0];

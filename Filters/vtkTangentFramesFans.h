@@ -176,18 +176,6 @@ public:
   bool Execute()
   {
     this->Weld();
-    if (this->Welded)
-    {
-      // A point welded to another has no fan of its own, even when a triangle uses it.
-      vtkSMPTools::For(0, this->Mesh.NumberOfPoints,
-        [this](vtkIdType begin, vtkIdType end)
-        {
-          for (vtkIdType p = begin; p < end; ++p)
-          {
-            this->WriteUnused(static_cast<Index>(p));
-          }
-        });
-    }
     this->ClassifyTriangles();
     if (this->Filter->GetAbortExecute())
     {
@@ -858,6 +846,18 @@ private:
   {
     const Index first = b.First[f];
     const Index last = first + b.Count[f];
+    if (!this->Derivatives)
+    {
+      // Every point gets the same values: written once per corner, as it is cheaper than
+      // finding each point's first corner.
+      PointClass same = pc;
+      this->Finish(same);
+      for (Index i = first; i < last; ++i)
+      {
+        this->WritePoint(b.Point[i], same);
+      }
+      return;
+    }
     for (Index i = first; i < last; ++i)
     {
       const Index p = b.Point[i];
@@ -888,9 +888,11 @@ private:
         {
           if (this->FanOffsets[v] == this->FanOffsets[v + 1])
           {
-            if (!this->Welded)
+            // A point welded to another has no fan of its own, even when a triangle uses
+            // it: then the fan of the point it is welded to writes it.
+            if (!this->IsUsed(static_cast<Index>(v)))
             {
-              this->WriteUnused(static_cast<Index>(v)); // no triangle uses it
+              this->WriteUnused(static_cast<Index>(v));
             }
             continue;
           }

@@ -20,8 +20,10 @@
 #include "vtkTangentFrames.h"
 #include "vtkTextureMapToSphere.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <limits>
 #include <string>
 #include <vector>
 
@@ -37,7 +39,8 @@ struct Output
   vtkIdType SimpleFans = 0;
 };
 
-Output Run(vtkPolyData* mesh, bool simpleFans)
+// Outputs not written stay NaN.
+Output Run(vtkPolyData* mesh, bool simpleFans, bool derivatives)
 {
   std::vector<vtkIdType> connectivity;
   auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
@@ -54,10 +57,11 @@ Output Run(vtkPolyData* mesh, bool simpleFans)
   const FloatView tcoords(mesh->GetPointData()->GetTCoords(), 2);
   vtkNew<vtkTangentFrames> filter; // asked whether to abort, told the progress
   Output out;
-  out.Tangents.resize(4 * n);
-  out.XYZ.resize(3 * n);
-  out.Du.resize(3 * n);
-  out.Dv.resize(3 * n);
+  const float nan = std::numeric_limits<float>::quiet_NaN();
+  out.Tangents.assign(4 * n, nan);
+  out.XYZ.assign(3 * n, nan);
+  out.Du.assign(derivatives ? 3 * n : 0, nan);
+  out.Dv.assign(derivatives ? 3 * n : 0, nan);
   MikkTSpace<vtkIdType> mikk;
   mikk.Mesh.NumberOfPoints = n;
   mikk.Mesh.NumberOfTriangles = static_cast<vtkIdType>(connectivity.size() / 3);
@@ -66,7 +70,7 @@ Output Run(vtkPolyData* mesh, bool simpleFans)
   mikk.Mesh.TCoords = &tcoords;
   mikk.Connectivity = connectivity.data();
   mikk.Filter = filter;
-  mikk.Derivatives = true;
+  mikk.Derivatives = derivatives;
   mikk.SimpleFans = simpleFans;
   mikk.Tangents = out.Tangents.data();
   mikk.VTKTangents = out.XYZ.data();
@@ -85,35 +89,72 @@ bool SameBits(const std::vector<float>& a, const std::vector<float>& b)
 }
 
 // `vertices`: the mesh's welded vertices, of which the fast path must finish at least 90 %
-// (else the comparison would prove little).
-void Compare(dmtest::Checker& check, vtkPolyData* mesh, vtkIdType vertices, const std::string& what)
+// (else the comparison would prove little); `unused`: the points no triangle uses, which
+// must have the frame (0, 0, 0, 1). With and without derivatives.
+void Compare(dmtest::Checker& check, vtkPolyData* mesh, vtkIdType vertices, const std::string& name,
+  const std::vector<vtkIdType>& unused = {})
 {
-  const Output fast = Run(mesh, true);
-  const Output general = Run(mesh, false);
-  check(fast.SimpleFans >= vertices * 9 / 10 && fast.SimpleFans <= vertices,
-    what + ": the fast path finished most fans (" + std::to_string(fast.SimpleFans) + " of " +
-      std::to_string(vertices) + ")");
-  check(general.SimpleFans == 0, what + ": with SimpleFans off, the general path all");
-  check(SameBits(fast.Tangents, general.Tangents), what + ": the same tangents");
-  check(SameBits(fast.XYZ, general.XYZ), what + ": the same xyz tangents");
-  check(SameBits(fast.Du, general.Du) && SameBits(fast.Dv, general.Dv),
-    what + ": the same derivatives");
-  bool sameExtras = fast.Extras.size() == general.Extras.size();
-  for (size_t i = 0; sameExtras && i < fast.Extras.size(); ++i)
+  for (const bool derivatives : { true, false })
   {
-    const ExtraPoint& a = fast.Extras[i];
-    const ExtraPoint& b = general.Extras[i];
-    sameExtras = a.Point == b.Point && a.Class == b.Class &&
-      std::memcmp(&a.Frame, &b.Frame, sizeof a.Frame) == 0;
+    const std::string what = name + (derivatives ? "" : ", no derivatives");
+    const Output fast = Run(mesh, true, derivatives);
+    const Output general = Run(mesh, false, derivatives);
+    check(fast.SimpleFans >= vertices * 9 / 10 && fast.SimpleFans <= vertices,
+      what + ": the fast path finished most fans (" + std::to_string(fast.SimpleFans) + " of " +
+        std::to_string(vertices) + ")");
+    check(general.SimpleFans == 0, what + ": with SimpleFans off, the general path all");
+    check(SameBits(fast.Tangents, general.Tangents), what + ": the same tangents");
+    check(SameBits(fast.XYZ, general.XYZ), what + ": the same xyz tangents");
+    check(SameBits(fast.Du, general.Du) && SameBits(fast.Dv, general.Dv),
+      what + ": the same derivatives");
+    bool sameExtras = fast.Extras.size() == general.Extras.size();
+    for (size_t i = 0; sameExtras && i < fast.Extras.size(); ++i)
+    {
+      const ExtraPoint& a = fast.Extras[i];
+      const ExtraPoint& b = general.Extras[i];
+      sameExtras = a.Point == b.Point && a.Class == b.Class &&
+        std::memcmp(&a.Frame, &b.Frame, sizeof a.Frame) == 0;
+    }
+    check(sameExtras, what + ": the same split points");
+    bool unit = true;
+    bool unusedFrames = true;
+    for (vtkIdType p = 0; p < static_cast<vtkIdType>(fast.Tangents.size() / 4); ++p)
+    {
+      const float* t = &fast.Tangents[4 * p];
+      if (std::find(unused.begin(), unused.end(), p) != unused.end())
+      {
+        unusedFrames = unusedFrames && t[0] == 0 && t[1] == 0 && t[2] == 0 && t[3] == 1;
+        continue;
+      }
+      unit = unit && std::fabs(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] - 1) < 1e-5f &&
+        std::fabs(t[3]) == 1;
+    }
+    check(unit, what + ": unit tangents, w = +-1, on every used point");
+    check(unusedFrames, what + ": (0, 0, 0, 1) on the unused points");
   }
-  check(sameExtras, what + ": the same split points");
-  bool unit = true;
-  for (size_t p = 0; p < fast.Tangents.size(); p += 4)
+}
+
+// The mesh with two points that no triangle uses appended: a copy of point 0 (which the
+// weld puts into point 0's class) and a point of its own; their ids in `unused`.
+vtkSmartPointer<vtkPolyData> WithUnusedPoints(vtkPolyData* mesh, std::vector<vtkIdType>& unused)
+{
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->DeepCopy(mesh);
+  vtkPointData* pd = out->GetPointData();
+  for (const bool copy : { true, false })
   {
-    const float* t = &fast.Tangents[p];
-    unit = unit && std::fabs(t[0] * t[0] + t[1] * t[1] + t[2] * t[2] - 1) < 1e-5f;
+    double x[3] = { 7, 8, 9 };
+    if (copy)
+    {
+      mesh->GetPoint(0, x);
+    }
+    unused.push_back(out->GetPoints()->InsertNextPoint(x));
+    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
+    {
+      pd->GetArray(a)->InsertNextTuple(mesh->GetPointData()->GetArray(a)->GetTuple(0));
+    }
   }
-  check(unit, what + ": unit tangents");
+  return out;
 }
 
 vtkSmartPointer<vtkPolyData> Unindexed(vtkPolyData* mesh)
@@ -156,6 +197,12 @@ int TestTangentFramesFans(int, char*[])
   const vtkIdType gridVertices = grid->GetNumberOfPoints();
   Compare(check, grid, gridVertices, "wavy grid");
   Compare(check, Unindexed(grid), gridVertices, "wavy grid, unindexed");
+  std::vector<vtkIdType> unused;
+  Compare(check, WithUnusedPoints(Unindexed(grid), unused), gridVertices,
+    "wavy grid, unindexed, two points unused", unused);
+  unused.clear();
+  Compare(
+    check, WithUnusedPoints(grid, unused), gridVertices, "wavy grid, two points unused", unused);
   auto mirrored = dmtest::Grid(40, 30, height,
     [](double x, double y, double t[2])
     {
