@@ -72,8 +72,8 @@ public:
       std::max(1, std::min(2 * vtkSMPTools::GetEstimatedNumberOfThreads(), MaxBucketChunks));
     const vtkIdType chunkSize = (n + chunks - 1) / chunks;
 
-    // Each point's entry: the top 32 bits of its hash, then its id; Empty when its key is
-    // not finite (then it is in a class of its own).
+    // Each point's entry: the top 32 bits of its hash, then its id; Empty when its key has
+    // a NaN (then it is in a class of its own).
     LargeArray<std::uint64_t> entries = NewLargeArray<std::uint64_t>(n);
     std::vector<Index> counts(static_cast<size_t>(chunks * buckets), 0);
     std::vector<vtkIdType> nonFinite(chunks, 0);
@@ -87,12 +87,12 @@ public:
           for (vtkIdType i = k * chunkSize; i < std::min(n, (k + 1) * chunkSize); ++i)
           {
             float key[KeySize];
-            bool finite, infinite;
-            const std::uint64_t h = this->Hash(i, key, finite, infinite);
-            bad += !finite || infinite;
+            bool finite, nan;
+            const std::uint64_t h = this->Hash(i, key, finite, nan);
+            bad += !finite;
             const std::uint64_t entry = (h & ~LowBits) | static_cast<std::uint32_t>(i);
-            entries[i] = finite ? entry : Empty;
-            count[bucketOf(entry)] += finite;
+            entries[i] = nan ? Empty : entry;
+            count[bucketOf(entry)] += !nan;
           }
           nonFinite[k] = bad;
         }
@@ -284,12 +284,12 @@ private:
           const vtkIdType size = std::min(PrefetchBatch, end - first);
           float keys[PrefetchBatch][KeySize];
           std::uint64_t hashes[PrefetchBatch];
-          bool finite[PrefetchBatch];
+          bool nan[PrefetchBatch];
           for (vtkIdType b = 0; b < size; ++b)
           {
-            bool infinite;
-            hashes[b] = this->Hash(first + b, keys[b], finite[b], infinite);
-            bad += !finite[b] || infinite;
+            bool finite;
+            hashes[b] = this->Hash(first + b, keys[b], finite, nan[b]);
+            bad += !finite;
 #if defined(__GNUC__)
             __builtin_prefetch(&table[hashes[b] & mask]);
 #endif
@@ -300,7 +300,7 @@ private:
             const float* k = keys[b];
             const std::uint64_t h = hashes[b];
             this->Canonical[i] = static_cast<Index>(i);
-            if (!finite[b])
+            if (nan[b])
             {
               continue; // its own class
             }
@@ -355,6 +355,9 @@ private:
   // FNV-1a's 64-bit offset basis and prime: a fast hash that mixes every byte of the key.
   static constexpr std::uint64_t FnvOffsetBasis = 1469598103934665603ull;
   static constexpr std::uint64_t FnvPrime = 1099511628211ull;
+  // A float's sign bit, and the bits of +infinity.
+  static constexpr std::uint32_t SignBit = 0x80000000u;
+  static constexpr std::uint32_t InfinityBits = 0x7f800000u;
   // Points per bucket at most (while buckets may still double): a table of twice that many
   // 8-byte slots, 32 KiB, stays in the L1 or L2 cache.
   static constexpr vtkIdType PointsPerBucket = 2048;
@@ -376,21 +379,24 @@ private:
 
   MeshView Mesh;
 
-  // The hash of point i's key, the key itself, and whether it has no NaN / has an Inf.
-  std::uint64_t Hash(vtkIdType i, float key[KeySize], bool& finite, bool& infinite) const
+  // The hash of point i's key, the key itself, whether all its values are finite and
+  // whether one is NaN. Told from the largest of the values' bit patterns without the sign,
+  // which order as the magnitudes do, NaN's above infinity's: integer work on the bits the
+  // hash reads anyway, in place of a floating-point test per value.
+  std::uint64_t Hash(vtkIdType i, float key[KeySize], bool& finite, bool& nan) const
   {
     this->Key(i, key);
-    finite = true;
-    infinite = false;
     std::uint64_t h = FnvOffsetBasis;
+    std::uint32_t largest = 0;
     for (int c = 0; c < KeySize; ++c)
     {
-      finite &= !std::isnan(key[c]);
-      infinite |= std::isinf(key[c]);
       std::uint32_t bits;
       std::memcpy(&bits, &key[c], sizeof bits);
+      largest = std::max(largest, bits & ~SignBit);
       h = (h ^ bits) * FnvPrime;
     }
+    finite = largest < InfinityBits;
+    nan = largest > InfinityBits;
     return h ^ (h >> 31);
   }
 

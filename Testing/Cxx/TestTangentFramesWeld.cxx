@@ -126,8 +126,12 @@ void TestSmallSet(dmtest::Checker& check)
   points.Add(1, 0, 0, 0, 0, 1, 0, 0);     // 9: another position
   points.Add(0, 0, 0, 0, 0, 1, 1, -0.0f); // 10: as 3
   points.Add(0, 0, 0, 0, 0, 1, 0, nan);   // 11: NaN texture coordinate: alone
+  points.Add(-inf, 0, 0, 0, 0, 1, 0, 0);  // 12: -Inf equals -Inf, not Inf
+  points.Add(-inf, 0, 0, 0, 0, 1, 0, 0);  // 13: as 12
+  points.Add(inf, 0, 0, 0, 0, 1, 0, -nan); // 14: Inf and -NaN: alone
+  points.Add(inf, 0, 0, 0, 0, 1, 0, -nan); // 15: alone, not with 14
   const std::vector<std::vector<Index>> classes = { { 0, 1, 2 }, { 3, 10 }, { 4 }, { 5 }, { 6 },
-    { 7, 8 }, { 9 }, { 11 } };
+    { 7, 8 }, { 9 }, { 11 }, { 12, 13 }, { 14 }, { 15 } };
   for (Way way : { Way::Buckets, Way::Table, Way::Execute })
   {
     for (vtkIdType triangles : { vtkIdType(1), vtkIdType(100) })
@@ -137,8 +141,8 @@ void TestSmallSet(dmtest::Checker& check)
       const std::string what =
         std::string(Name(way)) + " (" + std::to_string(triangles) + " triangles)";
       check(weld.Welded, what + ": some points weld");
-      check(weld.NonFinitePoints == 5,
-        what + ": 5 points have NaN or Inf, counted " + std::to_string(weld.NonFinitePoints));
+      check(weld.NonFinitePoints == 9,
+        what + ": 9 points have NaN or Inf, counted " + std::to_string(weld.NonFinitePoints));
       CheckClasses(check, weld, classes, what);
     }
   }
