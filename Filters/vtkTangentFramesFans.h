@@ -525,6 +525,10 @@ private:
   void Finish(PointClass& pc) const
   {
     pc.Frame.w *= this->Handedness;
+    if (!this->Derivatives)
+    {
+      return; // none summed, none written
+    }
     if (pc.Weight > 0)
     {
       pc.Du /= pc.Weight;
