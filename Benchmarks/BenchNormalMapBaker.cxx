@@ -11,8 +11,8 @@
 //   (goal: at least as fast). Blender is timed around its bake operator alone (scene sync,
 //   BVH build, bake), first and second bake in one Blender process per thread count (cold
 //   and warm), by Testing/Blender/bake_pair.py; ours includes vtkTangentFrames on the low-poly.
-// Every vtkNormalMapBaker case runs once cold in a fresh process and 3 times warm (see
-// BenchmarkUtilities.h).
+// Every vtkNormalMapBaker case runs in 3 fresh processes, once cold and 3 times warm in
+// each (see BenchmarkUtilities.h).
 //
 //   BenchNormalMapBaker [--cold <case> <threads>]
 #include "BenchmarkUtilities.h"
@@ -173,8 +173,7 @@ int main(int argc, char* argv[])
     static_cast<long long>(High->GetNumberOfPolys()),
     static_cast<long long>(Low->GetNumberOfPolys()), Base.c_str(), vtkSMPTools::GetBackend(),
     parent.LoadBefore.c_str());
-  std::printf("cold: one run in a fresh process; warm: best (median) of the 3 runs after it in "
-              "that process\n");
+  dmbench::PrintTimingLegend(3, false);
   vtkSMPTools::Initialize(1);
   const double embreeRays = static_cast<double>(Bake(EmbreeSize, vtkNormalMapBaker::EMBREE));
   const double locatorRays =

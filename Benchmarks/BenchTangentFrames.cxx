@@ -89,8 +89,7 @@ int main(int argc, char* argv[])
   std::printf("vtkTangentFrames (indexed): peak memory %.1f MiB above the %.1f MiB before it "
               "ran (output included)\n",
     dmbench::PeakMiB() - before, before);
-  std::printf("cold: one run in a fresh process; warm: best (median) of the 7 runs after it in "
-              "that process; cpu: best processor time of a warm run, all threads\n");
+  dmbench::PrintTimingLegend(7, true);
 
   const std::vector<dmbench::Case> cases = Cases();
   const char* labels[] = { "vtkTangentFrames, indexed", "vtkPolyDataTangents, indexed",

@@ -14,9 +14,9 @@
 // - the memory-bound ones as a fraction of a STREAM triad measured in the same run.
 // vtkPolyDataNormals runs with its defaults (what a user gets) and, as a stricter anchor,
 // with splitting and consistency off (no point is split on this smooth surface either way).
-// Every case runs once cold in a fresh process and 5 times warm (see BenchmarkUtilities.h);
-// each run builds new filters and a fresh output, as a pipeline does. The block cache is
-// off (vtkDetailMappingBlockCache's default).
+// Every case runs in 3 fresh processes, once cold and 5 times warm in each (see
+// BenchmarkUtilities.h); each run builds new filters and a fresh output, as a pipeline does.
+// The block cache is off (vtkDetailMappingBlockCache's default).
 //
 //   BenchWarpByHeightMap [--cold <case> <threads>]
 #include "BenchmarkUtilities.h"
@@ -225,8 +225,7 @@ int main(int argc, char* argv[])
               "%d x %d float map; SMP backend %s; load average %s\n",
     static_cast<long long>(n), static_cast<long long>(Data.Mesh->GetNumberOfPolys()), MapSize,
     MapSize, vtkSMPTools::GetBackend(), parent.LoadBefore.c_str());
-  std::printf("cold: one run in a fresh process; warm: best (median) of the 5 runs after it in "
-              "that process; cpu: best processor time of a warm run, all threads\n");
+  dmbench::PrintTimingLegend(5, true);
   // Bytes each memory-bound case must move per point (float arrays): read P, N (+ scalar,
   // or texture coordinates + dP/du + dP/dv), write P (+ N).
   const double scalarBytes = 12 + 12 + 4 + 12;

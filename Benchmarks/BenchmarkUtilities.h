@@ -4,8 +4,9 @@
 //
 // - Every measured case runs in a fresh process of its own (the benchmark runs itself again
 //   with `--cold <case> <threads> <runs>`; the child builds its input untimed, then times
-//   the case's runs back to back): its first run is the cold figure, the best of the others
-//   the warm one. Cold runs pay for faulting in fresh memory, whose cost differs several
+//   the case's runs back to back): its first run is cold, the others warm. Each case runs
+//   in 3 such processes, the cases taken in turn, and its figures are the best of them.
+//   Cold runs pay for faulting in fresh memory, whose cost differs several
 //   times between virtual machines of the same kind. Before the warm runs, malloc is told
 //   (glibc's mallopt) to keep and reuse what the process frees, large blocks included, so
 //   that warm runs show the work itself without page faults, for VTK's filters as for ours,
@@ -65,10 +66,10 @@ inline double CpuSeconds()
   return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-// A case's figures: the cold run (a fresh process) and the warm ones.
+// A case's figures: the cold runs (one per fresh process) and the warm ones (of all of them).
 struct Timing
 {
-  double Cold = 0.0;
+  double Cold = 0.0; // the best cold run
   std::vector<double> Warm;
   double Cpu = 1e30; // the best processor seconds of a warm run
 
@@ -229,14 +230,46 @@ inline bool Begin(int argc, char* argv[], const std::function<void()>& setup,
   return false;
 }
 
-// Times every case in a fresh process of its own: one cold run, then `rounds` warm ones.
+// Fresh processes per case in TimeCases.
+constexpr int Passes = 3;
+
+// The legend of TimeCases' figures, `rounds` warm runs a process (and the processor time
+// where `cpu`).
+inline void PrintTimingLegend(int rounds, bool cpu)
+{
+  std::printf("cold: the best first run of %d fresh processes; warm: best (median) of the %d "
+              "runs after it in each%s\n",
+    Passes, rounds, cpu ? "; cpu: best processor time of a warm run, all threads" : "");
+}
+
+// Times every case in Passes fresh processes of its own, each one cold run and then `rounds`
+// warm ones. The passes take the cases in turn (A B C, A B C, ...), so that a drift of the
+// machine's speed (up to 1.4x from one minute to the next on these virtual machines) reaches
+// every case alike, and each figure is the best of its runs. A case whose child failed once
+// has no figures (all 0).
 inline std::vector<Timing> TimeCases(
   const std::string& program, const std::vector<Case>& cases, int threads, int rounds)
 {
-  std::vector<Timing> timings;
-  for (const Case& c : cases)
+  std::vector<Timing> timings(cases.size());
+  std::vector<bool> failed(cases.size(), false);
+  for (int pass = 0; pass < Passes; ++pass)
   {
-    timings.push_back(ChildTimes(program, c.Name, threads, rounds));
+    for (size_t c = 0; c < cases.size(); ++c)
+    {
+      const Timing t = ChildTimes(program, cases[c].Name, threads, rounds);
+      failed[c] = failed[c] || t.Warm.empty();
+      Timing& all = timings[c];
+      all.Cold = pass == 0 ? t.Cold : std::min(all.Cold, t.Cold);
+      all.Warm.insert(all.Warm.end(), t.Warm.begin(), t.Warm.end());
+      all.Cpu = std::min(all.Cpu, t.Cpu);
+    }
+  }
+  for (size_t c = 0; c < cases.size(); ++c)
+  {
+    if (failed[c])
+    {
+      timings[c] = Timing();
+    }
   }
   return timings;
 }
