@@ -374,8 +374,9 @@ private:
   static constexpr size_t MinBucketTable = 16;
   static constexpr size_t MinTable = 1024;
   // Points hashed ahead of their table lookups, so that the slots' cache misses (the table
-  // is large) overlap.
-  static constexpr vtkIdType PrefetchBatch = 16;
+  // is large) overlap: enough that a batch's first lookup comes after its slot has arrived
+  // from memory (16 made the weld of 3M unindexed points 20 % slower; 128 was no faster).
+  static constexpr vtkIdType PrefetchBatch = 64;
 
   MeshView Mesh;
 
