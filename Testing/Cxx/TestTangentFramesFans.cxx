@@ -85,7 +85,9 @@ Output Run(vtkPolyData* mesh, bool simpleFans, bool derivatives)
 
 bool SameBits(const std::vector<float>& a, const std::vector<float>& b)
 {
-  return a.size() == b.size() && std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0;
+  // Empty vectors may have null data, which memcmp must not be given.
+  return a.size() == b.size() &&
+    (a.empty() || std::memcmp(a.data(), b.data(), a.size() * sizeof(float)) == 0);
 }
 
 // `vertices`: the mesh's welded vertices, of which the fast path must finish at least 90 %
