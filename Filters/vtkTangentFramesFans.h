@@ -890,14 +890,16 @@ private:
         Scratch& s = this->Scratches.Local();
         for (vtkIdType v = begin; v < end; ++v)
         {
+          // The fans write the points their corners are at. A point welded to another has
+          // no fan of its own, even when a triangle uses it (its class's fan writes it); and
+          // a point no triangle uses may still represent a class that has a fan (a copy of a
+          // used point that the weld took first).
+          if (!this->IsUsed(static_cast<Index>(v)))
+          {
+            this->WriteUnused(static_cast<Index>(v));
+          }
           if (this->FanOffsets[v] == this->FanOffsets[v + 1])
           {
-            // A point welded to another has no fan of its own, even when a triangle uses
-            // it: then the fan of the point it is welded to writes it.
-            if (!this->IsUsed(static_cast<Index>(v)))
-            {
-              this->WriteUnused(static_cast<Index>(v));
-            }
             continue;
           }
           if (!this->SimpleFans || !this->AddSimpleFan(static_cast<Index>(v), s.Batch))

@@ -14,8 +14,10 @@
 
 #include "vtkCellArray.h"
 #include "vtkCellArrayIterator.h"
+#include "vtkIdList.h"
 #include "vtkNew.h"
 #include "vtkPointData.h"
+#include "vtkPoints.h"
 #include "vtkSphereSource.h"
 #include "vtkTangentFrames.h"
 #include "vtkTextureMapToSphere.h"
@@ -136,26 +138,46 @@ void Compare(dmtest::Checker& check, vtkPolyData* mesh, vtkIdType vertices, cons
   }
 }
 
-// The mesh with two points that no triangle uses appended: a copy of point 0 (which the
-// weld puts into point 0's class) and a point of its own; their ids in `unused`.
+// The mesh with two points that no triangle uses: first a copy of the mesh's point 0, which
+// the weld, going in id order, takes as the representative of point 0's class (a point
+// without corners whose class has a fan), then the mesh's points (their ids one higher),
+// then a point of its own. The two in `unused`.
 vtkSmartPointer<vtkPolyData> WithUnusedPoints(vtkPolyData* mesh, std::vector<vtkIdType>& unused)
 {
-  auto out = vtkSmartPointer<vtkPolyData>::New();
-  out->DeepCopy(mesh);
-  vtkPointData* pd = out->GetPointData();
-  for (const bool copy : { true, false })
+  const vtkIdType n = mesh->GetNumberOfPoints();
+  vtkNew<vtkIdList> sources; // of each new point
+  sources->InsertNextId(0);
+  for (vtkIdType p = 0; p < n; ++p)
   {
-    double x[3] = { 7, 8, 9 };
-    if (copy)
+    sources->InsertNextId(p);
+  }
+  sources->InsertNextId(0);
+  vtkNew<vtkPoints> points;
+  points->SetDataType(mesh->GetPoints()->GetDataType());
+  mesh->GetPoints()->GetPoints(sources, points);
+  points->SetPoint(n + 1, 7, 8, 9);
+  auto out = vtkSmartPointer<vtkPolyData>::New();
+  out->SetPoints(points);
+  out->GetPointData()->CopyAllocate(mesh->GetPointData(), n + 2);
+  for (vtkIdType p = 0; p < n + 2; ++p)
+  {
+    out->GetPointData()->CopyData(mesh->GetPointData(), sources->GetId(p), p);
+  }
+  vtkNew<vtkCellArray> polys;
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(size, ids);
+    polys->InsertNextCell(static_cast<int>(size));
+    for (vtkIdType k = 0; k < size; ++k)
     {
-      mesh->GetPoint(0, x);
-    }
-    unused.push_back(out->GetPoints()->InsertNextPoint(x));
-    for (int a = 0; a < pd->GetNumberOfArrays(); ++a)
-    {
-      pd->GetArray(a)->InsertNextTuple(mesh->GetPointData()->GetArray(a)->GetTuple(0));
+      polys->InsertCellPoint(ids[k] + 1);
     }
   }
+  out->SetPolys(polys);
+  unused = { 0, n + 1 };
   return out;
 }
 
@@ -202,7 +224,6 @@ int TestTangentFramesFans(int, char*[])
   std::vector<vtkIdType> unused;
   Compare(check, WithUnusedPoints(Unindexed(grid), unused), gridVertices,
     "wavy grid, unindexed, two points unused", unused);
-  unused.clear();
   Compare(
     check, WithUnusedPoints(grid, unused), gridVertices, "wavy grid, two points unused", unused);
   auto mirrored = dmtest::Grid(40, 30, height,
