@@ -25,6 +25,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstring>
+#include <functional>
 #include <limits>
 #include <string>
 #include <vector>
@@ -138,6 +139,26 @@ void Compare(dmtest::Checker& check, vtkPolyData* mesh, vtkIdType vertices, cons
   }
 }
 
+// The mesh's polygons with each corner's point id replaced by newId(id), corner by corner.
+vtkSmartPointer<vtkCellArray> MapPolys(
+  vtkPolyData* mesh, const std::function<vtkIdType(vtkIdType)>& newId)
+{
+  auto polys = vtkSmartPointer<vtkCellArray>::New();
+  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
+  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
+  {
+    vtkIdType size;
+    const vtkIdType* ids;
+    cells->GetCurrentCell(size, ids);
+    polys->InsertNextCell(static_cast<int>(size));
+    for (vtkIdType k = 0; k < size; ++k)
+    {
+      polys->InsertCellPoint(newId(ids[k]));
+    }
+  }
+  return polys;
+}
+
 // The mesh with two points that no triangle uses: first a copy of the mesh's point 0, which
 // the weld, going in id order, takes as the representative of point 0's class (a point
 // without corners whose class has a fan), then the mesh's points (their ids one higher),
@@ -163,20 +184,7 @@ vtkSmartPointer<vtkPolyData> WithUnusedPoints(vtkPolyData* mesh, std::vector<vtk
   {
     out->GetPointData()->CopyData(mesh->GetPointData(), sources->GetId(p), p);
   }
-  vtkNew<vtkCellArray> polys;
-  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(size, ids);
-    polys->InsertNextCell(static_cast<int>(size));
-    for (vtkIdType k = 0; k < size; ++k)
-    {
-      polys->InsertCellPoint(ids[k] + 1);
-    }
-  }
-  out->SetPolys(polys);
+  out->SetPolys(MapPolys(mesh, [](vtkIdType id) { return id + 1; }));
   unused = { 0, n + 1 };
   return out;
 }
@@ -186,24 +194,15 @@ vtkSmartPointer<vtkPolyData> Unindexed(vtkPolyData* mesh)
   auto out = vtkSmartPointer<vtkPolyData>::New();
   vtkNew<vtkPoints> points;
   points->SetDataTypeToFloat();
-  vtkNew<vtkCellArray> polys;
   out->GetPointData()->CopyAllocate(mesh->GetPointData());
-  auto cells = vtk::TakeSmartPointer(mesh->GetPolys()->NewIterator());
-  for (cells->GoToFirstCell(); !cells->IsDoneWithTraversal(); cells->GoToNextCell())
-  {
-    vtkIdType size;
-    const vtkIdType* ids;
-    cells->GetCurrentCell(size, ids);
-    polys->InsertNextCell(static_cast<int>(size));
-    for (vtkIdType k = 0; k < size; ++k)
+  out->SetPolys(MapPolys(mesh,
+    [&](vtkIdType id)
     {
-      const vtkIdType p = points->InsertNextPoint(mesh->GetPoint(ids[k]));
-      out->GetPointData()->CopyData(mesh->GetPointData(), ids[k], p);
-      polys->InsertCellPoint(p);
-    }
-  }
+      const vtkIdType p = points->InsertNextPoint(mesh->GetPoint(id));
+      out->GetPointData()->CopyData(mesh->GetPointData(), id, p);
+      return p;
+    }));
   out->SetPoints(points);
-  out->SetPolys(polys);
   return out;
 }
 }
