@@ -107,25 +107,47 @@ public:
   vtkIdType NonFinitePoints = 0;   // points with NaN or Inf in position, normal or tcoords
   vtkIdType TexturedTriangles = 0; // triangles with an area and a texture mapping
 
-  void Weld()
+  // Each stage returns false where memory runs out.
+  bool Weld()
   {
-    this->Welding.Execute(this->Mesh);
+    if (!this->Welding.Execute(this->Mesh))
+    {
+      return false;
+    }
     this->Welded = this->Welding.Welded;
     this->Canonical = this->Welding.Canonical.get();
     this->NonFinitePoints = this->Welding.NonFinitePoints;
+    return true;
   }
 
   // The triangles' flags and directions. Each thread also counts the corners at each welded
   // vertex in its chunk of triangles, for BuildFans.
-  void ClassifyTriangles()
+  bool ClassifyTriangles()
   {
     const vtkIdType triangles = this->Mesh.NumberOfTriangles;
+    const vtkIdType n = this->Mesh.NumberOfPoints;
+    const vtkIdType chunks =
+      std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), MaxClassifyChunks));
     this->Flags = NewLargeArray<std::uint8_t>(triangles);
     this->Frames = NewLargeArray<Directions>(triangles);
+    this->Cursors.resize(chunks);
+    bool allocated = this->Flags && this->Frames;
+    for (LargeArray<Index>& count : this->Cursors)
+    {
+      count = NewLargeArray<Index>(n);
+      allocated = allocated && count;
+    }
     if (this->Welded)
     {
-      const vtkIdType n = this->Mesh.NumberOfPoints;
       this->Used = NewLargeArray<std::atomic<std::uint8_t>>(n);
+      allocated = allocated && this->Used;
+    }
+    if (!allocated)
+    {
+      return false;
+    }
+    if (this->Welded)
+    {
       vtkSMPTools::For(0, n,
         [this](vtkIdType begin, vtkIdType end)
         {
@@ -135,10 +157,7 @@ public:
           }
         });
     }
-    const vtkIdType chunks =
-      std::max(1, std::min(vtkSMPTools::GetEstimatedNumberOfThreads(), MaxClassifyChunks));
     this->ChunkSize = (triangles + chunks - 1) / chunks;
-    this->Cursors.resize(chunks);
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
     vtkSMPTools::For(0, chunks, 1,
@@ -159,13 +178,14 @@ public:
       this->TexturedTriangles += count;
     }
     this->AnyGroupWithAny = this->TexturedTriangles + degenerateTriangles < triangles;
+    return true;
   }
 
   // The corners at each welded vertex, in triangle order: a counting sort, in which each
   // thread has counted (ClassifyTriangles) and now places the corners of one contiguous
   // chunk of triangles. The counts become each chunk's first place at each vertex in a
   // prefix sum over blocks of vertices, which runs in parallel.
-  void BuildFans()
+  bool BuildFans()
   {
     const vtkIdType n = this->Mesh.NumberOfPoints;
     const vtkIdType chunks = static_cast<vtkIdType>(this->Cursors.size());
@@ -195,6 +215,11 @@ public:
       blockStart[b + 1] += blockStart[b];
     }
     this->FanOffsets = NewLargeArray<Index>(n + 1);
+    this->FanCorners = NewLargeArray<Index>(3 * this->Mesh.NumberOfTriangles);
+    if (!this->FanOffsets || !this->FanCorners)
+    {
+      return false;
+    }
     vtkSMPTools::For(0, blocks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -215,7 +240,6 @@ public:
         }
       });
     this->FanOffsets[n] = blockStart[blocks];
-    this->FanCorners = NewLargeArray<Index>(3 * this->Mesh.NumberOfTriangles);
     vtkSMPTools::For(0, chunks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -232,6 +256,7 @@ public:
         }
       });
     this->Cursors.clear();
+    return true;
   }
 
   Index PointOf(vtkIdType corner) const { return static_cast<Index>(this->Connectivity[corner]); }
@@ -281,12 +306,11 @@ protected:
   LargeArray<Index> FanOffsets;           // per representative point, into FanCorners
   LargeArray<Index> FanCorners;           // corner ids (3 * triangle + corner), by triangle
 
-  // ClassifyTriangles on one chunk: `good` counts the textured triangles, `bad` the
-  // degenerate ones.
+  // ClassifyTriangles on one chunk, whose count per point is allocated: `good` counts the
+  // textured triangles, `bad` the degenerate ones.
   void ClassifyChunk(vtkIdType chunk, vtkIdType& good, vtkIdType& bad)
   {
     LargeArray<Index>& count = this->Cursors[chunk];
-    count = NewLargeArray<Index>(this->Mesh.NumberOfPoints);
     std::fill(count.get(), count.get() + this->Mesh.NumberOfPoints, 0);
     const vtkIdType begin = chunk * this->ChunkSize;
     const vtkIdType end = std::min(this->Mesh.NumberOfTriangles, begin + this->ChunkSize);

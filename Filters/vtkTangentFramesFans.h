@@ -173,16 +173,22 @@ public:
   std::vector<ExtraPoint> Extras;
   std::vector<SplitCorner> Splits;
 
+  // False when the filter was aborted or memory ran out (reported).
   bool Execute()
   {
-    this->Weld();
-    this->ClassifyTriangles();
+    if (!this->Weld() || !this->ClassifyTriangles())
+    {
+      return this->OutOfMemory();
+    }
     if (this->Filter->GetAbortExecute())
     {
       return false;
     }
     this->Filter->UpdateProgress(0.3);
-    this->BuildFans();
+    if (!this->BuildFans())
+    {
+      return this->OutOfMemory();
+    }
     if (!this->Group())
     {
       return false;
@@ -199,6 +205,14 @@ public:
 
 private:
   vtkSMPThreadLocal<Scratch> Scratches;
+
+  bool OutOfMemory() const
+  {
+    vtkErrorWithObjectMacro(this->Filter,
+      "Out of memory for the tangent frames of " << this->Mesh.NumberOfTriangles
+                                                 << " triangles. The output is empty.");
+    return false;
+  }
 
   // The frame of each corner of the fan of welded vertex v.
   void FanFrames(Index v, Scratch& s) const

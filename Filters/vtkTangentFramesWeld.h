@@ -27,7 +27,7 @@ namespace tangentframes
 // random-access table as large as the mesh would miss the cache on every point, so
 // WeldInBuckets puts them first into buckets by their hashes. Where most points repeat
 // others (unindexed triangles), most of the time goes to comparing keys, which WeldInTable
-// does with fewer reads.
+// does with fewer reads. Each returns false where memory runs out.
 class Welder
 {
 public:
@@ -37,16 +37,10 @@ public:
   bool Welded = false;
   vtkIdType NonFinitePoints = 0;
 
-  void Execute(const MeshView& mesh)
+  bool Execute(const MeshView& mesh)
   {
-    if (mesh.NumberOfPoints > mesh.NumberOfTriangles)
-    {
-      this->WeldInTable(mesh);
-    }
-    else
-    {
-      this->WeldInBuckets(mesh);
-    }
+    return mesh.NumberOfPoints > mesh.NumberOfTriangles ? this->WeldInTable(mesh)
+                                                        : this->WeldInBuckets(mesh);
   }
 
   Index Representative(Index point) const { return this->Welded ? this->Canonical[point] : point; }
@@ -56,7 +50,7 @@ public:
   // The points are put into buckets by the top bits of their hashes (a counting sort over
   // contiguous chunks, so that each bucket lists its points in order), and each bucket is
   // welded in a small table of its own that stays in the cache.
-  void WeldInBuckets(const MeshView& mesh)
+  bool WeldInBuckets(const MeshView& mesh)
   {
     this->Mesh = mesh;
     const vtkIdType n = mesh.NumberOfPoints;
@@ -75,6 +69,10 @@ public:
     // Each point's entry: the top 32 bits of its hash, then its id; Empty when its key has
     // a NaN (then it is in a class of its own).
     LargeArray<std::uint64_t> entries = NewLargeArray<std::uint64_t>(n);
+    if (!entries)
+    {
+      return false;
+    }
     std::vector<Index> counts(static_cast<size_t>(chunks * buckets), 0);
     std::vector<vtkIdType> nonFinite(chunks, 0);
     vtkSMPTools::For(0, chunks, 1,
@@ -118,6 +116,10 @@ public:
     }
     bucketStart[buckets] = sum;
     LargeArray<std::uint64_t> sorted = NewLargeArray<std::uint64_t>(sum);
+    if (!sorted)
+    {
+      return false;
+    }
     vtkSMPTools::For(0, chunks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -192,9 +194,13 @@ public:
     }
     if (!this->Welded)
     {
-      return;
+      return true;
     }
     this->Canonical = NewLargeArray<Index>(n);
+    if (!this->Canonical)
+    {
+      return false;
+    }
     vtkSMPTools::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -214,26 +220,35 @@ public:
           }
         }
       });
+    return true;
   }
 
   // One concurrent hash table whose slots hold a point id and 32 bits of its hash: first one
   // for a quarter of the points as distinct keys (unindexed triangles have about a sixth),
   // at most half full, which is a quarter of the memory to fault in and to miss the cache
   // on; where more keys than that are distinct, one for all of them.
-  void WeldInTable(const MeshView& mesh)
+  bool WeldInTable(const MeshView& mesh)
   {
     this->Mesh = mesh;
     const vtkIdType n = mesh.NumberOfPoints;
-    if (!this->TryWeldInTable(n, 2 * (n / ExpectedDistinctShare)))
+    const TableWeld first = this->TryWeldInTable(n, 2 * (n / ExpectedDistinctShare));
+    if (first == TableWeld::Full)
     {
-      this->TryWeldInTable(n, 2 * n);
+      return this->TryWeldInTable(n, 2 * n) == TableWeld::Done; // never full: half at most
     }
+    return first == TableWeld::Done;
   }
 
 private:
-  // WeldInTable in a table of at least `slots` slots, given up (false) when more than half
-  // of them fill.
-  bool TryWeldInTable(vtkIdType n, vtkIdType slots)
+  enum class TableWeld
+  {
+    Done,
+    Full, // given up: more than half of the slots filled
+    OutOfMemory
+  };
+
+  // WeldInTable in a table of at least `slots` slots.
+  TableWeld TryWeldInTable(vtkIdType n, vtkIdType slots)
   {
     this->Canonical = NewLargeArray<Index>(n);
     const vtkIdType threads = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
@@ -251,6 +266,10 @@ private:
     std::atomic<vtkIdType> filled(0);
     std::atomic<bool> overflow(false);
     LargeArray<std::atomic<std::uint64_t>> table = NewLargeArray<std::atomic<std::uint64_t>>(size);
+    if (!this->Canonical || !table)
+    {
+      return TableWeld::OutOfMemory;
+    }
     vtkSMPTools::For(0, static_cast<vtkIdType>(size),
       [&](vtkIdType begin, vtkIdType end)
       {
@@ -333,7 +352,7 @@ private:
       });
     if (overflow)
     {
-      return false;
+      return TableWeld::Full;
     }
     for (vtkIdType bad : nonFinite)
     {
@@ -343,7 +362,7 @@ private:
     {
       this->Welded = this->Welded || merged > 0;
     }
-    return true;
+    return TableWeld::Done;
   }
 
   // A key: position, normal, texture coordinate.

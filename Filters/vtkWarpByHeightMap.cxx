@@ -1037,9 +1037,10 @@ vtkIdType RepairNonFinitePoints(const WarpOutput& out)
   return repaired;
 }
 
-// The output: the input's cells and data, the displaced points, and the new arrays.
-void AssembleOutput(vtkPolyData* input, vtkDataArray* normals, const WarpWork& work,
-  const WarpOutput& out, vtkPolyData* output)
+// The output: the input's cells and data, the displaced points, and the new arrays. False
+// when out of memory (reported; the output is empty then).
+bool AssembleOutput(vtkWarpByHeightMap* self, vtkPolyData* input, vtkDataArray* normals,
+  const WarpWork& work, const WarpOutput& out, vtkPolyData* output)
 {
   output->CopyStructure(input);
   output->SetPoints(out.Points);
@@ -1082,8 +1083,11 @@ void AssembleOutput(vtkPolyData* input, vtkDataArray* normals, const WarpWork& w
         NewLargeDataArray<vtkFloatArray>(name.c_str(), 3, numPts);
       if (!xyz)
       {
-        outPD->RemoveArray(name.c_str()); // out of memory: better none than a stale one
-        continue;
+        vtkErrorWithObjectMacro(self,
+          "Out of memory for the tangents \"" << name << "\" of " << numPts
+                                              << " points. The output is empty.");
+        output->Initialize();
+        return false;
       }
       const float* t4 = out.Tangents->GetPointer(0);
       float* t3 = xyz->GetPointer(0);
@@ -1115,6 +1119,7 @@ void AssembleOutput(vtkPolyData* input, vtkDataArray* normals, const WarpWork& w
     outPD->AddArray(out.Height);
   }
   output->GetCellData()->PassData(input->GetCellData());
+  return true;
 }
 }
 
@@ -1256,8 +1261,7 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
                     << " point(s) have NaN or infinite coordinates: they are placed at the "
                        "origin.");
   }
-  AssembleOutput(input, normals, work, out, output);
-  return 1;
+  return AssembleOutput(this, input, normals, work, out, output) ? 1 : 0;
 }
 
 //------------------------------------------------------------------------------

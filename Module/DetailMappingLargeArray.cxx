@@ -21,6 +21,31 @@
 
 namespace detailmapping
 {
+namespace
+{
+// FailLargeAllocationsAfter's state: whether blocks are refused after a count, the blocks
+// still granted (it goes below zero once they are spent), and the blocks asked for.
+std::atomic<bool> Rationed{ false };
+std::atomic<long long> Granted{ 0 };
+std::atomic<long long> Requested{ 0 };
+
+// Whether the next block may be handed out, counting it.
+bool GrantBlock()
+{
+  Requested.fetch_add(1, std::memory_order_relaxed);
+  return !Rationed.load(std::memory_order_relaxed) ||
+    Granted.fetch_sub(1, std::memory_order_relaxed) > 0;
+}
+}
+
+//------------------------------------------------------------------------------
+long long FailLargeAllocationsAfter(long long count)
+{
+  Granted = count;
+  Rationed = count >= 0;
+  return Requested.exchange(0);
+}
+
 #if defined(DETAILMAPPING_MAPPED_BLOCKS)
 namespace
 {
@@ -121,6 +146,10 @@ void* Reuse(BlockCache& cache, std::size_t bytes)
 //------------------------------------------------------------------------------
 void* AllocateLarge(std::size_t bytes)
 {
+  if (!GrantBlock())
+  {
+    return nullptr;
+  }
   if (bytes < MappedBlockSize)
   {
     return std::malloc(bytes > 0 ? bytes : 1);
@@ -251,7 +280,7 @@ void ReleaseCachedLargeBlocks()
 // Elsewhere, every block comes from malloc and nothing is kept.
 void* AllocateLarge(std::size_t bytes)
 {
-  return std::malloc(bytes > 0 ? bytes : 1);
+  return GrantBlock() ? std::malloc(bytes > 0 ? bytes : 1) : nullptr;
 }
 
 void FreeLarge(void* block)
@@ -261,7 +290,11 @@ void FreeLarge(void* block)
 
 void* ReallocateLarge(void* block, std::size_t used, std::size_t bytes)
 {
-  return bytes <= used && block ? block : std::realloc(block, bytes > 0 ? bytes : 1);
+  if (bytes <= used && block)
+  {
+    return block;
+  }
+  return GrantBlock() ? std::realloc(block, bytes > 0 ? bytes : 1) : nullptr;
 }
 
 namespace

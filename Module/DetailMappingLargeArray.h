@@ -60,6 +60,12 @@ DETAILMAPPINGCORE_EXPORT std::size_t CachedLargeBytes();
 // Returns the kept blocks to the system (the limit stays as it is).
 DETAILMAPPINGCORE_EXPORT void ReleaseCachedLargeBlocks();
 
+// For the tests of what runs out of memory: after `count` more blocks, AllocateLarge (and
+// ReallocateLarge where it needs a new block) returns null, from every thread, until this is
+// called again; a negative count (the default) refuses none. Returns how many blocks were
+// asked for since the previous call.
+DETAILMAPPINGCORE_EXPORT long long FailLargeAllocationsAfter(long long count);
+
 struct FreeLargeDeleter
 {
   void operator()(void* block) const { FreeLarge(block); }

@@ -13,6 +13,7 @@ set(detailmapping_core_tests
   TestOIIOImageReaderFactory
   TestHeightFieldSampler
   TestLargeArray
+  TestLargeAllocationFailures
   TestNormalMapBaker
   TestNormalMapToHeightMap
   TestSeamPreservingDecimation

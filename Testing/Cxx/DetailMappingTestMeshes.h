@@ -13,11 +13,24 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkSmartPointer.h"
+#include "vtkTexturedSphereSource.h"
 
 #include <functional>
 
 namespace dmtest
 {
+// vtkTexturedSphereSource's sphere, copied (points, triangles, normals, texture coordinates).
+inline vtkSmartPointer<vtkPolyData> TexturedSphere(int theta, int phi)
+{
+  vtkNew<vtkTexturedSphereSource> sphere;
+  sphere->SetThetaResolution(theta);
+  sphere->SetPhiResolution(phi);
+  sphere->Update();
+  auto mesh = vtkSmartPointer<vtkPolyData>::New();
+  mesh->DeepCopy(sphere->GetOutput());
+  return mesh;
+}
+
 // A surface: points, polygons, and (when given) point normals and texture coordinates.
 inline vtkSmartPointer<vtkPolyData> SurfaceMesh(
   vtkPoints* points, vtkCellArray* polys, vtkDataArray* normals, vtkDataArray* tcoords)

@@ -5,7 +5,8 @@
 // mapped on a 2 MiB boundary in whole 4 KiB pages), freed large blocks kept and handed out
 // again to requests they fit (but not to ones less than half their size), the limit kept,
 // lowered and released; reallocation that keeps the contents; a vtkFloatArray that frees
-// its adopted block; vtkDetailMappingBlockCache, the wrapped limit.
+// its adopted block; vtkDetailMappingBlockCache, the wrapped limit; blocks refused for the
+// tests of running out of memory.
 #include "DetailMappingLargeArray.h"
 #include "DetailMappingTestUtilities.h"
 #include "vtkDetailMappingBlockCache.h"
@@ -140,5 +141,24 @@ int TestLargeArray(int, char*[])
   fresh = dm::AllocateLarge(8 * MiB);
   dm::FreeLarge(fresh);
   check(dm::CachedLargeBytes() == 0, "a limit of 0 turns the cache off again");
+
+  // Refused blocks, for the tests of running out of memory: after the count, small and
+  // large blocks alike, and reallocations that need a new block; counted, and refused no
+  // more once the count is negative again.
+  dm::FailLargeAllocationsAfter(2);
+  void* first = dm::AllocateLarge(100);
+  void* second = dm::AllocateLarge(3 * MiB);
+  check(first && second, "blocks within the count are handed out");
+  check(dm::AllocateLarge(100) == nullptr && dm::AllocateLarge(3 * MiB) == nullptr,
+    "blocks beyond the count are refused");
+  check(dm::ReallocateLarge(second, 3 * MiB, 9 * MiB) == nullptr,
+    "a reallocation that needs a new block is refused");
+  check(dm::FailLargeAllocationsAfter(-1) == 5, "every block asked for is counted");
+  dm::FreeLarge(first);
+  first = dm::AllocateLarge(100);
+  check(first != nullptr && dm::FailLargeAllocationsAfter(-1) == 1,
+    "with a negative count, none is refused");
+  dm::FreeLarge(first);
+  dm::FreeLarge(second);
   return check.Result();
 }

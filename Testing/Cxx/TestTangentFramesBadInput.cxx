@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 // Bad input to vtkTangentFrames: each case gives an error or a warning that says what is
 // wrong, a sensible output (empty, or passed through) and no NaN.
+#include "DetailMappingTestMeshes.h"
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkCellArray.h"
@@ -12,7 +13,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkTangentFrames.h"
-#include "vtkTexturedSphereSource.h"
 
 #include <cmath>
 #include <limits>
@@ -53,17 +53,6 @@ Result Run(vtkPolyData* input)
   r.Errors = catcher->Errors;
   r.Warnings = catcher->Warnings;
   return r;
-}
-
-vtkSmartPointer<vtkPolyData> Sphere()
-{
-  vtkNew<vtkTexturedSphereSource> sphere;
-  sphere->SetThetaResolution(12);
-  sphere->SetPhiResolution(8);
-  sphere->Update();
-  auto mesh = vtkSmartPointer<vtkPolyData>::New();
-  mesh->DeepCopy(sphere->GetOutput());
-  return mesh;
 }
 
 // No NaN or Inf in any float array of the output, and every tangent of unit length (or
@@ -109,7 +98,7 @@ int TestTangentFramesBadInput(int, char*[])
 
   // No texture coordinates: an error, an empty output.
   {
-    auto mesh = Sphere();
+    auto mesh = dmtest::TexturedSphere(12, 8);
     mesh->GetPointData()->SetTCoords(nullptr);
     const Result r = Run(mesh);
     check(r.ErrorMentions("texture coordinates"), "no tcoords: error names texture coordinates");
@@ -119,7 +108,7 @@ int TestTangentFramesBadInput(int, char*[])
 
   // 3-component texture coordinates: the first two are used, with a warning.
   {
-    auto mesh = Sphere();
+    auto mesh = dmtest::TexturedSphere(12, 8);
     const Result plain = Run(mesh);
     vtkDataArray* uv = mesh->GetPointData()->GetTCoords();
     vtkNew<vtkFloatArray> uvw;
@@ -154,7 +143,7 @@ int TestTangentFramesBadInput(int, char*[])
   {
     for (double bad : { nan, inf })
     {
-      auto mesh = Sphere();
+      auto mesh = dmtest::TexturedSphere(12, 8);
       vtkDataArray* array = std::string(where) == "points" ? mesh->GetPoints()->GetData()
         : std::string(where) == "normals"                  ? mesh->GetPointData()->GetNormals()
                                                            : mesh->GetPointData()->GetTCoords();
@@ -172,7 +161,7 @@ int TestTangentFramesBadInput(int, char*[])
 
   // All triangles degenerate (repeated points, or collapsed positions).
   {
-    auto mesh = Sphere();
+    auto mesh = dmtest::TexturedSphere(12, 8);
     vtkNew<vtkCellArray> polys;
     for (vtkIdType i = 0; i + 1 < mesh->GetNumberOfPoints(); i += 2)
     {
@@ -188,7 +177,7 @@ int TestTangentFramesBadInput(int, char*[])
 
   // Only lines: passed through, with a warning.
   {
-    auto mesh = Sphere();
+    auto mesh = dmtest::TexturedSphere(12, 8);
     vtkNew<vtkCellArray> lines;
     const vtkIdType ids[4] = { 0, 1, 2, 3 };
     lines->InsertNextCell(4, ids);
@@ -203,7 +192,7 @@ int TestTangentFramesBadInput(int, char*[])
 
   // An input that already has a 4-component Tangents array: it is replaced.
   {
-    auto mesh = Sphere();
+    auto mesh = dmtest::TexturedSphere(12, 8);
     vtkNew<vtkFloatArray> stale;
     stale->SetName("MikkTSpaceTangents");
     stale->SetNumberOfComponents(4);
