@@ -2,6 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHeightMapToNormalMap.h"
 
+#include "DetailMappingLargeArray.h"
 #include "DetailMappingValidate.h"
 #include "DetailMappingWholeRequest.h"
 
@@ -139,9 +140,16 @@ int vtkHeightMapToNormalMap::RequestData(
   output->SetExtent(input->GetExtent());
   output->SetOrigin(input->GetOrigin());
   output->SetSpacing(input->GetSpacing());
-  output->AllocateScalars(ScalarTypeOf(this->OutputEncoding), 3);
-  vtkDataArray* normals = output->GetPointData()->GetScalars();
-  normals->SetName("Normals");
+  const vtkSmartPointer<vtkDataArray> normals = detailmapping::NewLargeDataArray(
+    ScalarTypeOf(this->OutputEncoding), "Normals", 3, output->GetNumberOfPoints());
+  if (!normals)
+  {
+    vtkErrorMacro(
+      "Out of memory for the normals of " << w << " x " << h << " texels. The output is empty.");
+    output->Initialize();
+    return 0;
+  }
+  output->GetPointData()->SetScalars(normals);
 
   double weights[3];
   KernelWeights(this->Kernel, weights);

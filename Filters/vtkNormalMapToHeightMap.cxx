@@ -14,6 +14,7 @@
 #include "vtkSMPTools.h"
 
 #include "DetailMappingHeightField.h"
+#include "DetailMappingLargeArray.h"
 #include "DetailMappingValidate.h"
 
 #include <algorithm>
@@ -319,9 +320,16 @@ int vtkNormalMapToHeightMap::RequestData(
   output->SetExtent(input->GetExtent());
   output->SetOrigin(input->GetOrigin());
   output->SetSpacing(input->GetSpacing());
-  output->AllocateScalars(VTK_FLOAT, 1);
-  vtkFloatArray* heights = vtkFloatArray::SafeDownCast(output->GetPointData()->GetScalars());
-  heights->SetName("Height");
+  const vtkSmartPointer<vtkFloatArray> heights =
+    detailmapping::NewLargeDataArray<vtkFloatArray>("Height", 1, static_cast<vtkIdType>(count));
+  if (!heights)
+  {
+    vtkErrorMacro(
+      "Out of memory for the heights of " << w << " x " << h << " texels. The output is empty.");
+    output->Initialize();
+    return 0;
+  }
+  output->GetPointData()->SetScalars(heights);
   for (size_t t = 0; t < count; ++t)
   {
     heights->SetValue(static_cast<vtkIdType>(t), static_cast<float>(x[t] - lowest));

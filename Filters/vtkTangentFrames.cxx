@@ -315,8 +315,9 @@ vtkSmartPointer<vtkPointData> SourcePointData(
 
 // Step 8: the output mesh: the input's verts and lines, the triangles, the points and their
 // data (from `source`), with the extra points appended and the split corners moved to them.
-void BuildOutputMesh(vtkPolyData* input, const Surface& surface, vtkPointData* source,
-  const Frames& frames, vtkPolyData* output)
+// False when out of memory for the points (reported).
+bool BuildOutputMesh(vtkTangentFrames* self, vtkPolyData* input, const Surface& surface,
+  vtkPointData* source, const Frames& frames, vtkPolyData* output)
 {
   output->SetVerts(input->GetVerts());
   output->SetLines(input->GetLines());
@@ -331,7 +332,7 @@ void BuildOutputMesh(vtkPolyData* input, const Surface& surface, vtkPointData* s
     output->SetPoints(input->GetPoints());
     output->GetPointData()->ShallowCopy(source);
     output->SetPolys(surface.Triangles);
-    return;
+    return true;
   }
   vtkNew<vtkIdList> from;
   vtkNew<vtkIdList> to;
@@ -342,9 +343,16 @@ void BuildOutputMesh(vtkPolyData* input, const Surface& surface, vtkPointData* s
     from->SetId(e, extras[e].Point);
     to->SetId(e, numberOfPoints + e);
   }
+  const vtkSmartPointer<vtkDataArray> pointArray =
+    detailmapping::NewLargeDataArray(input->GetPoints()->GetDataType(), "Points", 3, total);
+  if (!pointArray)
+  {
+    vtkErrorWithObjectMacro(
+      self, "Out of memory for the " << total << " output points. The output is empty.");
+    return false;
+  }
   vtkNew<vtkPoints> newPoints;
-  newPoints->SetDataType(input->GetPoints()->GetDataType());
-  newPoints->SetNumberOfPoints(total);
+  newPoints->SetData(pointArray);
   newPoints->GetData()->InsertTuples(0, numberOfPoints, 0, input->GetPoints()->GetData());
   newPoints->GetData()->InsertTuples(to, from, input->GetPoints()->GetData());
   output->SetPoints(newPoints);
@@ -383,6 +391,7 @@ void BuildOutputMesh(vtkPolyData* input, const Surface& surface, vtkPointData* s
     remap(polys->GetConnectivityArray32()->GetPointer(0));
   }
   output->SetPolys(polys);
+  return true;
 }
 
 // Step 9: the frame arrays, adopted by the output's point data (the blocks are its own
@@ -486,7 +495,13 @@ int vtkTangentFrames::RequestData(
 
   const std::string name = this->TangentsArrayName ? this->TangentsArrayName : "MikkTSpaceTangents";
   const std::string xyzName = this->VTKTangentsArrayName ? this->VTKTangentsArrayName : "Tangents";
-  BuildOutputMesh(input, surface, SourcePointData(input, normals, name, xyzName), frames, output);
+  if (!BuildOutputMesh(
+        this, input, surface, SourcePointData(input, normals, name, xyzName), frames, output))
+  {
+    frames.Free();
+    output->Initialize();
+    return 0;
+  }
   AttachArrays(name, xyzName, frames, output->GetPointData());
   this->UpdateProgress(1.0);
   return 1;

@@ -602,20 +602,6 @@ struct WarpWork
   }
 };
 
-// A new float or double array of n tuples whose memory comes from
-// detailmapping::AllocateLarge(), or null when there is not enough memory.
-template <typename ArrayT>
-vtkSmartPointer<ArrayT> NewLargeDataArray(const char* name, int components, vtkIdType n)
-{
-  const vtkIdType values = n * components;
-  auto* memory = detailmapping::NewLargeArray<typename ArrayT::ValueType>(values).release();
-  if (!memory)
-  {
-    return nullptr;
-  }
-  return detailmapping::AdoptLarge<ArrayT>(memory, n, components, name);
-}
-
 // The steps of vtkWarpByHeightMap::RequestData, in order. Each one that can fail reports why
 // (on `self`) and returns false.
 
@@ -871,25 +857,25 @@ bool AllocateOutput(vtkWarpByHeightMap* self, vtkIdType numPts, int pointType,
   vtkSmartPointer<vtkDataArray> points;
   if (pointType == VTK_FLOAT)
   {
-    points = NewLargeDataArray<vtkFloatArray>("Points", 3, numPts);
+    points = detailmapping::NewLargeDataArray<vtkFloatArray>("Points", 3, numPts);
   }
   else
   {
-    points = NewLargeDataArray<vtkDoubleArray>("Points", 3, numPts);
+    points = detailmapping::NewLargeDataArray<vtkDoubleArray>("Points", 3, numPts);
   }
   if (work.Recompute)
   {
-    out.Normals = NewLargeDataArray<vtkFloatArray>(normalsName, 3, numPts);
+    out.Normals = detailmapping::NewLargeDataArray<vtkFloatArray>(normalsName, 3, numPts);
   }
   if (work.Frames)
   {
-    out.Tangents = NewLargeDataArray<vtkFloatArray>(tangentsName, 4, numPts);
-    out.DPdu = NewLargeDataArray<vtkFloatArray>(dPduName, 3, numPts);
-    out.DPdv = NewLargeDataArray<vtkFloatArray>(dPdvName, 3, numPts);
+    out.Tangents = detailmapping::NewLargeDataArray<vtkFloatArray>(tangentsName, 4, numPts);
+    out.DPdu = detailmapping::NewLargeDataArray<vtkFloatArray>(dPduName, 3, numPts);
+    out.DPdv = detailmapping::NewLargeDataArray<vtkFloatArray>(dPdvName, 3, numPts);
   }
   if (self->GetOutputHeight())
   {
-    out.Height = NewLargeDataArray<vtkFloatArray>("Height", 1, numPts);
+    out.Height = detailmapping::NewLargeDataArray<vtkFloatArray>("Height", 1, numPts);
   }
   if (!points || (work.Recompute && !out.Normals) ||
     (work.Frames && !(out.Tangents && out.DPdu && out.DPdv)) ||
@@ -1080,7 +1066,7 @@ bool AssembleOutput(vtkWarpByHeightMap* self, vtkPolyData* input, vtkDataArray* 
       }
       const vtkIdType numPts = out.Tangents->GetNumberOfTuples();
       vtkSmartPointer<vtkFloatArray> xyz =
-        NewLargeDataArray<vtkFloatArray>(name.c_str(), 3, numPts);
+        detailmapping::NewLargeDataArray<vtkFloatArray>(name.c_str(), 3, numPts);
       if (!xyz)
       {
         vtkErrorWithObjectMacro(self,

@@ -39,6 +39,30 @@ bool GrantBlock()
 }
 
 //------------------------------------------------------------------------------
+vtkSmartPointer<vtkDataArray> NewLargeDataArray(
+  int dataType, const char* name, int components, vtkIdType tuples)
+{
+  auto array = vtkSmartPointer<vtkDataArray>::Take(vtkDataArray::CreateDataArray(dataType));
+  const int size = vtkDataArray::GetDataTypeSize(dataType);
+  if (!array || size <= 0 || components <= 0 || tuples < 0 ||
+    tuples > std::numeric_limits<vtkIdType>::max() / components / size)
+  {
+    return nullptr;
+  }
+  const vtkIdType values = tuples * components;
+  void* data = AllocateLarge(static_cast<std::size_t>(values) * size);
+  if (!data)
+  {
+    return nullptr;
+  }
+  array->SetName(name);
+  array->SetNumberOfComponents(components);
+  array->SetVoidArray(data, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
+  array->SetArrayFreeFunction(FreeLarge);
+  return array;
+}
+
+//------------------------------------------------------------------------------
 long long FailLargeAllocationsAfter(long long count)
 {
   Granted = count;

@@ -25,8 +25,10 @@
 
 #include "DetailMappingCoreModule.h" // For export macro
 #include "vtkAbstractArray.h"        // For VTK_DATA_ARRAY_USER_DEFINED
+#include "vtkDataArray.h"            // For vtkDataArray
 #include "vtkSmartPointer.h"         // For vtkSmartPointer
 #include "vtkType.h"                 // For vtkIdType
+#include "vtkTypeTraits.h"           // For vtkTypeTraits
 
 #include <cstddef>
 #include <memory>
@@ -93,6 +95,21 @@ vtkSmartPointer<ArrayT> AdoptLarge(
   array->SetArray(data, tuples * components, 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
   array->SetArrayFreeFunction(FreeLarge);
   return array;
+}
+
+// A new array of VTK type `dataType` (VTK_FLOAT, VTK_UNSIGNED_CHAR, ...), the concrete class
+// VTK makes for it, named `name`, of `tuples` tuples of `components` values, whose memory
+// comes from AllocateLarge (the array frees it with FreeLarge); null when out of memory or
+// for a type that is not a numeric one.
+DETAILMAPPINGCORE_EXPORT vtkSmartPointer<vtkDataArray> NewLargeDataArray(
+  int dataType, const char* name, int components, vtkIdType tuples);
+
+// The same, for an array class (vtkFloatArray, ...).
+template <typename ArrayT>
+vtkSmartPointer<ArrayT> NewLargeDataArray(const char* name, int components, vtkIdType tuples)
+{
+  return ArrayT::SafeDownCast(NewLargeDataArray(
+    vtkTypeTraits<typename ArrayT::ValueType>::VTK_TYPE_ID, name, components, tuples));
 }
 }
 

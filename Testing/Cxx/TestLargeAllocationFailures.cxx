@@ -1,7 +1,8 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
-// Memory that runs out inside the filters that work in large blocks (vtkTangentFrames and
-// vtkWarpByHeightMap): for each case, every one of its large blocks in turn is refused
+// Memory that runs out inside the filters that work in large blocks (vtkTangentFrames,
+// vtkWarpByHeightMap, vtkHeightMapToNormalMap and vtkNormalMapToHeightMap): for each case,
+// every one of its large blocks in turn is refused
 // (detailmapping::FailLargeAllocationsAfter), and each run must then give an error about
 // memory and an empty output, or else the output of the run without refusals, bit for bit.
 // No crash, and no use of a null block (the sanitizer lanes run this test too).
@@ -11,8 +12,12 @@
 
 #include "vtkDataArray.h"
 #include "vtkFloatArray.h"
+#include "vtkHeightMapToNormalMap.h"
+#include "vtkImageData.h"
 #include "vtkNew.h"
+#include "vtkNormalMapToHeightMap.h"
 #include "vtkPointData.h"
+#include "vtkPointSet.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkShrinkPolyData.h"
@@ -33,7 +38,7 @@ namespace dm = detailmapping;
 struct Case
 {
   std::string Name;
-  std::function<vtkSmartPointer<vtkPolyDataAlgorithm>()> Make;
+  std::function<vtkSmartPointer<vtkAlgorithm>()> Make;
 };
 
 // Whether two arrays hold the same values, bit for bit.
@@ -52,7 +57,7 @@ bool SameArray(vtkDataArray* a, vtkDataArray* b)
 }
 
 // The same points, cells and point arrays, bit for bit.
-bool SameOutput(vtkPolyData* a, vtkPolyData* b)
+bool SameOutput(vtkDataSet* a, vtkDataSet* b)
 {
   if (a->GetNumberOfPoints() != b->GetNumberOfPoints() ||
     a->GetNumberOfCells() != b->GetNumberOfCells() ||
@@ -60,8 +65,10 @@ bool SameOutput(vtkPolyData* a, vtkPolyData* b)
   {
     return false;
   }
-  if (a->GetNumberOfPoints() > 0 &&
-    !SameArray(a->GetPoints()->GetData(), b->GetPoints()->GetData()))
+  vtkPointSet* pa = vtkPointSet::SafeDownCast(a);
+  vtkPointSet* pb = vtkPointSet::SafeDownCast(b);
+  if (pa && a->GetNumberOfPoints() > 0 &&
+    !(pb && SameArray(pa->GetPoints()->GetData(), pb->GetPoints()->GetData())))
   {
     return false;
   }
@@ -95,7 +102,7 @@ vtkSmartPointer<vtkImageData> Bumps()
     [](int i, int j) { return 0.5 + 0.5 * std::sin(0.4 * i) * std::cos(0.3 * j); });
 }
 
-vtkSmartPointer<vtkPolyDataAlgorithm> Frames(vtkPolyData* input)
+vtkSmartPointer<vtkAlgorithm> Frames(vtkPolyData* input)
 {
   auto frames = vtkSmartPointer<vtkTangentFrames>::New();
   frames->OutputDerivativesOn();
@@ -104,7 +111,7 @@ vtkSmartPointer<vtkPolyDataAlgorithm> Frames(vtkPolyData* input)
   return frames;
 }
 
-vtkSmartPointer<vtkPolyDataAlgorithm> Warp(vtkPolyData* input, bool texture)
+vtkSmartPointer<vtkAlgorithm> Warp(vtkPolyData* input, bool texture)
 {
   auto warp = vtkSmartPointer<vtkWarpByHeightMap>::New();
   warp->SetInputData(input);
@@ -121,6 +128,24 @@ vtkSmartPointer<vtkPolyDataAlgorithm> Warp(vtkPolyData* input, bool texture)
   warp->OutputHeightOn();
   return warp;
 }
+
+vtkSmartPointer<vtkAlgorithm> ToNormals(int encoding)
+{
+  auto normals = vtkSmartPointer<vtkHeightMapToNormalMap>::New();
+  normals->SetInputData(Bumps());
+  normals->SetOutputEncoding(encoding);
+  return normals;
+}
+
+vtkSmartPointer<vtkAlgorithm> ToHeights()
+{
+  vtkNew<vtkHeightMapToNormalMap> normals;
+  normals->SetInputData(Bumps());
+  normals->Update();
+  auto heights = vtkSmartPointer<vtkNormalMapToHeightMap>::New();
+  heights->SetInputData(normals->GetOutput());
+  return heights;
+}
 }
 
 int TestLargeAllocationFailures(int, char*[])
@@ -128,12 +153,20 @@ int TestLargeAllocationFailures(int, char*[])
   dmtest::Checker check;
   const vtkSmartPointer<vtkPolyData> sphere = dmtest::TexturedSphere(48, 32);
   const vtkSmartPointer<vtkPolyData> soup = Unindexed(sphere);
+  // A grid whose texture is mirrored at x = 0.5: the frames there split into new points.
+  const vtkSmartPointer<vtkPolyData> mirrored = dmtest::Grid(
+    16, 16, [](double x, double y) { return 0.05 * std::sin(6 * x) * std::cos(5 * y); },
+    [](double x, double y, double uv[2])
+    {
+      uv[0] = std::abs(x - 0.5);
+      uv[1] = y;
+    });
   // The sphere with dP/du and dP/dv, for the warp that reads them.
   vtkSmartPointer<vtkPolyData> framed;
   {
-    vtkSmartPointer<vtkPolyDataAlgorithm> frames = Frames(sphere);
+    vtkSmartPointer<vtkAlgorithm> frames = Frames(sphere);
     frames->Update();
-    framed = frames->GetOutput();
+    framed = vtkPolyData::SafeDownCast(frames->GetOutputDataObject(0));
   }
   // The sphere with point scalars, for the point-scalar warp.
   auto scalars = vtkSmartPointer<vtkPolyData>::New();
@@ -152,46 +185,52 @@ int TestLargeAllocationFailures(int, char*[])
   const Case cases[] = {
     { "vtkTangentFrames, indexed", [&] { return Frames(sphere); } },
     { "vtkTangentFrames, unindexed", [&] { return Frames(soup); } },
+    { "vtkTangentFrames, split points", [&] { return Frames(mirrored); } },
     { "vtkWarpByHeightMap, texture, defaults", [&] { return Warp(sphere, true); } },
     { "vtkWarpByHeightMap, texture, dPdu and dPdv given", [&] { return Warp(framed, true); } },
     { "vtkWarpByHeightMap, texture, unindexed", [&] { return Warp(soup, true); } },
     { "vtkWarpByHeightMap, point scalars", [&] { return Warp(scalars, false); } },
+    { "vtkHeightMapToNormalMap, float", [] { return ToNormals(vtkHeightMapToNormalMap::FLOAT); } },
+    { "vtkHeightMapToNormalMap, 8 bits",
+      [] { return ToNormals(vtkHeightMapToNormalMap::UNSIGNED_CHAR); } },
+    { "vtkNormalMapToHeightMap", [] { return ToHeights(); } },
   };
   for (const Case& c : cases)
   {
-    // The run without refusals, and how many large blocks it asks for.
-    dm::FailLargeAllocationsAfter(-1);
-    vtkSmartPointer<vtkPolyDataAlgorithm> reference = c.Make();
+    // The run without refusals, and how many large blocks its update asks for.
+    vtkSmartPointer<vtkAlgorithm> reference = c.Make();
     vtkNew<dmtest::MessageCatcher> referenceMessages;
     referenceMessages->Watch(reference);
+    dm::FailLargeAllocationsAfter(-1);
     reference->Update();
     const long long blocks = dm::FailLargeAllocationsAfter(-1);
     dmtest::CheckNoMessages(check, *referenceMessages);
-    check(reference->GetOutput()->GetNumberOfPoints() > 0 && blocks > 0,
+    vtkDataSet* expected = vtkDataSet::SafeDownCast(reference->GetOutputDataObject(0));
+    check(expected && expected->GetNumberOfPoints() > 0 && blocks > 0,
       c.Name + ": without refusals, an output from large blocks (" + std::to_string(blocks) + ")");
 
     long long failed = 0;
     for (long long granted = 0; granted < blocks; ++granted)
     {
-      vtkSmartPointer<vtkPolyDataAlgorithm> filter = c.Make();
+      vtkSmartPointer<vtkAlgorithm> filter = c.Make();
       vtkNew<dmtest::MessageCatcher> messages;
       messages->Watch(filter);
       dm::FailLargeAllocationsAfter(granted);
       filter->Update();
       dm::FailLargeAllocationsAfter(-1);
-      vtkPolyData* out = filter->GetOutput();
+      vtkDataSet* out = vtkDataSet::SafeDownCast(filter->GetOutputDataObject(0));
       const bool reported = messages->ErrorMentions({ "Out of memory" });
       failed += reported;
       const std::string which = c.Name + ", block " + std::to_string(granted + 1) + " of " +
         std::to_string(blocks) + " refused";
       if (reported)
       {
-        check(out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0,
+        check(out && out->GetNumberOfPoints() == 0 && out->GetNumberOfCells() == 0,
           which + ": an error about memory and an empty output");
       }
       else
       {
-        check(messages->Errors.empty() && SameOutput(out, reference->GetOutput()),
+        check(messages->Errors.empty() && out && SameOutput(out, expected),
           which + ": no error, and the output without refusals");
         for (const std::string& error : messages->Errors)
           std::cerr << "DBG " << error << "\n";
