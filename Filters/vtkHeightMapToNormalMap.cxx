@@ -2,7 +2,7 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkHeightMapToNormalMap.h"
 
-#include "DetailMappingLargeArray.h"
+#include "DetailMappingImageOutput.h"
 #include "DetailMappingValidate.h"
 #include "DetailMappingWholeRequest.h"
 
@@ -137,19 +137,12 @@ int vtkHeightMapToNormalMap::RequestData(
   const int w = field.Width;
   const int h = field.Height;
 
-  output->SetExtent(input->GetExtent());
-  output->SetOrigin(input->GetOrigin());
-  output->SetSpacing(input->GetSpacing());
-  const vtkSmartPointer<vtkDataArray> normals = detailmapping::NewLargeDataArray(
-    ScalarTypeOf(this->OutputEncoding), "Normals", 3, output->GetNumberOfPoints());
+  const vtkSmartPointer<vtkDataArray> normals = detailmapping::NewOutputScalars(
+    this, input, output, ScalarTypeOf(this->OutputEncoding), "Normals", 3);
   if (!normals)
   {
-    vtkErrorMacro(
-      "Out of memory for the normals of " << w << " x " << h << " texels. The output is empty.");
-    output->Initialize();
     return 0;
   }
-  output->GetPointData()->SetScalars(normals);
 
   double weights[3];
   KernelWeights(this->Kernel, weights);

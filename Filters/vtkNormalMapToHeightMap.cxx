@@ -14,7 +14,7 @@
 #include "vtkSMPTools.h"
 
 #include "DetailMappingHeightField.h"
-#include "DetailMappingLargeArray.h"
+#include "DetailMappingImageOutput.h"
 #include "DetailMappingValidate.h"
 
 #include <algorithm>
@@ -317,19 +317,12 @@ int vtkNormalMapToHeightMap::RequestData(
       << this->HeightScale << " is too small for these normals?). The output is empty.");
     return 0;
   }
-  output->SetExtent(input->GetExtent());
-  output->SetOrigin(input->GetOrigin());
-  output->SetSpacing(input->GetSpacing());
-  const vtkSmartPointer<vtkFloatArray> heights =
-    detailmapping::NewLargeDataArray<vtkFloatArray>("Height", 1, static_cast<vtkIdType>(count));
+  vtkFloatArray* heights = vtkFloatArray::SafeDownCast(
+    detailmapping::NewOutputScalars(this, input, output, VTK_FLOAT, "Height", 1));
   if (!heights)
   {
-    vtkErrorMacro(
-      "Out of memory for the heights of " << w << " x " << h << " texels. The output is empty.");
-    output->Initialize();
     return 0;
   }
-  output->GetPointData()->SetScalars(heights);
   for (size_t t = 0; t < count; ++t)
   {
     heights->SetValue(static_cast<vtkIdType>(t), static_cast<float>(x[t] - lowest));

@@ -315,7 +315,7 @@ vtkSmartPointer<vtkPointData> SourcePointData(
 
 // Step 8: the output mesh: the input's verts and lines, the triangles, the points and their
 // data (from `source`), with the extra points appended and the split corners moved to them.
-// False when out of memory for the points (reported).
+// False when out of memory for the points or the triangles (reported).
 bool BuildOutputMesh(vtkTangentFrames* self, vtkPolyData* input, const Surface& surface,
   vtkPointData* source, const Frames& frames, vtkPolyData* output)
 {
@@ -371,6 +371,12 @@ bool BuildOutputMesh(vtkTangentFrames* self, vtkPolyData* input, const Surface& 
   };
   vtkNew<vtkCellArray> polys;
   polys->DeepCopy(surface.Triangles);
+  if (polys->GetNumberOfConnectivityIds() != surface.Triangles->GetNumberOfConnectivityIds())
+  {
+    // VTK reported the allocation that failed and left the copy short.
+    vtkErrorWithObjectMacro(self, "Out of memory for the output triangles. The output is empty.");
+    return false;
+  }
   auto remap = [&](auto* connectivity)
   {
     vtkSMPTools::For(0, static_cast<vtkIdType>(splits.size()),

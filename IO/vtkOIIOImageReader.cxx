@@ -376,6 +376,15 @@ int vtkOIIOImageReader::RequestData(
   output->SetOrigin(0.0, 0.0, 0.0);
   output->AllocateScalars(scalarType, spec.nchannels);
   vtkDataArray* scalars = output->GetPointData()->GetScalars();
+  if (!scalars || scalars->GetNumberOfTuples() != output->GetNumberOfPoints())
+  {
+    // VTK reported the allocation that failed and left the array short.
+    vtkErrorMacro("Out of memory for the "
+      << output->GetNumberOfPoints() << " pixels of image file \"" << this->FileName << "\".");
+    this->SetErrorCode(vtkErrorCode::UnknownError);
+    output->Initialize();
+    return 1;
+  }
   scalars->SetName("ImageFile");
 
   // Files store rows top-down; VTK's row 0 is the bottom one. Read with a negative row
