@@ -12,11 +12,13 @@ set(classes
 vtk_module_find_package(PACKAGE embree VERSION 3)
 vtk_module_find_package(PACKAGE meshoptimizer)
 
-# vtkTangentFrames' stages, the surface filters' ghost-level request and the image filters'
-# output: private (not wrapped, not installed), for the filters and their unit tests.
+# vtkTangentFrames' stages, the surface filters' ghost-level request, the image filters'
+# output and the default memory limit: private (not wrapped, not installed), for the filters
+# and their unit tests.
 set(private_headers
   DetailMappingGhostLevels.h
   DetailMappingImageOutput.h
+  DetailMappingMemoryLimit.h
   vtkTangentFramesClassify.h
   vtkTangentFramesCommon.h
   vtkTangentFramesFans.h

@@ -21,6 +21,7 @@
 #include "vtkTangentFrames.h"
 #include "vtkTriangleFilter.h"
 
+#include "DetailMappingMemoryLimit.h"
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingTupleReader.h"
 #include "DetailMappingValidate.h"
@@ -28,7 +29,6 @@
 
 #include <embree3/rtcore.h>
 #include <glm/gtc/type_ptr.hpp>
-#include <vtksys/SystemInformation.hxx>
 
 #include <algorithm>
 #include <array>
@@ -945,10 +945,7 @@ vtkNormalMapBaker::vtkNormalMapBaker()
 {
   this->SetNumberOfInputPorts(2);
   this->SetTangentsArrayName("MikkTSpaceTangents");
-  vtksys::SystemInformation system;
-  // GetHostMemoryTotal is in KiB; 0 when it cannot tell, then nothing is refused.
-  const long long kib = system.GetHostMemoryTotal();
-  this->MaximumMemory = kib > 0 ? static_cast<vtkTypeInt64>(kib) * 1024 : VTK_TYPE_INT64_MAX;
+  this->MaximumMemory = detailmapping::PhysicalMemory();
 }
 
 //------------------------------------------------------------------------------

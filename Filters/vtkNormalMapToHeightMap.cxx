@@ -15,20 +15,31 @@
 
 #include "DetailMappingHeightField.h"
 #include "DetailMappingImageOutput.h"
+#include "DetailMappingMemoryLimit.h"
 #include "DetailMappingValidate.h"
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <new>
 #include <vector>
 
 vtkStandardNewMacro(vtkNormalMapToHeightMap);
+
+//------------------------------------------------------------------------------
+vtkNormalMapToHeightMap::vtkNormalMapToHeightMap()
+  : MaximumMemory(detailmapping::PhysicalMemory())
+{
+}
 
 namespace
 {
 // Normals are clamped to at least this n_z (about 89.4 degrees from +z), so that the slope
 // -n_x / n_z they ask for stays finite (at most 100 height units per surface unit).
 constexpr double MinNormalZ = 0.01;
+// The integration's memory a texel: the slopes and the solver's six vectors in double, and
+// the float output.
+constexpr std::size_t BytesPerTexel = 8 * sizeof(double) + sizeof(float);
 
 // The central difference along one axis of n texels, d[i] = (f[R(i)] - f[L(i)]) / 2 with
 // R(i) and L(i) the wrapped neighbours, and its adjoint, gathered per texel: the texels
@@ -169,6 +180,7 @@ int vtkNormalMapToHeightMap::RequestData(
   vtkImageData* output = vtkImageData::GetData(outputVector);
   output->Initialize();
   this->NumberOfIterations = 0;
+  this->EstimatedMemory = 0;
 
   const std::string why = detailmapping::CheckImage(input);
   if (!why.empty())
@@ -203,6 +215,35 @@ int vtkNormalMapToHeightMap::RequestData(
   }
   const int w = dims[0];
   const int h = dims[1];
+  const size_t count = static_cast<size_t>(w) * h;
+  this->EstimatedMemory =
+    static_cast<vtkTypeInt64>(count) * static_cast<vtkTypeInt64>(BytesPerTexel);
+  if (this->EstimatedMemory > this->MaximumMemory)
+  {
+    vtkErrorMacro("Integrating this "
+      << w << " x " << h << " normal map needs an estimated " << this->EstimatedMemory << " bytes ("
+      << this->EstimatedMemory / (1 << 20) << " MiB), above MaximumMemory (" << this->MaximumMemory
+      << "). Use a smaller map, or raise MaximumMemory.");
+    return 0;
+  }
+  try
+  {
+    return this->Integrate(input, normals, w, h, output, outputVector);
+  }
+  catch (const std::bad_alloc&)
+  {
+    output->Initialize();
+    vtkErrorMacro(
+      "Out of memory while integrating (the estimate was " << this->EstimatedMemory << " bytes).");
+    return 0;
+  }
+}
+
+//------------------------------------------------------------------------------
+int vtkNormalMapToHeightMap::Integrate(vtkImageData* input, vtkDataArray* normals, int w, int h,
+  vtkImageData* output, vtkInformationVector* outputVector)
+{
+  const int components = normals->GetNumberOfComponents();
   const size_t count = static_cast<size_t>(w) * h;
 
   // The slopes the normals ask for, as central differences in texels:
@@ -343,4 +384,6 @@ void vtkNormalMapToHeightMap::PrintSelf(ostream& os, vtkIndent indent)
   os << indent << "Tolerance: " << this->Tolerance << "\n";
   os << indent << "MaxIterations: " << this->MaxIterations << "\n";
   os << indent << "NumberOfIterations: " << this->NumberOfIterations << "\n";
+  os << indent << "MaximumMemory: " << this->MaximumMemory << "\n";
+  os << indent << "EstimatedMemory: " << this->EstimatedMemory << "\n";
 }

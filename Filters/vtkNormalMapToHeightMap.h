@@ -23,6 +23,8 @@
  *
  * The integration is global: asked for a piece of its output (streaming, a distributed run),
  * the filter reads the whole normal map, integrates it, and gives that piece of the result.
+ * It needs about 68 bytes a texel (GetEstimatedMemory) and refuses a map whose estimate
+ * exceeds MaximumMemory, with the estimate in the error.
  */
 #ifndef vtkNormalMapToHeightMap_h
 #define vtkNormalMapToHeightMap_h
@@ -30,6 +32,8 @@
 #include "DetailMappingFiltersModule.h" // For export macro
 #include "vtkHeightMapToNormalMap.h"    // For the conventions and wrap modes
 #include "vtkImageAlgorithm.h"
+
+class vtkDataArray;
 
 class DETAILMAPPINGFILTERS_EXPORT vtkNormalMapToHeightMap : public vtkImageAlgorithm
 {
@@ -94,8 +98,26 @@ public:
    */
   vtkGetMacro(NumberOfIterations, int);
 
+  ///@{
+  /**
+   * The most memory, in bytes, the integration may need by the filter's estimate; a larger
+   * map is refused with an error that states the estimate. The default is the machine's
+   * physical memory (vtksys::SystemInformation::GetHostMemoryTotal), read when the filter is
+   * made. At least 1.
+   */
+  vtkSetClampMacro(MaximumMemory, vtkTypeInt64, 1, VTK_TYPE_INT64_MAX);
+  vtkGetMacro(MaximumMemory, vtkTypeInt64);
+  ///@}
+
+  /**
+   * The memory, in bytes, that the last integration (or refused one) was estimated to need:
+   * 8 doubles a texel for the slopes and the solver, and the float output. 0 before the first
+   * one or when the input was refused before the estimate.
+   */
+  vtkGetMacro(EstimatedMemory, vtkTypeInt64);
+
 protected:
-  vtkNormalMapToHeightMap() = default;
+  vtkNormalMapToHeightMap();
   ~vtkNormalMapToHeightMap() override = default;
 
   int RequestInformation(vtkInformation* request, vtkInformationVector** inputVector,
@@ -112,8 +134,15 @@ protected:
   double Tolerance = 1e-8;
   int MaxIterations = 20000;
   int NumberOfIterations = 0;
+  vtkTypeInt64 MaximumMemory = 0;
+  vtkTypeInt64 EstimatedMemory = 0;
 
 private:
+  // RequestData's work once the input is checked and the estimate allowed: the w x h map of
+  // `normals` integrated into `output`.
+  int Integrate(vtkImageData* input, vtkDataArray* normals, int w, int h, vtkImageData* output,
+    vtkInformationVector* outputVector);
+
   vtkNormalMapToHeightMap(const vtkNormalMapToHeightMap&) = delete;
   void operator=(const vtkNormalMapToHeightMap&) = delete;
 };

@@ -202,5 +202,32 @@ int TestNormalMapToHeightMap(int, char*[])
     check(
       finite && catcher->WarningMentions({ "clamped" }), "bad normals: a warning, finite heights");
   }
+
+  // The memory limit: by default the machine's memory; a 4 x 4 map needs 68 bytes a texel
+  // (8 doubles and the float output); one byte less than that is refused, stating it.
+  {
+    auto normals = vtkSmartPointer<vtkImageData>::New();
+    normals->SetDimensions(4, 4, 1);
+    normals->AllocateScalars(VTK_FLOAT, 3);
+    normals->GetPointData()->GetScalars()->Fill(0.0);
+    normals->GetPointData()->GetScalars()->FillComponent(2, 1.0);
+    vtkNew<vtkNormalMapToHeightMap> inverse;
+    check(
+      inverse->GetMaximumMemory() > (vtkTypeInt64(1) << 26) && inverse->GetEstimatedMemory() == 0,
+      "MaximumMemory defaults to the machine's memory; no estimate yet");
+    vtkNew<dmtest::MessageCatcher> catcher;
+    catcher->Watch(inverse);
+    inverse->SetInputData(normals);
+    inverse->SetMaximumMemory(16 * 68 - 1);
+    inverse->Update();
+    check(catcher->ErrorMentions({ "1088 bytes", "MaximumMemory (1087)" }) &&
+        inverse->GetEstimatedMemory() == 16 * 68 && inverse->GetOutput()->GetNumberOfPoints() == 0,
+      "a map above MaximumMemory: an error stating the estimate, an empty output");
+    catcher->Clear();
+    inverse->SetMaximumMemory(16 * 68);
+    inverse->Update();
+    check(catcher->Errors.empty() && inverse->GetOutput()->GetNumberOfPoints() == 16,
+      "a map at MaximumMemory is integrated");
+  }
   return check.Result();
 }
