@@ -3,6 +3,7 @@
 #include "vtkHeightMapToNormalMap.h"
 
 #include "DetailMappingImageOutput.h"
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingValidate.h"
 #include "DetailMappingWholeRequest.h"
 
@@ -13,7 +14,6 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <glm/glm.hpp>
@@ -101,6 +101,7 @@ int vtkHeightMapToNormalMap::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 int vtkHeightMapToNormalMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+try
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
@@ -191,7 +192,7 @@ int vtkHeightMapToNormalMap::RequestData(
   for (vtkIdType begin = 0; begin < h; begin += block)
   {
     const vtkIdType end = std::min<vtkIdType>(h, begin + block);
-    vtkSMPTools::For(begin, end, convert);
+    detailmapping::For(begin, end, convert);
     this->UpdateProgress(static_cast<double>(end) / h);
     if (this->GetAbortExecute())
     {
@@ -202,6 +203,10 @@ int vtkHeightMapToNormalMap::RequestData(
   detailmapping::CropToRequest(outputVector);
   this->UpdateProgress(1.0);
   return 1;
+}
+catch (const std::bad_alloc&)
+{
+  return detailmapping::ReportOutOfMemory(this, outputVector);
 }
 
 //------------------------------------------------------------------------------

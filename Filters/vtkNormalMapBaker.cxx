@@ -2,8 +2,11 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkNormalMapBaker.h"
 
+#include "vtkCallbackCommand.h"
 #include "vtkCellArray.h"
+#include "vtkCommand.h"
 #include "vtkDataArray.h"
+#include "vtkExecutive.h"
 #include "vtkFloatArray.h"
 #include "vtkGenericCell.h"
 #include "vtkImageData.h"
@@ -22,6 +25,7 @@
 #include "vtkTriangleFilter.h"
 
 #include "DetailMappingMemoryLimit.h"
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingTupleReader.h"
 #include "DetailMappingValidate.h"
@@ -356,6 +360,21 @@ bool CheckSettingsAndInputs(vtkNormalMapBaker* self, vtkPolyData* lowInput, vtkP
   return true;
 }
 
+// An ErrorEvent's text without the place and the object (what vtkErrorMacro puts before
+// it) into the std::string at `clientData`.
+void KeepErrorText(vtkObject*, unsigned long, void* clientData, void* callData)
+{
+  std::string text = callData ? static_cast<const char*>(callData) : "";
+  const size_t line = text.find('\n');
+  const size_t colon = text.find(": ", line == std::string::npos ? 0 : line);
+  if (colon != std::string::npos)
+  {
+    text.erase(0, colon + 2);
+  }
+  text.erase(text.find_last_not_of(" \n") + 1);
+  *static_cast<std::string*>(clientData) = text;
+}
+
 // The low-poly as triangles with point normals and MikkTSpace tangents (computed with
 // vtkTangentFrames where missing), or null.
 vtkSmartPointer<vtkPolyData> LowPolyWithFrames(
@@ -372,7 +391,17 @@ vtkSmartPointer<vtkPolyData> LowPolyWithFrames(
     vtkNew<vtkTangentFrames> frames;
     frames->SetInputData(lowInput);
     frames->SetTangentsArrayName(tangentsName.c_str());
-    frames->Update();
+    // Its error (out of memory, ...) becomes the baker's, the filter that users watch.
+    std::string why = "no reason given.";
+    vtkNew<vtkCallbackCommand> keep;
+    keep->SetClientData(&why);
+    keep->SetCallback(KeepErrorText);
+    frames->AddObserver(vtkCommand::ErrorEvent, keep);
+    if (!frames->GetExecutive()->Update())
+    {
+      vtkErrorWithObjectMacro(self, "vtkTangentFrames failed on the low-poly mesh: " << why);
+      return nullptr;
+    }
     low = frames->GetOutput();
   }
   else
@@ -775,7 +804,7 @@ bool BakeRowsInBlocks(vtkNormalMapBaker* self, RowBaker& baker)
   for (vtkIdType begin = 0; begin < h; begin += block)
   {
     const vtkIdType end = std::min<vtkIdType>(h, begin + block);
-    vtkSMPTools::For(begin, end, 1, baker);
+    detailmapping::For(begin, end, 1, baker);
     self->UpdateProgress(BakeProgressShare * end / h);
     if (self->GetAbortExecute())
     {
@@ -834,7 +863,7 @@ void PadMaps(Maps& maps, int w, int h, int rings)
   for (int ring = 0; ring < rings; ++ring)
   {
     std::vector<char> next = filled;
-    vtkSMPTools::For(0, h,
+    detailmapping::For(0, h,
       [&](vtkIdType rowBegin, vtkIdType rowEnd)
       {
         for (vtkIdType j = rowBegin; j < rowEnd; ++j)
@@ -996,6 +1025,7 @@ int vtkNormalMapBaker::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 int vtkNormalMapBaker::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+try
 {
   vtkPolyData* lowInput = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* highInput = vtkPolyData::GetData(inputVector[1]);
@@ -1018,22 +1048,16 @@ int vtkNormalMapBaker::RequestData(
          "SamplesPerTexel, or raise MaximumMemory.");
     return 0;
   }
-  try
+  const int baked = this->Bake(lowInput, highInput, output);
+  if (baked)
   {
-    const int baked = this->Bake(lowInput, highInput, output);
-    if (baked)
-    {
-      detailmapping::CropToRequest(outputVector);
-    }
-    return baked;
+    detailmapping::CropToRequest(outputVector);
   }
-  catch (const std::bad_alloc&)
-  {
-    output->Initialize();
-    vtkErrorMacro(
-      "Out of memory while baking (the estimate was " << this->EstimatedMemory << " bytes).");
-    return 0;
-  }
+  return baked;
+}
+catch (const std::bad_alloc&)
+{
+  return detailmapping::ReportOutOfMemory(this, outputVector);
 }
 
 //------------------------------------------------------------------------------

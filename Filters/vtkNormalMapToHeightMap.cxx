@@ -11,11 +11,11 @@
 #include "vtkInformationVector.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 
 #include "DetailMappingHeightField.h"
 #include "DetailMappingImageOutput.h"
 #include "DetailMappingMemoryLimit.h"
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingValidate.h"
 
 #include <algorithm>
@@ -104,7 +104,7 @@ struct Poisson
   void ApplyAdjoint(
     const std::vector<double>& gx, const std::vector<double>& gy, std::vector<double>& out) const
   {
-    vtkSMPTools::For(0, H,
+    detailmapping::For(0, H,
       [&](vtkIdType rowBegin, vtkIdType rowEnd)
       {
         for (vtkIdType j = rowBegin; j < rowEnd; ++j)
@@ -123,7 +123,7 @@ struct Poisson
   // (gx, gy) = D h
   void Apply(const std::vector<double>& h, std::vector<double>& gx, std::vector<double>& gy) const
   {
-    vtkSMPTools::For(0, H,
+    detailmapping::For(0, H,
       [&](vtkIdType rowBegin, vtkIdType rowEnd)
       {
         for (vtkIdType j = rowBegin; j < rowEnd; ++j)
@@ -175,6 +175,7 @@ int vtkNormalMapToHeightMap::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 int vtkNormalMapToHeightMap::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+try
 {
   vtkImageData* input = vtkImageData::GetData(inputVector[0]);
   vtkImageData* output = vtkImageData::GetData(outputVector);
@@ -226,17 +227,11 @@ int vtkNormalMapToHeightMap::RequestData(
       << "). Use a smaller map, or raise MaximumMemory.");
     return 0;
   }
-  try
-  {
-    return this->Integrate(input, normals, w, h, output, outputVector);
-  }
-  catch (const std::bad_alloc&)
-  {
-    output->Initialize();
-    vtkErrorMacro(
-      "Out of memory while integrating (the estimate was " << this->EstimatedMemory << " bytes).");
-    return 0;
-  }
+  return this->Integrate(input, normals, w, h, output, outputVector);
+}
+catch (const std::bad_alloc&)
+{
+  return detailmapping::ReportOutOfMemory(this, outputVector);
 }
 
 //------------------------------------------------------------------------------

@@ -3,6 +3,7 @@
 #include "vtkSeamPreservingDecimation.h"
 
 #include "DetailMappingGhostLevels.h"
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingValidate.h"
 
 #include "vtkCellArray.h"
@@ -296,6 +297,7 @@ vtkIdType PieceTarget(vtkIdType target, vtkIdType localTriangles, int numberOfPi
 //------------------------------------------------------------------------------
 int vtkSeamPreservingDecimation::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+try
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -359,6 +361,10 @@ int vtkSeamPreservingDecimation::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+catch (const std::bad_alloc&)
+{
+  return detailmapping::ReportOutOfMemory(this, outputVector);
 }
 
 //------------------------------------------------------------------------------

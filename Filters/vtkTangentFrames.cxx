@@ -6,6 +6,7 @@
 
 #include "DetailMappingGhostLevels.h"
 #include "DetailMappingLargeArray.h"
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingValidate.h"
 
 #include "vtkCellArray.h"
@@ -20,7 +21,6 @@
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
-#include "vtkSMPTools.h"
 #include "vtkTriangleFilter.h"
 
 #include <algorithm>
@@ -149,9 +149,14 @@ vtkSmartPointer<vtkDataArray> PointNormals(
 
 // The stages' results: values per point (the input's points, then the extra ones once
 // AppendExtraPoints has run) in blocks of DetailMappingLargeArray.h, which the output
-// arrays adopt, and the points to add.
+// arrays adopt (Frames frees those not adopted), and the points to add.
 struct Frames
 {
+  Frames() = default;
+  Frames(const Frames&) = delete;
+  Frames& operator=(const Frames&) = delete;
+  ~Frames() { this->Free(); }
+
   vtkIdType NumberOfPoints = 0; // the input's
   float* Tangents = nullptr;
   float* XYZ = nullptr; // null unless GenerateVTKTangents
@@ -379,7 +384,7 @@ bool BuildOutputMesh(vtkTangentFrames* self, vtkPolyData* input, const Surface& 
   }
   auto remap = [&](auto* connectivity)
   {
-    vtkSMPTools::For(0, static_cast<vtkIdType>(splits.size()),
+    detailmapping::For(0, static_cast<vtkIdType>(splits.size()),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType i = begin; i < end; ++i)
@@ -406,19 +411,25 @@ void AttachArrays(
   const std::string& name, const std::string& xyzName, Frames& frames, vtkPointData* outPD)
 {
   const vtkIdType total = frames.Total();
-  outPD->AddArray(
-    detailmapping::AdoptLarge<vtkFloatArray>(frames.Tangents, total, 4, name.c_str()));
+  // Each block is the array's (no longer frames') as soon as the array has it, before
+  // anything else that may throw.
+  auto adopt = [total](float*& block, int components, const char* arrayName)
+  {
+    vtkSmartPointer<vtkFloatArray> array =
+      detailmapping::AdoptLarge<vtkFloatArray>(block, total, components, arrayName);
+    block = nullptr;
+    return array;
+  };
+  outPD->AddArray(adopt(frames.Tangents, 4, name.c_str()));
   if (frames.XYZ)
   {
-    outPD->SetTangents(
-      detailmapping::AdoptLarge<vtkFloatArray>(frames.XYZ, total, 3, xyzName.c_str()));
+    outPD->SetTangents(adopt(frames.XYZ, 3, xyzName.c_str()));
   }
   if (frames.Du)
   {
-    outPD->AddArray(detailmapping::AdoptLarge<vtkFloatArray>(frames.Du, total, 3, "dPdu"));
-    outPD->AddArray(detailmapping::AdoptLarge<vtkFloatArray>(frames.Dv, total, 3, "dPdv"));
+    outPD->AddArray(adopt(frames.Du, 3, "dPdu"));
+    outPD->AddArray(adopt(frames.Dv, 3, "dPdv"));
   }
-  frames.Tangents = frames.XYZ = frames.Du = frames.Dv = nullptr;
 }
 }
 
@@ -426,7 +437,17 @@ void AttachArrays(
 vtkTangentFrames::vtkTangentFrames()
 {
   this->SetTangentsArrayName("MikkTSpaceTangents");
-  this->SetVTKTangentsArrayName("Tangents");
+  try
+  {
+    this->SetVTKTangentsArrayName("Tangents");
+  }
+  catch (const std::bad_alloc&)
+  {
+    // No destructor runs for a constructor that throws (the baker makes one in its
+    // RequestData, where memory may run out).
+    this->SetTangentsArrayName(nullptr);
+    throw;
+  }
 }
 
 vtkTangentFrames::~vtkTangentFrames()
@@ -446,6 +467,7 @@ int vtkTangentFrames::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 int vtkTangentFrames::RequestData(
   vtkInformation*, vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+try
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkPolyData* output = vtkPolyData::GetData(outputVector);
@@ -504,13 +526,16 @@ int vtkTangentFrames::RequestData(
   if (!BuildOutputMesh(
         this, input, surface, SourcePointData(input, normals, name, xyzName), frames, output))
   {
-    frames.Free();
     output->Initialize();
     return 0;
   }
   AttachArrays(name, xyzName, frames, output->GetPointData());
   this->UpdateProgress(1.0);
   return 1;
+}
+catch (const std::bad_alloc&)
+{
+  return detailmapping::ReportOutOfMemory(this, outputVector);
 }
 
 //------------------------------------------------------------------------------

@@ -148,7 +148,7 @@ public:
     }
     if (this->Welded)
     {
-      vtkSMPTools::For(0, n,
+      detailmapping::For(0, n,
         [this](vtkIdType begin, vtkIdType end)
         {
           for (vtkIdType p = begin; p < end; ++p)
@@ -160,7 +160,7 @@ public:
     this->ChunkSize = (triangles + chunks - 1) / chunks;
     vtkSMPThreadLocal<vtkIdType> textured(0);
     vtkSMPThreadLocal<vtkIdType> degenerate(0);
-    vtkSMPTools::For(0, chunks, 1,
+    detailmapping::For(0, chunks, 1,
       [&](vtkIdType firstChunk, vtkIdType lastChunk)
       {
         for (vtkIdType chunk = firstChunk; chunk < lastChunk; ++chunk)
@@ -193,7 +193,7 @@ public:
       std::max<vtkIdType>(1, std::min<vtkIdType>(MaxPrefixBlocks, n / MinPrefixBlock));
     const vtkIdType blockSize = (n + blocks - 1) / blocks;
     std::vector<Index> blockStart(blocks + 1, 0);
-    vtkSMPTools::For(0, blocks, 1,
+    detailmapping::For(0, blocks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType b = begin; b < end; ++b)
@@ -220,7 +220,7 @@ public:
     {
       return false;
     }
-    vtkSMPTools::For(0, blocks, 1,
+    detailmapping::For(0, blocks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType b = begin; b < end; ++b)
@@ -240,7 +240,7 @@ public:
         }
       });
     this->FanOffsets[n] = blockStart[blocks];
-    vtkSMPTools::For(0, chunks, 1,
+    detailmapping::For(0, chunks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType k = begin; k < end; ++k)

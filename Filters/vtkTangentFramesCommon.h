@@ -13,13 +13,13 @@
 #define vtkTangentFramesCommon_h
 
 #include "DetailMappingLargeArray.h"
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingTangentSpace.h"
 
 #include "vtkArrayDispatch.h"
 #include "vtkDataArray.h"
 #include "vtkDataArrayRange.h"
 #include "vtkFloatArray.h"
-#include "vtkSMPTools.h"
 
 #include <cmath>
 #include <cstdint>
@@ -163,7 +163,7 @@ private:
       const auto tuples = vtk::DataArrayTupleRange(array);
       float* out = this->Out;
       const int components = this->Components;
-      vtkSMPTools::For(0, tuples.size(),
+      detailmapping::For(0, tuples.size(),
         [&](vtkIdType begin, vtkIdType end)
         {
           for (vtkIdType i = begin; i < end; ++i)

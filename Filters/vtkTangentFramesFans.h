@@ -15,12 +15,12 @@
 #include "vtkTangentFramesCommon.h"
 #include "vtkTangentFramesGrouping.h"
 
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingVectorized.h"
 
 #include "vtkAlgorithm.h"
 #include "vtkSMPThreadLocal.h"
-#include "vtkSMPTools.h"
 
 #include <algorithm>
 #include <cstring>
@@ -898,7 +898,7 @@ private:
 
   void EvaluateFans()
   {
-    vtkSMPTools::For(0, this->Mesh.NumberOfPoints,
+    detailmapping::For(0, this->Mesh.NumberOfPoints,
       [&](vtkIdType begin, vtkIdType end)
       {
         Scratch& s = this->Scratches.Local();

@@ -75,7 +75,7 @@ public:
     }
     std::vector<Index> counts(static_cast<size_t>(chunks * buckets), 0);
     std::vector<vtkIdType> nonFinite(chunks, 0);
-    vtkSMPTools::For(0, chunks, 1,
+    detailmapping::For(0, chunks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType k = begin; k < end; ++k)
@@ -120,7 +120,7 @@ public:
     {
       return false;
     }
-    vtkSMPTools::For(0, chunks, 1,
+    detailmapping::For(0, chunks, 1,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType k = begin; k < end; ++k)
@@ -143,7 +143,7 @@ public:
     // welded, by Empty when not.
     vtkSMPThreadLocal<std::vector<std::uint64_t>> tables;
     vtkSMPThreadLocal<vtkIdType> welded(0);
-    vtkSMPTools::For(0, buckets,
+    detailmapping::For(0, buckets,
       [&](vtkIdType begin, vtkIdType end)
       {
         std::vector<std::uint64_t>& table = tables.Local();
@@ -201,7 +201,7 @@ public:
     {
       return false;
     }
-    vtkSMPTools::For(0, n,
+    detailmapping::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType i = begin; i < end; ++i)
@@ -209,7 +209,7 @@ public:
           this->Canonical[i] = static_cast<Index>(i);
         }
       });
-    vtkSMPTools::For(0, static_cast<vtkIdType>(sum),
+    detailmapping::For(0, static_cast<vtkIdType>(sum),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType e = begin; e < end; ++e)
@@ -270,7 +270,7 @@ private:
     {
       return TableWeld::OutOfMemory;
     }
-    vtkSMPTools::For(0, static_cast<vtkIdType>(size),
+    detailmapping::For(0, static_cast<vtkIdType>(size),
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType i = begin; i < end; ++i)
@@ -280,7 +280,7 @@ private:
       });
     vtkSMPThreadLocal<vtkIdType> nonFinite(0);
     vtkSMPThreadLocal<vtkIdType> welded(0);
-    vtkSMPTools::For(0, n,
+    detailmapping::For(0, n,
       [&](vtkIdType begin, vtkIdType end)
       {
         vtkIdType& bad = nonFinite.Local();

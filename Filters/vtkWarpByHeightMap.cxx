@@ -5,6 +5,7 @@
 #include "DetailMappingGhostLevels.h"
 #include "DetailMappingHeightField.h"
 #include "DetailMappingLargeArray.h"
+#include "DetailMappingOutOfMemory.h"
 #include "DetailMappingTangentSpace.h"
 #include "DetailMappingTupleReader.h"
 #include "DetailMappingValidate.h"
@@ -239,7 +240,7 @@ std::vector<std::pair<vtkIdType, vtkIdType>> CellSpans(
   const vtkIdType blocks = ((numberOfPoints - 1) >> blockBits) + 1;
   const Spans none(blocks, { std::numeric_limits<vtkIdType>::max(), 0 });
   vtkSMPThreadLocal<Spans> local(none);
-  vtkSMPTools::For(0, polys.NumberOfCells,
+  detailmapping::For(0, polys.NumberOfCells,
     [&](vtkIdType first, vtkIdType last)
     {
       Spans& spans = local.Local();
@@ -830,7 +831,7 @@ bool SetUpDerivatives(vtkWarpByHeightMap* self, vtkPolyData* input, vtkPoints* i
     return false;
   }
   const vtkIdType pieces = std::max(1, vtkSMPTools::GetEstimatedNumberOfThreads());
-  vtkSMPTools::For(0, pieces, 1,
+  detailmapping::For(0, pieces, 1,
     [&](vtkIdType firstPiece, vtkIdType lastPiece)
     {
       for (vtkIdType piece = firstPiece; piece < lastPiece; ++piece)
@@ -915,12 +916,12 @@ bool WarpInBlocks(vtkWarpByHeightMap* self, WarpWork& work, const DerivativePlan
     {
       if (!local)
       {
-        vtkSMPTools::For(begin, end,
+        detailmapping::For(begin, end,
           [&](vtkIdType first, vtkIdType last)
           { work.Run(in, out, first, last, plan.All.get(), 0); });
         return;
       }
-      vtkSMPTools::For(begin, end, 1,
+      detailmapping::For(begin, end, 1,
         [&](vtkIdType firstBlock, vtkIdType lastBlock)
         {
           std::vector<DerivativeSums>& sums = buffers.Local();
@@ -1077,7 +1078,7 @@ bool AssembleOutput(vtkWarpByHeightMap* self, vtkPolyData* input, vtkDataArray* 
       }
       const float* t4 = out.Tangents->GetPointer(0);
       float* t3 = xyz->GetPointer(0);
-      vtkSMPTools::For(0, numPts,
+      detailmapping::For(0, numPts,
         [&](vtkIdType first, vtkIdType last)
         {
           for (vtkIdType i = first; i < last; ++i)
@@ -1171,6 +1172,7 @@ int vtkWarpByHeightMap::RequestUpdateExtent(
 //------------------------------------------------------------------------------
 int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
   vtkInformationVector** inputVector, vtkInformationVector* outputVector)
+try
 {
   vtkPolyData* input = vtkPolyData::GetData(inputVector[0]);
   vtkImageData* image = vtkImageData::GetData(inputVector[1]);
@@ -1248,6 +1250,10 @@ int vtkWarpByHeightMap::RequestData(vtkInformation* vtkNotUsed(request),
                        "origin.");
   }
   return AssembleOutput(this, input, normals, work, out, output) ? 1 : 0;
+}
+catch (const std::bad_alloc&)
+{
+  return detailmapping::ReportOutOfMemory(this, outputVector);
 }
 
 //------------------------------------------------------------------------------

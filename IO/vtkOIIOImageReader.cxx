@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: BSD-3-Clause
 #include "vtkOIIOImageReader.h"
 
+#include "DetailMappingOutOfMemory.h"
+
 #include "vtkDataArray.h"
 #include "vtkErrorCode.h"
 #include "vtkImageData.h"
@@ -12,7 +14,6 @@
 #include "vtkNew.h"
 #include "vtkObjectFactory.h"
 #include "vtkPointData.h"
-#include "vtkSMPTools.h"
 #include "vtkStreamingDemandDrivenPipeline.h"
 
 #include <OpenImageIO/imageio.h>
@@ -351,6 +352,7 @@ int vtkOIIOImageReader::RequestInformation(
 //------------------------------------------------------------------------------
 int vtkOIIOImageReader::RequestData(
   vtkInformation*, vtkInformationVector**, vtkInformationVector* outputVector)
+try
 {
   vtkInformation* outInfo = outputVector->GetInformationObject(0);
   vtkImageData* output = vtkImageData::GetData(outInfo);
@@ -419,7 +421,7 @@ int vtkOIIOImageReader::RequestData(
     const int channels = spec.nchannels;
     const int alpha = spec.alpha_channel;
     const vtkIdType count = output->GetNumberOfPoints();
-    vtkSMPTools::For(0, count,
+    detailmapping::For(0, count,
       [&](vtkIdType begin, vtkIdType end)
       {
         for (vtkIdType p = begin; p < end; ++p)
@@ -437,6 +439,11 @@ int vtkOIIOImageReader::RequestData(
   }
   this->UpdateProgress(1.0);
   return 1;
+}
+catch (const std::bad_alloc&)
+{
+  this->SetErrorCode(vtkErrorCode::UnknownError);
+  return detailmapping::ReportOutOfMemory(this, outputVector);
 }
 
 //------------------------------------------------------------------------------

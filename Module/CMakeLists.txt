@@ -12,6 +12,7 @@ set(nowrap_headers
   DetailMappingHeightField.h
   DetailMappingLargeArray.h
   DetailMappingMeshFileCheck.h
+  DetailMappingOutOfMemory.h
   DetailMappingTangentSpace.h
   DetailMappingValidate.h
   DetailMappingVectorized.h)

@@ -1,6 +1,7 @@
 // SPDX-FileCopyrightText: Copyright (c) 2026 the DetailMapping authors
 // SPDX-License-Identifier: BSD-3-Clause
 #include "DetailMappingLargeArray.h"
+#include "DetailMappingOutOfMemory.h"
 
 #include <algorithm>
 #include <atomic>
@@ -49,17 +50,30 @@ vtkSmartPointer<vtkDataArray> NewLargeDataArray(
   {
     return nullptr;
   }
+  array->SetName(name); // before the block, which nothing may then leak
   const vtkIdType values = tuples * components;
   void* data = AllocateLarge(static_cast<std::size_t>(values) * size);
   if (!data)
   {
     return nullptr;
   }
-  array->SetName(name);
+  AdoptLargeBlock(array, data, values, components);
+  return array;
+}
+
+//------------------------------------------------------------------------------
+void AdoptLargeBlock(vtkDataArray* array, void* data, vtkIdType values, int components)
+{
   array->SetNumberOfComponents(components);
   array->SetVoidArray(data, values, 0, vtkAbstractArray::VTK_DATA_ARRAY_USER_DEFINED);
   array->SetArrayFreeFunction(FreeLarge);
-  return array;
+}
+
+//------------------------------------------------------------------------------
+int& SMPDispatchDepth()
+{
+  thread_local int depth = 0;
+  return depth;
 }
 
 //------------------------------------------------------------------------------

@@ -83,17 +83,22 @@ LargeArray<T> NewLargeArray(std::size_t n)
   return LargeArray<T>(static_cast<T*>(AllocateLarge(sizeof(T) * n)));
 }
 
+// Makes `data` (from AllocateLarge, `values` values of the array's type) the memory of
+// `array`, of `components` components, which frees it with FreeLarge. Allocates nothing
+// (and so never throws).
+DETAILMAPPINGCORE_EXPORT void AdoptLargeBlock(
+  vtkDataArray* array, void* data, vtkIdType values, int components);
+
 // A new array named `name` of `tuples` tuples of `components` values, whose memory is
-// `data` (from AllocateLarge; the array frees it with FreeLarge).
+// `data` (from AllocateLarge; the array frees it with FreeLarge). Where this throws
+// std::bad_alloc, `data` is still the caller's.
 template <typename ArrayT>
 vtkSmartPointer<ArrayT> AdoptLarge(
   typename ArrayT::ValueType* data, vtkIdType tuples, int components, const char* name)
 {
   auto array = vtkSmartPointer<ArrayT>::New();
   array->SetName(name);
-  array->SetNumberOfComponents(components);
-  array->SetArray(data, tuples * components, 0, ArrayT::VTK_DATA_ARRAY_USER_DEFINED);
-  array->SetArrayFreeFunction(FreeLarge);
+  AdoptLargeBlock(array, data, tuples * components, components);
   return array;
 }
 

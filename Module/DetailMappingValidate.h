@@ -7,12 +7,12 @@
 #ifndef DetailMappingValidate_h
 #define DetailMappingValidate_h
 
-#include "vtkCellArray.h"  // For vtkCellArray
-#include "vtkDataArray.h"  // For vtkDataArray
-#include "vtkImageData.h"  // For vtkImageData
-#include "vtkPointData.h"  // For vtkPointData
-#include "vtkPolyData.h"   // For vtkPolyData
-#include "vtkSMPTools.h"   // For vtkSMPTools
+#include "DetailMappingOutOfMemory.h" // For detailmapping::For
+#include "vtkCellArray.h"             // For vtkCellArray
+#include "vtkDataArray.h"             // For vtkDataArray
+#include "vtkImageData.h"             // For vtkImageData
+#include "vtkPointData.h"             // For vtkPointData
+#include "vtkPolyData.h"              // For vtkPolyData
 
 #include <atomic>
 #include <cmath>
@@ -69,7 +69,7 @@ template <typename Test>
 bool AnyOf(vtkIdType begin, vtkIdType end, const Test& test)
 {
   std::atomic<bool> any(false);
-  vtkSMPTools::For(begin, end,
+  detailmapping::For(begin, end,
     [&](vtkIdType first, vtkIdType last)
     {
       bool found = false;

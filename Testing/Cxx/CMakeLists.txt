@@ -13,7 +13,7 @@ set(detailmapping_core_tests
   TestOIIOImageReaderFactory
   TestHeightFieldSampler
   TestLargeArray
-  TestLargeAllocationFailures
+  TestOutOfMemory
   TestNormalMapBaker
   TestNormalMapToHeightMap
   TestSeamPreservingDecimation
