@@ -36,7 +36,8 @@
 #include "vtkTangentFrames.h"
 #include "vtkWarpByHeightMap.h"
 
-#include <dlfcn.h> // For dladdr
+#include <dlfcn.h>    // For dladdr
+#include <execinfo.h> // For backtrace
 
 #include <algorithm>
 #include <atomic>
@@ -64,23 +65,46 @@ std::atomic<long long> Calls(0);
 std::atomic<long long> ThrowAt(-1);
 std::atomic<bool> Thrown(false);
 
-// Whether the code at `address` is in one of this project's libraries (those of
-// DetailMapping's modules, and the templates instantiated in them).
-bool InThisProject(void* address)
+// Whether an allocation whose call stack is `frames` (operator new's caller first) comes from
+// this project's code: the first of its callers outside this test driver is in one of
+// DetailMapping's libraries. (The driver holds copies of some templates the libraries use,
+// and calls from the libraries may go to those; its own code never runs in a RequestData but
+// for the observers of events, called from VTK.)
+bool FromThisProject(void* const* frames, int count)
 {
   Dl_info info;
-  return dladdr(address, &info) && info.dli_fname &&
-    std::strstr(info.dli_fname, "libDetailMapping") != nullptr;
+  if (!dladdr(reinterpret_cast<void*>(&FromThisProject), &info))
+  {
+    return false;
+  }
+  const void* driver = info.dli_fbase;
+  for (int f = 0; f < count; ++f)
+  {
+    if (!dladdr(frames[f], &info) || !info.dli_fname)
+    {
+      return false;
+    }
+    if (info.dli_fbase != driver)
+    {
+      return std::strstr(info.dli_fname, "libDetailMapping") != nullptr;
+    }
+  }
+  return false;
 }
 
 // operator new for `bytes`, called from `caller`.
 void* Allocate(std::size_t bytes, void* caller)
 {
-  if (Armed.load(std::memory_order_relaxed) && InThisProject(caller) &&
-    dm::SMPDispatchDepth() == 0 && Calls.fetch_add(1) == ThrowAt.load())
+  if (Armed.load(std::memory_order_relaxed) && dm::SMPDispatchDepth() == 0)
   {
-    Thrown = true;
-    throw std::bad_alloc();
+    void* frames[16];
+    const int count = backtrace(frames, 16);
+    const int first = static_cast<int>(std::find(frames, frames + count, caller) - frames);
+    if (FromThisProject(frames + first, count - first) && Calls.fetch_add(1) == ThrowAt.load())
+    {
+      Thrown = true;
+      throw std::bad_alloc();
+    }
   }
   if (void* block = std::malloc(bytes > 0 ? bytes : 1))
   {
