@@ -64,6 +64,9 @@ std::atomic<bool> Armed(false);
 std::atomic<long long> Calls(0);
 std::atomic<long long> ThrowAt(-1);
 std::atomic<bool> Thrown(false);
+// The call stack of the allocation that threw, for the message of a failed check.
+void* ThrownFrames[16];
+int ThrownCount = 0;
 
 // Whether an allocation whose call stack is `frames` (operator new's caller first) comes from
 // this project's code: the first of its callers outside this test driver is in one of
@@ -102,6 +105,8 @@ void* Allocate(std::size_t bytes, void* caller)
     const int first = static_cast<int>(std::find(frames, frames + count, caller) - frames);
     if (FromThisProject(frames + first, count - first) && Calls.fetch_add(1) == ThrowAt.load())
     {
+      std::copy(frames, frames + count, ThrownFrames);
+      ThrownCount = count;
       Thrown = true;
       throw std::bad_alloc();
     }
@@ -181,11 +186,14 @@ bool SameOutput(vtkDataSet* a, vtkDataSet* b)
   {
     return false;
   }
+  // Array by array in order (the sources' normals and texture coordinates have no names).
   for (int i = 0; i < a->GetPointData()->GetNumberOfArrays(); ++i)
   {
-    vtkDataArray* array = a->GetPointData()->GetArray(i);
-    if (!array || !array->GetName() ||
-      !SameArray(array, b->GetPointData()->GetArray(array->GetName())))
+    vtkDataArray* x = a->GetPointData()->GetArray(i);
+    vtkDataArray* y = b->GetPointData()->GetArray(i);
+    const std::string nx = x && x->GetName() ? x->GetName() : "";
+    const std::string ny = y && y->GetName() ? y->GetName() : "";
+    if (!x || !y || nx != ny || !SameArray(x, y))
     {
       return false;
     }
@@ -370,6 +378,15 @@ void CheckOutcome(dmtest::Checker& check, const Outcome& o, const std::string& w
     for (const std::string& error : o.Errors)
     {
       std::cerr << "  " << error << "\n";
+    }
+    if (Thrown)
+    {
+      std::cerr << "  the allocation that threw:\n";
+      backtrace_symbols_fd(ThrownFrames, ThrownCount, 2);
+    }
+    else
+    {
+      std::cerr << "  no allocation threw\n";
     }
   }
 }
