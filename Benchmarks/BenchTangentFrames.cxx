@@ -7,9 +7,12 @@
 // vtkPolyDataTangents' time in every one of the four). Every case runs once cold in a fresh
 // process and 7 times warm (see BenchmarkUtilities.h); each run builds a new filter and a
 // fresh output. The block cache is off (vtkDetailMappingBlockCache's default). Also prints
-// vtkTangentFrames' peak memory.
+// vtkTangentFrames' peak memory, and where its time goes: the best time of each of its stages
+// (weld, classify, fans, group, evaluate; see vtkTangentFramesFans.h), warm, at 1 and 2
+// threads.
 //
-//   BenchTangentFrames [--cold <case> <threads>]
+//   BenchTangentFrames [--cold <case> <threads> [runs]]
+//   BenchTangentFrames --stages <indexed|unindexed> <threads> <runs>
 #include "BenchmarkUtilities.h"
 #include "MikkTSpaceReference.h"
 
@@ -18,10 +21,14 @@
 #include "vtkPolyDataTangents.h"
 #include "vtkSMPTools.h"
 #include "vtkTangentFrames.h"
+#include "vtkTimerLog.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <cstring>
+#include <map>
 #include <string>
 #include <vector>
 
@@ -55,6 +62,81 @@ void Run(vtkPolyData* mesh)
   filter->Update();
 }
 
+// In a child run (`--stages <indexed|unindexed> <threads> <runs>`): the filter on the mesh
+// once, then `runs` times warm (as the --cold runs after their first) with vtkTimerLog's
+// logging on; prints the best time of each of its stages (its "vtkTangentFrames: " events),
+// in their order. True if this is such a run.
+bool RunStagesChild(int argc, char* argv[])
+{
+  if (argc != 5 || std::strcmp(argv[1], "--stages") != 0)
+  {
+    return false;
+  }
+  vtkSMPTools::Initialize(std::atoi(argv[3]));
+  Setup();
+  vtkPolyData* mesh = std::strcmp(argv[2], "indexed") == 0 ? Indexed : Unindexed;
+  const std::string prefix = "vtkTangentFrames: ";
+  std::vector<std::string> order;
+  std::map<std::string, double> best;
+  Run<vtkTangentFrames>(mesh);
+  dmbench::KeepFreedMemory();
+  vtkTimerLog::LoggingOn();
+  for (int r = 0; r < std::max(1, std::atoi(argv[4])); ++r)
+  {
+    vtkTimerLog::ResetLog();
+    Run<vtkTangentFrames>(mesh);
+    std::map<std::string, double> started;
+    for (int e = 0; e < vtkTimerLog::GetNumberOfEvents(); ++e)
+    {
+      const std::string name = vtkTimerLog::GetEventString(e);
+      if (name.compare(0, prefix.size(), prefix) != 0)
+      {
+        continue;
+      }
+      const std::string stage = name.substr(prefix.size());
+      if (vtkTimerLog::GetEventType(e) == vtkTimerLogEntry::START)
+      {
+        started[stage] = vtkTimerLog::GetEventWallTime(e);
+      }
+      else if (vtkTimerLog::GetEventType(e) == vtkTimerLogEntry::END && started.count(stage))
+      {
+        const double seconds = vtkTimerLog::GetEventWallTime(e) - started[stage];
+        if (!best.count(stage))
+        {
+          order.push_back(stage);
+          best[stage] = seconds;
+        }
+        best[stage] = std::min(best[stage], seconds);
+      }
+    }
+  }
+  for (size_t s = 0; s < order.size(); ++s)
+  {
+    std::printf(
+      "%s %.1f ms%s", order[s].c_str(), 1e3 * best[order[s]], s + 1 < order.size() ? ", " : "\n");
+  }
+  return true;
+}
+
+// The stages' line of a child run on `mesh` at `threads`, or a note that it failed.
+std::string Stages(const std::string& program, const char* mesh, int threads)
+{
+  const std::string command =
+    "'" + program + "' --stages " + mesh + " " + std::to_string(threads) + " 7 2>/dev/null";
+  std::string line = "(the stage run failed)";
+  if (FILE* child = popen(command.c_str(), "r"))
+  {
+    char text[512] = { 0 };
+    if (std::fgets(text, sizeof text, child))
+    {
+      line = text;
+      line.erase(line.find_last_not_of('\n') + 1);
+    }
+    pclose(child);
+  }
+  return line;
+}
+
 std::vector<dmbench::Case> Cases()
 {
   return {
@@ -68,6 +150,10 @@ std::vector<dmbench::Case> Cases()
 
 int main(int argc, char* argv[])
 {
+  if (RunStagesChild(argc, argv))
+  {
+    return EXIT_SUCCESS;
+  }
   int status;
   dmbench::Parent parent;
   if (dmbench::Begin(argc, argv, Setup, Cases, status, parent))
@@ -111,6 +197,11 @@ int main(int argc, char* argv[])
                   "(goal <= 2)\n",
         c == 0 ? "indexed:" : "unindexed:", t[c].Cold / t[c + 1].Cold,
         t[c].Best() / t[c + 1].Best());
+    }
+    for (const char* mesh : { "indexed", "unindexed" })
+    {
+      std::printf("  vtkTangentFrames' stages, %-9s %s (best of 7 warm runs)\n",
+        (std::string(mesh) + ":").c_str(), Stages(parent.Program, mesh, threads).c_str());
     }
     best2 = t[0].Best();
   }

@@ -118,6 +118,16 @@ inline double TriadBytesPerSecond()
   return 24.0 * n / best;
 }
 
+// From now on, glibc keeps what the process frees, large blocks included, for reuse (for the
+// warm runs, which then do their work without page faults).
+inline void KeepFreedMemory()
+{
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_MAX, 0);                                     // large blocks from the heap too, ...
+  mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max()); // ... which keeps them
+#endif
+}
+
 // In a child run (`<program> --cold <case> <threads> [runs]`): runs the case named so once,
 // or `runs` times (the cold run, then the warm ones with freed memory kept for reuse; or for
 // a profiler), on that many threads, after `setup`, and prints the wall-clock and processor
@@ -144,13 +154,10 @@ inline bool RunColdChild(int argc, char* argv[], const std::function<void()>& se
         c.Run();
         std::printf("%.6f %.6f\n", WallSeconds() - start, CpuSeconds() - cpu);
         std::fflush(stdout);
-#if defined(__GLIBC__)
         if (r == 0)
         {
-          mallopt(M_MMAP_MAX, 0); // large blocks from the heap too, ...
-          mallopt(M_TRIM_THRESHOLD, std::numeric_limits<int>::max()); // ... which keeps them
+          KeepFreedMemory();
         }
-#endif
       }
       status = EXIT_SUCCESS;
     }

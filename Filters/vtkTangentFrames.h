@@ -54,6 +54,10 @@
  * cells and points pass to the output, marked in the input's vtkGhostType arrays. An empty
  * piece gives an empty output without a warning.
  *
+ * Each of its stages (the weld, the triangles' classification, the fans, the grouping and
+ * the frames) is a vtkTimerLog event, "vtkTangentFrames: weld" and so on, recorded while the
+ * application has vtkTimerLog's logging on (ParaView's Timer Log lists them).
+ *
  * The filter is threaded with vtkSMPTools. Its large work and output arrays are blocks of
  * DetailMappingLargeArray.h (from malloc, on huge pages where Linux offers them); they are
  * freed as VTK's arrays are unless vtkDetailMappingBlockCache::SetLimit() asks to keep some.

@@ -21,6 +21,7 @@
 
 #include "vtkAlgorithm.h"
 #include "vtkSMPThreadLocal.h"
+#include "vtkTimerLog.h"
 
 #include <algorithm>
 #include <cstring>
@@ -173,10 +174,14 @@ public:
   std::vector<ExtraPoint> Extras;
   std::vector<SplitCorner> Splits;
 
-  // False when the filter was aborted or memory ran out (reported).
+  // False when the filter was aborted or memory ran out (reported). Each stage is an event
+  // of vtkTimerLog ("vtkTangentFrames: weld", "... classify", "... fans", "... group",
+  // "... evaluate"), recorded while an application has its logging on (ParaView's Timer Log
+  // shows them; BenchTangentFrames reads them).
   bool Execute()
   {
-    if (!this->Weld() || !this->ClassifyTriangles())
+    if (!Stage("vtkTangentFrames: weld", [this] { return this->Weld(); }) ||
+      !Stage("vtkTangentFrames: classify", [this] { return this->ClassifyTriangles(); }))
     {
       return this->OutOfMemory();
     }
@@ -185,11 +190,11 @@ public:
       return false;
     }
     this->Filter->UpdateProgress(0.3);
-    if (!this->BuildFans())
+    if (!Stage("vtkTangentFrames: fans", [this] { return this->BuildFans(); }))
     {
       return this->OutOfMemory();
     }
-    if (!this->Group())
+    if (!Stage("vtkTangentFrames: group", [this] { return this->Group(); }))
     {
       return false;
     }
@@ -198,13 +203,29 @@ public:
     {
       return false;
     }
-    this->EvaluateFans();
+    Stage("vtkTangentFrames: evaluate",
+      [this]
+      {
+        this->EvaluateFans();
+        return true;
+      });
     this->Filter->UpdateProgress(0.8);
     return !this->Filter->GetAbortExecute();
   }
 
 private:
   vtkSMPThreadLocal<Scratch> Scratches;
+
+  // Runs `stage` as the vtkTimerLog event `name` and returns its result (an exception from
+  // the stage leaves the event without its end).
+  template <typename StageT>
+  static bool Stage(const char* name, StageT&& stage)
+  {
+    vtkTimerLog::MarkStartEvent(name);
+    const bool done = stage();
+    vtkTimerLog::MarkEndEvent(name);
+    return done;
+  }
 
   bool OutOfMemory() const
   {

@@ -51,8 +51,8 @@ set(detailmapping_node_tests
   TestTangentFramesReference)
 
 set(detailmapping_vtk_test_libraries
-  VTK::CommonCore VTK::CommonDataModel VTK::FiltersCore VTK::FiltersGeneral VTK::FiltersModeling
-  VTK::FiltersSources VTK::FiltersTexture VTK::IOImage VTK::ImagingCore)
+  VTK::CommonCore VTK::CommonDataModel VTK::CommonSystem VTK::FiltersCore VTK::FiltersGeneral
+  VTK::FiltersModeling VTK::FiltersSources VTK::FiltersTexture VTK::IOImage VTK::ImagingCore)
 
 # Adds `test` of `driver` to ctest with `label`; `ARGN`: extra arguments.
 function (detailmapping_add_cxx_test driver test label)

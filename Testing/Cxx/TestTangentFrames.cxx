@@ -20,10 +20,12 @@
 #include "vtkPolyData.h"
 #include "vtkTangentFrames.h"
 #include "vtkTexturedSphereSource.h"
+#include "vtkTimerLog.h"
 
 #include <cmath>
 #include <functional>
 #include <sstream>
+#include <string>
 #include <vector>
 
 namespace
@@ -137,6 +139,35 @@ int TestTangentFrames(int, char*[])
     const double tangent[3] = { t[0], t[1], t[2] };
     vtkMath::Cross(n, tangent, b);
     check(Near(b, 0, t[3], 0), "plane: bitangent w * cross(N, T) runs along +v");
+  }
+  // With vtkTimerLog's logging on, each stage is an event, started and ended in order.
+  {
+    vtkTimerLog::ResetLog();
+    vtkTimerLog::LoggingOn();
+    Run(plane, [](vtkTangentFrames*) {});
+    vtkTimerLog::LoggingOff();
+    std::vector<std::string> events;
+    for (int e = 0; e < vtkTimerLog::GetNumberOfEvents(); ++e)
+    {
+      const std::string name = vtkTimerLog::GetEventString(e);
+      if (name.rfind("vtkTangentFrames: ", 0) == 0)
+      {
+        const auto type = vtkTimerLog::GetEventType(e);
+        events.push_back(
+          (type == vtkTimerLogEntry::START ? "start "
+                                           : (type == vtkTimerLogEntry::END ? "end " : "other ")) +
+          name.substr(18));
+      }
+    }
+    std::vector<std::string> expected;
+    for (const char* stage : { "weld", "classify", "fans", "group", "evaluate" })
+    {
+      expected.push_back(std::string("start ") + stage);
+      expected.push_back(std::string("end ") + stage);
+    }
+    check(events == expected,
+      "timer log: weld, classify, fans, group and evaluate, each started and ended");
+    vtkTimerLog::ResetLog();
   }
   {
     auto out = Run(plane,
