@@ -22,29 +22,33 @@ packages=(
 command -v node >/dev/null 2>&1 || packages+=(nodejs)
 command -v npm >/dev/null 2>&1 || packages+=(npm)
 
-# ParaView 5.11 (its own VTK 9.2, MPI) for the plugin lane, scripts/test-paraview.sh. Without
-# their recommendations: paraview-dev recommends python3-paraview, which conflicts with
-# python3-vtk9 (both ship vtkmodules), and apt would remove Debian's VTK to install it.
-paraview_packages=(paraview paraview-dev mpi-default-bin)
+# Installed without their recommendations:
+# - ParaView 5.11 (its own VTK 9.2, MPI) for the plugin lane, scripts/test-paraview.sh:
+#   paraview-dev recommends python3-paraview, which conflicts with python3-vtk9 (both ship
+#   vtkmodules), and apt would remove Debian's VTK to install it;
+# - Blender 3.4 (Cycles, headless with `blender -b`), the independent baker of
+#   Testing/Python/TestBlenderBake.py and BenchNormalMapBaker's anchor (its recommendations
+#   are desktop extras).
+lean_packages=(paraview paraview-dev mpi-default-bin blender)
 
 installed() { dpkg-query -W -f='${Status}' "$1" 2>/dev/null | grep -q "install ok installed"; }
 missing=()
 for package in "${packages[@]}"; do
   installed "$package" || missing+=("$package")
 done
-missing_paraview=()
-for package in "${paraview_packages[@]}"; do
-  installed "$package" || missing_paraview+=("$package")
+missing_lean=()
+for package in "${lean_packages[@]}"; do
+  installed "$package" || missing_lean+=("$package")
 done
 sudo=""
 [ "$(id -u)" -eq 0 ] || sudo="sudo"
-if ((${#missing[@]} + ${#missing_paraview[@]})); then
-  echo "setup: installing ${missing[*]} ${missing_paraview[*]}"
+if ((${#missing[@]} + ${#missing_lean[@]})); then
+  echo "setup: installing ${missing[*]} ${missing_lean[*]}"
   $sudo apt-get update -qq
   export DEBIAN_FRONTEND=noninteractive
   ((${#missing[@]} == 0)) || $sudo apt-get install -y -qq "${missing[@]}" >/dev/null
-  ((${#missing_paraview[@]} == 0)) ||
-    $sudo apt-get install -y -qq --no-install-recommends "${missing_paraview[@]}" >/dev/null
+  ((${#missing_lean[@]} == 0)) ||
+    $sudo apt-get install -y -qq --no-install-recommends "${missing_lean[@]}" >/dev/null
 fi
 
 # Node packages the tests use (reference implementations, test meshes).
