@@ -14,6 +14,7 @@
 //   BenchTangentFrames [--cold <case> <threads> [runs]]
 //   BenchTangentFrames --stages <indexed|unindexed> <threads> <runs>
 #include "BenchmarkUtilities.h"
+#include "DetailMappingTimerLog.h"
 #include "MikkTSpaceReference.h"
 
 #include "vtkNew.h"
@@ -75,7 +76,6 @@ bool RunStagesChild(int argc, char* argv[])
   vtkSMPTools::Initialize(std::atoi(argv[3]));
   Setup();
   vtkPolyData* mesh = std::strcmp(argv[2], "indexed") == 0 ? Indexed : Unindexed;
-  const std::string prefix = "vtkTangentFrames: ";
   std::vector<std::string> order;
   std::map<std::string, double> best;
   Run<vtkTangentFrames>(mesh);
@@ -86,21 +86,16 @@ bool RunStagesChild(int argc, char* argv[])
     vtkTimerLog::ResetLog();
     Run<vtkTangentFrames>(mesh);
     std::map<std::string, double> started;
-    for (int e = 0; e < vtkTimerLog::GetNumberOfEvents(); ++e)
+    for (const dmtest::TimerEvent& event : dmtest::TimerLogEvents("vtkTangentFrames: "))
     {
-      const std::string name = vtkTimerLog::GetEventString(e);
-      if (name.compare(0, prefix.size(), prefix) != 0)
+      const std::string& stage = event.Name;
+      if (event.Type == vtkTimerLogEntry::START)
       {
-        continue;
+        started[stage] = event.WallTime;
       }
-      const std::string stage = name.substr(prefix.size());
-      if (vtkTimerLog::GetEventType(e) == vtkTimerLogEntry::START)
+      else if (event.Type == vtkTimerLogEntry::END && started.count(stage))
       {
-        started[stage] = vtkTimerLog::GetEventWallTime(e);
-      }
-      else if (vtkTimerLog::GetEventType(e) == vtkTimerLogEntry::END && started.count(stage))
-      {
-        const double seconds = vtkTimerLog::GetEventWallTime(e) - started[stage];
+        const double seconds = event.WallTime - started[stage];
         if (!best.count(stage))
         {
           order.push_back(stage);

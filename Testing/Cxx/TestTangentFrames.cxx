@@ -7,6 +7,7 @@
 // of points that are twins.
 #include "DetailMappingTestMeshes.h"
 #include "DetailMappingTestUtilities.h"
+#include "DetailMappingTimerLog.h"
 
 #include "vtkCellArray.h"
 #include "vtkCellData.h"
@@ -147,17 +148,12 @@ int TestTangentFrames(int, char*[])
     Run(plane, [](vtkTangentFrames*) {});
     vtkTimerLog::LoggingOff();
     std::vector<std::string> events;
-    for (int e = 0; e < vtkTimerLog::GetNumberOfEvents(); ++e)
+    for (const dmtest::TimerEvent& event : dmtest::TimerLogEvents("vtkTangentFrames: "))
     {
-      const std::string name = vtkTimerLog::GetEventString(e);
-      if (name.rfind("vtkTangentFrames: ", 0) == 0)
-      {
-        const auto type = vtkTimerLog::GetEventType(e);
-        events.push_back(
-          (type == vtkTimerLogEntry::START ? "start "
-                                           : (type == vtkTimerLogEntry::END ? "end " : "other ")) +
-          name.substr(18));
-      }
+      events.push_back((event.Type == vtkTimerLogEntry::START
+                           ? "start "
+                           : (event.Type == vtkTimerLogEntry::END ? "end " : "other ")) +
+        event.Name);
     }
     std::vector<std::string> expected;
     for (const char* stage : { "weld", "classify", "fans", "group", "evaluate" })
