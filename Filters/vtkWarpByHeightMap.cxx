@@ -138,7 +138,8 @@ struct PolygonView
 
 // Adds the triangles that touch the points lo .. hi - 1 into sums[id - lo]: the fans of the
 // polygons firstCell .. lastCell - 1, and then, with `strips`, every strip of the input.
-// The value type of the points, texture coordinates and heights is ValueT (see TupleReader).
+// The value type of the points, texture coordinates and heights is ValueT (see TupleReader):
+// float when all three are float arrays with 3, 2 and 1 components.
 // The order of the additions to a point is that of its cells, whichever block it is in.
 template <typename ValueT, typename IdT>
 struct TriangleSums
@@ -155,11 +156,10 @@ struct TriangleSums
     double h = 0.0;
     if (this->Heights)
     {
-      h = this->Heights.template Get<ValueT>(id, 0);
+      h = this->Heights.template Get<ValueT, 1>(id, 0);
       h = std::isfinite(h) ? h : this->Mid;
     }
-    return glm::dvec4(this->Points.template Get<ValueT>(id, 0),
-      this->Points.template Get<ValueT>(id, 1), this->Points.template Get<ValueT>(id, 2), h);
+    return glm::dvec4(this->Points.template Vec3<ValueT, 3>(id), h);
   }
 
   DETAILMAPPING_ALWAYS_INLINE void AddTriangle(
@@ -173,8 +173,8 @@ struct TriangleSums
     const glm::dvec4 p0 = this->Vertex(a), p1 = this->Vertex(b), p2 = this->Vertex(c);
     const TupleReader& t = this->TCoords;
     glm::dvec4 dPdu, dPdv;
-    if (!detailmapping::TriangleDerivatives(p0, p1, p2, t.template Vec2<ValueT>(a),
-          t.template Vec2<ValueT>(b), t.template Vec2<ValueT>(c), dPdu, dPdv))
+    if (!detailmapping::TriangleDerivatives(p0, p1, p2, t.template Vec2<ValueT, 2>(a),
+          t.template Vec2<ValueT, 2>(b), t.template Vec2<ValueT, 2>(c), dPdu, dPdv))
     {
       return;
     }
@@ -330,11 +330,13 @@ struct WarpWork
 
   // (h, h_u, h_v) of the points first .. first + count - 1 into the batch: from the map at
   // the texture coordinates (Mode and WrapMode are the field's), or from the point scalars.
-  // ValueT is float when every input array read is float or absent.
+  // ValueT is float when every input array read is absent or float with its natural number
+  // of components (3, 2 for texture coordinates, 1 for scalars).
   template <bool Texture, detailmapping::Interpolation Mode, detailmapping::Wrap WrapMode,
     typename ValueT>
-  void Heights(vtkIdType first, int count, FrameBatch& f, const DerivativeSums* sums,
-    vtkIdType base, vtkIdType& badCoordinates, vtkIdType& badHeights) const
+  DETAILMAPPING_VECTORIZED_INLINE void Heights(vtkIdType first, int count, FrameBatch& f,
+    const DerivativeSums* sums, vtkIdType base, vtkIdType& badCoordinates,
+    vtkIdType& badHeights) const
   {
     if constexpr (Texture)
     {
@@ -342,8 +344,8 @@ struct WarpWork
       bool bad[FrameBatch::Size];
       for (int k = 0; k < count; ++k)
       {
-        const double u = this->TCoords.Get<ValueT>(first + k, 0);
-        const double v = this->TCoords.Get<ValueT>(first + k, 1);
+        const double u = this->TCoords.Get<ValueT, 2>(first + k, 0);
+        const double v = this->TCoords.Get<ValueT, 2>(first + k, 1);
         bad[k] = !(std::isfinite(u) && std::isfinite(v));
         f.U[0][k] = bad[k] ? 0.0 : u;
         f.U[1][k] = bad[k] ? 0.0 : v;
@@ -362,7 +364,7 @@ struct WarpWork
     for (int k = 0; k < count; ++k)
     {
       const vtkIdType id = first + k;
-      f.H[k] = this->Scalars.Get<ValueT>(id, 0);
+      f.H[k] = this->Scalars.Get<ValueT, 1>(id, 0);
       if (!std::isfinite(f.H[k]))
       {
         ++badHeights;
@@ -382,30 +384,36 @@ struct WarpWork
   // Fills the batch's input with the points first .. first + count - 1 (heights already in),
   // dP/du and dP/dv from the input or else from `sums` (of the points from `base` on).
   template <typename ValueT>
-  void GatherFrames(
+  DETAILMAPPING_VECTORIZED_INLINE void GatherFrames(
     vtkIdType first, int count, FrameBatch& f, const DerivativeSums* sums, vtkIdType base) const
   {
     for (int k = 0; k < count; ++k)
     {
-      const vtkIdType id = first + k;
-      glm::dvec3 pu, pv;
-      if (this->DPdu)
-      {
-        pu = this->DPdu.Vec3<ValueT>(id);
-        pv = this->DPdv.Vec3<ValueT>(id);
-      }
-      else
-      {
-        glm::dvec4 du, dv;
-        sums[id - base].Average(du, dv);
-        pu = glm::dvec3(du);
-        pv = glm::dvec3(dv);
-      }
       for (int i = 0; i < 3; ++i)
       {
-        f.N[i][k] = this->Normals.Get<ValueT>(id, i);
-        f.U[i][k] = pu[i];
-        f.V[i][k] = pv[i];
+        f.N[i][k] = this->Normals.Get<ValueT, 3>(first + k, i);
+      }
+    }
+    if (this->DPdu)
+    {
+      for (int k = 0; k < count; ++k)
+      {
+        for (int i = 0; i < 3; ++i)
+        {
+          f.U[i][k] = this->DPdu.Get<ValueT, 3>(first + k, i);
+          f.V[i][k] = this->DPdv.Get<ValueT, 3>(first + k, i);
+        }
+      }
+      return;
+    }
+    for (int k = 0; k < count; ++k)
+    {
+      glm::dvec4 du, dv;
+      sums[first + k - base].Average(du, dv);
+      for (int i = 0; i < 3; ++i)
+      {
+        f.U[i][k] = du[i];
+        f.V[i][k] = dv[i];
       }
     }
   }
@@ -465,7 +473,8 @@ struct WarpWork
   }
 
   // Writes the batch's normals (and frames) out.
-  void ScatterFrames(vtkIdType first, int count, const FrameBatch& f) const
+  DETAILMAPPING_VECTORIZED_INLINE void ScatterFrames(
+    vtkIdType first, int count, const FrameBatch& f) const
   {
     for (int k = 0; k < count; ++k)
     {
@@ -517,13 +526,13 @@ struct WarpWork
   }
 
   // The points begin .. end - 1, with a loop compiled for each height source, normal mode,
-  // sampling mode and, for all-float input, the value type.
+  // sampling mode and, for float input of natural components, the value type.
   template <typename PointT>
   void Run(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end,
     const DerivativeSums* sums, vtkIdType base)
   {
-    const bool allFloat = this->Normals.EmptyOrFloat() && this->TCoords.EmptyOrFloat() &&
-      this->Scalars.EmptyOrFloat() && this->DPdu.EmptyOrFloat() && this->DPdv.EmptyOrFloat();
+    const bool allFloat = this->Normals.EmptyOrFloat(3) && this->TCoords.EmptyOrFloat(2) &&
+      this->Scalars.EmptyOrFloat(1) && this->DPdu.EmptyOrFloat(3) && this->DPdv.EmptyOrFloat(3);
     auto loop = [&](auto texture, auto recompute)
     {
       constexpr bool Texture = decltype(texture)::value;
@@ -562,7 +571,7 @@ struct WarpWork
   // Points are done in batches: the heights and positions of the batch, then its normals.
   template <bool Texture, bool Recompute, detailmapping::Interpolation Mode,
     detailmapping::Wrap WrapMode, typename ValueT, typename PointT>
-  void Loop(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end,
+  DETAILMAPPING_VECTORIZED void Loop(const PointT* in, PointT* out, vtkIdType begin, vtkIdType end,
     const DerivativeSums* sums, vtkIdType base)
   {
     FrameBatch frames;
@@ -577,7 +586,7 @@ struct WarpWork
       for (int k = 0; k < count; ++k)
       {
         const vtkIdType id = first + k;
-        const glm::dvec3 N = this->Normals.Vec3<ValueT>(id);
+        const glm::dvec3 N = this->Normals.Vec3<ValueT, 3>(id);
         const double d = this->Scale * (frames.H[k] - this->Mid);
         PointT* o = out + 3 * id;
         for (int i = 0; i < 3; ++i)
@@ -771,7 +780,7 @@ bool SetUpDerivatives(vtkWarpByHeightMap* self, vtkPolyData* input, vtkPoints* i
   vtkCellArray* polys = input->GetPolys();
   const vtkIdType numCells = polys->GetNumberOfCells();
   const TupleReader points(inPoints->GetData()), uv(tcoords), heights(scalars);
-  const bool allFloat = points.EmptyOrFloat() && uv.EmptyOrFloat() && heights.EmptyOrFloat();
+  const bool allFloat = points.EmptyOrFloat(3) && uv.EmptyOrFloat(2) && heights.EmptyOrFloat(1);
   const bool local = input->GetNumberOfStrips() == 0 && numCells > 0;
   int blockBits = MinSumBlockBits;
   while (blockBits < MaxSumBlockBits && (numPts >> (blockBits + 4)) > 0)

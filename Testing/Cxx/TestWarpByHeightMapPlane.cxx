@@ -8,7 +8,9 @@
 //   than vtkPolyDataNormals on the warped mesh (both errors printed);
 // - dPdu/dPdv given as arrays (as vtkTangentFrames writes them) give the same normals as
 //   the ones derived from the triangles; the displaced tangent frames are consistent;
-// - every other array passes through; output points keep the input's precision.
+// - every other array passes through; output points keep the input's precision;
+// - float arrays with more components than read, and double arrays, warp bit for bit as
+//   packed float arrays of the same values do.
 #include "DetailMappingTestUtilities.h"
 
 #include "vtkCellData.h"
@@ -18,6 +20,7 @@
 #include "vtkMath.h"
 #include "vtkNew.h"
 #include "vtkPlaneSource.h"
+#include "vtkPointData.h"
 #include "vtkPoints.h"
 #include "vtkPolyData.h"
 #include "vtkPolyDataNormals.h"
@@ -30,6 +33,7 @@
 #include <cstdio>
 #include <limits>
 #include <string>
+#include <vector>
 
 namespace
 {
@@ -348,6 +352,107 @@ int TestWarpByHeightMapPlane(int, char*[])
     warp->SetHeightMapData(map);
     warp->Update();
     check(warp->GetOutput()->GetPoints()->GetDataType() == VTK_FLOAT, "float points stay float");
+  }
+
+  // Float arrays with more components than read (texture coordinates with w, 4-component
+  // dPdu and dPdv; VTK takes normals of 3 only) and double arrays give, bit for bit, the output of
+  // packed float arrays of the same values: the loops for packed float input read with a fixed
+  // stride.
+  {
+    vtkNew<vtkPlaneSource> floatPlane;
+    floatPlane->SetResolution(61, 37);
+    floatPlane->Update();
+    vtkPolyData* packed = floatPlane->GetOutput();
+    const vtkIdType count = packed->GetNumberOfPoints();
+    vtkNew<vtkFloatArray> du, dv;
+    du->SetName("dPdu");
+    dv->SetName("dPdv");
+    du->SetNumberOfComponents(3);
+    dv->SetNumberOfComponents(3);
+    for (vtkIdType i = 0; i < count; ++i)
+    {
+      du->InsertNextTuple3(1.0, 0.01 * (i % 7), 0.0);
+      dv->InsertNextTuple3(0.02 * (i % 5), 1.0, 0.0);
+    }
+    packed->GetPointData()->AddArray(du);
+    packed->GetPointData()->AddArray(dv);
+    // A copy of `array` as `components` components of `type`, the extra ones 9.
+    auto widened = [&](vtkDataArray* array, int type, int components)
+    {
+      vtkSmartPointer<vtkDataArray> wide;
+      wide.TakeReference(vtkDataArray::CreateDataArray(type));
+      wide->SetName(array->GetName());
+      wide->SetNumberOfComponents(components);
+      wide->SetNumberOfTuples(count);
+      for (vtkIdType i = 0; i < count; ++i)
+      {
+        for (int c = 0; c < components; ++c)
+        {
+          wide->SetComponent(
+            i, c, c < array->GetNumberOfComponents() ? array->GetComponent(i, c) : 9.0);
+        }
+      }
+      return wide;
+    };
+    std::vector<vtkSmartPointer<vtkPolyData>> inputs;
+    for (const int type : { VTK_FLOAT, VTK_DOUBLE })
+    {
+      const int more = type == VTK_FLOAT ? 1 : 0;
+      auto wide = vtkSmartPointer<vtkPolyData>::New();
+      wide->ShallowCopy(packed);
+      vtkPointData* wpd = wide->GetPointData();
+      wpd->SetTCoords(widened(packed->GetPointData()->GetTCoords(), type, 2 + more));
+      wpd->SetNormals(widened(packed->GetPointData()->GetNormals(), type, 3));
+      wpd->AddArray(widened(du, type, 3 + more));
+      wpd->AddArray(widened(dv, type, 3 + more));
+      inputs.push_back(wide);
+    }
+    for (const bool given : { false, true })
+    {
+      std::vector<vtkSmartPointer<vtkPolyData>> outputs;
+      for (vtkPolyData* in : { packed, inputs[0].Get(), inputs[1].Get() })
+      {
+        vtkNew<vtkPolyData> copy;
+        copy->ShallowCopy(in);
+        if (!given)
+        {
+          copy->GetPointData()->RemoveArray("dPdu");
+          copy->GetPointData()->RemoveArray("dPdv");
+        }
+        vtkNew<vtkWarpByHeightMap> warp;
+        warp->SetInputData(copy);
+        warp->SetHeightMapData(map);
+        warp->SetHeightScale(0.2);
+        warp->OutputTangentFramesOn();
+        warp->Update();
+        outputs.push_back(warp->GetOutput());
+      }
+      bool same = true;
+      for (size_t o = 1; o < outputs.size(); ++o)
+      {
+        for (const char* name : { "Normals", "MikkTSpaceTangents", "dPdu", "dPdv" })
+        {
+          vtkDataArray* a = outputs[0]->GetPointData()->GetArray(name);
+          vtkDataArray* b = outputs[o]->GetPointData()->GetArray(name);
+          same = same && a && b && a->GetNumberOfComponents() <= b->GetNumberOfComponents();
+          for (vtkIdType i = 0; same && i < count; ++i)
+          {
+            for (int c = 0; c < a->GetNumberOfComponents(); ++c)
+            {
+              same = same && a->GetComponent(i, c) == b->GetComponent(i, c);
+            }
+          }
+        }
+        for (vtkIdType i = 0; same && i < count; ++i)
+        {
+          same = dmtest::Tuple3(outputs[0]->GetPoints()->GetData(), i) ==
+            dmtest::Tuple3(outputs[o]->GetPoints()->GetData(), i);
+        }
+      }
+      check(same,
+        given ? "wide float and double arrays (dPdu, dPdv given) warp as packed float ones do"
+              : "wide float and double arrays warp as packed float ones do");
+    }
   }
   return check.Result();
 }
