@@ -8,8 +8,8 @@
 # (default ~/.cache/detailmapping/vtk-9.7), keyed by the source's sha256, the compiler and
 # the build options (the key is in $prefix/.detailmapping-vtk-key): a run with the same key
 # does nothing, a changed key rebuilds. Compiles go through ccache (~/.cache/ccache). The
-# first build takes about 40-50 minutes on 2 cores; its log is $prefix.log, and a failed
-# build prints the log's tail and fails.
+# first build takes about 2.5 to 3.5 hours on 2 cores (longer than CI's budget: see README.md,
+# lane 2); its log is $prefix.log, and a failed build prints the log's tail and fails.
 # DETAILMAPPING_VTK_BUILD_MINUTES=N stops the compile after N minutes (scripts/test.sh sets
 # it so that a cold run stays within CI's time); the steps done so far are kept, the next
 # run goes on from there, and the script exits 75 (EX_TEMPFAIL) saying how far it got.
@@ -81,8 +81,8 @@ flock 9
 if [ -f "$stamp" ] && [ "$(cat "$stamp")" = "$key" ]; then
   exit 0
 fi
-echo "build-vtk: building VTK 9.7 ($key) into $prefix; about 40-50 minutes on 2 cores the" \
-  "first time; log: $log"
+echo "build-vtk: building VTK 9.7 ($key) into $prefix; about 2.5 to 3.5 hours on 2 cores" \
+  "the first time; log: $log"
 
 # Its build dependencies (python3-dev, libx11-dev, ...) come from scripts/setup.sh.
 # shellcheck source=ccache-env.sh
