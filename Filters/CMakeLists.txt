@@ -34,10 +34,10 @@ vtk_module_add_module(DetailMapping::Filters
 vtk_module_link(DetailMapping::Filters
   PRIVATE embree meshoptimizer::meshoptimizer)
 
-# Loops that the compiler vectorizes only when sqrt need not set errno and comparisons and
-# floor may run speculatively (without trapping); neither option changes a result:
-# vtkTangentFrames projects each vertex's vectors, vtkWarpByHeightMap normalizes normals and
-# tests and reduces texture coordinates in batches.
+# Loops that the compiler vectorizes only when sqrt need not set errno and comparisons may
+# run speculatively (without trapping); neither option changes a result: vtkTangentFrames
+# projects each vertex's vectors, vtkWarpByHeightMap normalizes normals and tests texture
+# coordinates for non-finite values in batches.
 if (CMAKE_CXX_COMPILER_ID MATCHES "GNU|Clang")
   set_source_files_properties(vtkTangentFrames.cxx
     PROPERTIES COMPILE_OPTIONS "-fno-math-errno;-fno-trapping-math")
