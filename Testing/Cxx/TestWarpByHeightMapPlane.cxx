@@ -126,6 +126,26 @@ double MeanNormalError(vtkPolyData* mesh, vtkDataArray* tcoords, double s)
   }
   return sum / mesh->GetNumberOfPoints();
 }
+
+// Adds the point arrays "dPdu" and "dPdv" (ArrayT, 3 components) to `mesh`, with du(i) and
+// dv(i) (glm::dvec3) at point i.
+template <typename ArrayT, typename DuFunction, typename DvFunction>
+void AddDerivatives(vtkPolyData* mesh, DuFunction du, DvFunction dv)
+{
+  vtkNew<ArrayT> dPdu, dPdv;
+  dPdu->SetName("dPdu");
+  dPdv->SetName("dPdv");
+  dPdu->SetNumberOfComponents(3);
+  dPdv->SetNumberOfComponents(3);
+  for (vtkIdType i = 0; i < mesh->GetNumberOfPoints(); ++i)
+  {
+    const glm::dvec3 u = du(i), v = dv(i);
+    dPdu->InsertNextTuple3(u.x, u.y, u.z);
+    dPdv->InsertNextTuple3(v.x, v.y, v.z);
+  }
+  mesh->GetPointData()->AddArray(dPdu);
+  mesh->GetPointData()->AddArray(dPdv);
+}
 }
 
 int TestWarpByHeightMapPlane(int, char*[])
@@ -264,18 +284,9 @@ int TestWarpByHeightMapPlane(int, char*[])
     // dPdu/dPdv arrays in the input give the same normals as the triangles' averages.
     vtkNew<vtkPolyData> withFrames;
     withFrames->ShallowCopy(input);
-    vtkNew<vtkDoubleArray> inDu, inDv;
-    inDu->SetName("dPdu");
-    inDv->SetName("dPdv");
-    inDu->SetNumberOfComponents(3);
-    inDv->SetNumberOfComponents(3);
-    for (vtkIdType i = 0; i < n; ++i)
-    {
-      inDu->InsertNextTuple3(1, 0, 0);
-      inDv->InsertNextTuple3(0, 1, 0);
-    }
-    withFrames->GetPointData()->AddArray(inDu);
-    withFrames->GetPointData()->AddArray(inDv);
+    AddDerivatives<vtkDoubleArray>(
+      withFrames, [](vtkIdType) { return glm::dvec3(1, 0, 0); },
+      [](vtkIdType) { return glm::dvec3(0, 1, 0); });
     vtkNew<vtkWarpByHeightMap> warp2;
     warp2->SetInputData(withFrames);
     warp2->SetHeightMapData(map);
@@ -364,18 +375,11 @@ int TestWarpByHeightMapPlane(int, char*[])
     floatPlane->Update();
     vtkPolyData* packed = floatPlane->GetOutput();
     const vtkIdType count = packed->GetNumberOfPoints();
-    vtkNew<vtkFloatArray> du, dv;
-    du->SetName("dPdu");
-    dv->SetName("dPdv");
-    du->SetNumberOfComponents(3);
-    dv->SetNumberOfComponents(3);
-    for (vtkIdType i = 0; i < count; ++i)
-    {
-      du->InsertNextTuple3(1.0, 0.01 * (i % 7), 0.0);
-      dv->InsertNextTuple3(0.02 * (i % 5), 1.0, 0.0);
-    }
-    packed->GetPointData()->AddArray(du);
-    packed->GetPointData()->AddArray(dv);
+    AddDerivatives<vtkFloatArray>(
+      packed, [](vtkIdType i) { return glm::dvec3(1.0, 0.01 * (i % 7), 0.0); },
+      [](vtkIdType i) { return glm::dvec3(0.02 * (i % 5), 1.0, 0.0); });
+    vtkDataArray* du = packed->GetPointData()->GetArray("dPdu");
+    vtkDataArray* dv = packed->GetPointData()->GetArray("dPdv");
     // A copy of `array` as `components` components of `type`, the extra ones 9.
     auto widened = [&](vtkDataArray* array, int type, int components)
     {
