@@ -559,7 +559,7 @@ private:
   // unused point's are.
   void Finish(PointClass& pc) const
   {
-    pc.Frame.w *= this->Handedness;
+    pc.Frame = glm::vec4(glm::vec3(pc.Frame), pc.Frame.w * this->Handedness);
     if (!this->Derivatives)
     {
       return; // none summed, none written
