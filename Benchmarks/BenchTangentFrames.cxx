@@ -4,7 +4,10 @@
 // `mikktspace` on node, WebAssembly, 1 thread) on a 1-million-triangle wavy grid with float
 // points, normals and UVs, indexed (shared points) and unindexed (every corner its own
 // point, as from an STL or a glTF without indices), at 1 and 2 threads (goal: at most 2x
-// vtkPolyDataTangents' time in every one of the four). Every case runs once cold in a fresh
+// vtkPolyDataTangents' time in every one of the four). On the unindexed triangles it also times
+// what a VTK user runs there for smooth tangents, as vtkTangentFrames gives: the coincident
+// points merged by vtkStaticCleanPolyData, then vtkPolyDataTangents (which, alone, gives each
+// triangle's corners that triangle's tangent). Every case runs once cold in a fresh
 // process and 7 times warm (see BenchmarkUtilities.h); each run builds a new filter and a
 // fresh output. The block cache is off (vtkDetailMappingBlockCache's default). Also prints
 // vtkTangentFrames' peak memory, and where its time goes: the best time of each of its stages
@@ -21,6 +24,7 @@
 #include "vtkPolyData.h"
 #include "vtkPolyDataTangents.h"
 #include "vtkSMPTools.h"
+#include "vtkStaticCleanPolyData.h"
 #include "vtkTangentFrames.h"
 #include "vtkTimerLog.h"
 
@@ -61,6 +65,16 @@ void Run(vtkPolyData* mesh)
   vtkNew<Filter> filter;
   filter->SetInputData(mesh);
   filter->Update();
+}
+
+// vtkStaticCleanPolyData (coincident points merged), then vtkPolyDataTangents.
+void RunMergedTangents(vtkPolyData* mesh)
+{
+  vtkNew<vtkStaticCleanPolyData> merge;
+  merge->SetInputData(mesh);
+  vtkNew<vtkPolyDataTangents> tangents;
+  tangents->SetInputConnection(merge->GetOutputPort());
+  tangents->Update();
 }
 
 // In a child run (`--stages <indexed|unindexed> <threads> <runs>`): the filter on the mesh
@@ -139,6 +153,7 @@ std::vector<dmbench::Case> Cases()
     { "vtk_indexed", [] { Run<vtkPolyDataTangents>(Indexed); } },
     { "frames_unindexed", [] { Run<vtkTangentFrames>(Unindexed); } },
     { "vtk_unindexed", [] { Run<vtkPolyDataTangents>(Unindexed); } },
+    { "vtk_merged_unindexed", [] { RunMergedTangents(Unindexed); } },
   };
 }
 }
@@ -174,16 +189,17 @@ int main(int argc, char* argv[])
 
   const std::vector<dmbench::Case> cases = Cases();
   const char* labels[] = { "vtkTangentFrames, indexed", "vtkPolyDataTangents, indexed",
-    "vtkTangentFrames, unindexed", "vtkPolyDataTangents, unindexed" };
+    "vtkTangentFrames, unindexed", "vtkPolyDataTangents, unindexed",
+    "merged + vtkPolyDataTangents, unindexed" };
   double best2 = 0;
   for (const int threads : { 1, 2 })
   {
     const std::vector<dmbench::Timing> t = dmbench::TimeCases(parent.Program, cases, threads, 7);
     std::printf("\n%d thread(s); load average %s\n", threads, dmbench::LoadAverage().c_str());
-    std::printf("  %-34s %9s %18s %9s\n", "", "cold", "warm (median)", "cpu");
+    std::printf("  %-39s %9s %18s %9s\n", "", "cold", "warm (median)", "cpu");
     for (size_t c = 0; c < cases.size(); ++c)
     {
-      std::printf("  %-34s %6.1f ms %7.1f (%7.1f) ms %6.1f ms\n", labels[c], 1e3 * t[c].Cold,
+      std::printf("  %-39s %6.1f ms %7.1f (%7.1f) ms %6.1f ms\n", labels[c], 1e3 * t[c].Cold,
         1e3 * t[c].Best(), 1e3 * t[c].Median(), 1e3 * t[c].Cpu);
     }
     for (int c = 0; c < 4; c += 2)
@@ -193,6 +209,9 @@ int main(int argc, char* argv[])
         c == 0 ? "indexed:" : "unindexed:", t[c].Cold / t[c + 1].Cold,
         t[c].Best() / t[c + 1].Best());
     }
+    std::printf("  ratio vtkTangentFrames / (vtkStaticCleanPolyData + vtkPolyDataTangents), "
+                "unindexed: cold %.2f  warm %.2f\n",
+      t[2].Cold / t[4].Cold, t[2].Best() / t[4].Best());
     for (const char* mesh : { "indexed", "unindexed" })
     {
       std::printf("  vtkTangentFrames' stages, %-9s %s (best of 7 warm runs)\n",
