@@ -198,8 +198,8 @@ struct TriangleSums
     add(inC, c);
   }
 
-  void Sum(vtkIdType firstCell, vtkIdType lastCell, bool strips, vtkIdType lo, vtkIdType hi,
-    DerivativeSums* sums) const
+  DETAILMAPPING_VECTORIZED void Sum(vtkIdType firstCell, vtkIdType lastCell, bool strips,
+    vtkIdType lo, vtkIdType hi, DerivativeSums* sums) const
   {
     std::fill(sums, sums + (hi - lo), DerivativeSums{ glm::dvec4(0.0), glm::dvec4(0.0), 0.0 });
     const IdT* offsets = this->Polys.Offsets;
