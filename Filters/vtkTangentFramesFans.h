@@ -556,7 +556,8 @@ private:
 
   // A point class's final values: handedness applied, derivatives averaged. Derivatives
   // that overflow float on the way (finite coordinates near float's range) are zero, as an
-  // unused point's are.
+  // unused point's are. The frame is stored whole, w included: WritePoint reads it whole
+  // next, and a read the processor cannot forward from one store waits for the stores.
   void Finish(PointClass& pc) const
   {
     pc.Frame = glm::vec4(glm::vec3(pc.Frame), pc.Frame.w * this->Handedness);

@@ -198,6 +198,9 @@ struct TriangleSums
     add(inC, c);
   }
 
+  // Compiled for AVX2 as well: its loop does not vectorize (each triangle adds to its
+  // corners), but its scalar double arithmetic, a division and a square root a triangle,
+  // runs a fifth faster there than as plain SSE2 code.
   DETAILMAPPING_VECTORIZED void Sum(vtkIdType firstCell, vtkIdType lastCell, bool strips,
     vtkIdType lo, vtkIdType hi, DerivativeSums* sums) const
   {
